@@ -1,0 +1,24 @@
+# libdem: the DEM core. Depends on Eigen, OpenMP and HDF5 only; knows nothing of analysis or GUI.
+# Each sub-folder lists its own sources in Sources.cmake (appended to POWDERTWIN_DEM_SOURCES).
+set(POWDERTWIN_DEM_SOURCES)
+file(GLOB _dem_source_lists CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/Sources.cmake)
+foreach(_list IN LISTS _dem_source_lists)
+  include(${_list})
+endforeach()
+
+add_library(powdertwin_dem ${POWDERTWIN_DEM_SOURCES})
+add_library(PowderTwin::dem ALIAS powdertwin_dem)
+set_target_properties(powdertwin_dem PROPERTIES EXPORT_NAME dem OUTPUT_NAME powdertwin-dem)
+target_include_directories(powdertwin_dem PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+  $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/powdertwin>)
+target_link_libraries(powdertwin_dem
+  PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX HDF5::HDF5
+  PRIVATE $<BUILD_INTERFACE:powdertwin_warnings>)
+target_compile_options(powdertwin_dem PRIVATE $<$<CONFIG:Release>:-O3>)
+
+install(TARGETS powdertwin_dem EXPORT PowderTwinTargets
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+powdertwin_install_headers(libdem)

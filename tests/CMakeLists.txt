@@ -1,0 +1,31 @@
+# One GoogleTest program per folder: every *.cpp in it joins that folder's suite.
+include(GoogleTest)
+
+# powdertwin_test_suite(<name> <folder> [LIBS libs...] [ENV vars...])
+function(powdertwin_test_suite name folder)
+  cmake_parse_arguments(ARG "" "" "LIBS;ENV" ${ARGN})
+  file(GLOB _sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
+  if(NOT _sources)
+    return()
+  endif()
+  add_executable(test_${name} ${_sources})
+  target_link_libraries(test_${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gmock GTest::gtest_main powdertwin_warnings)
+  target_compile_definitions(test_${name} PRIVATE
+    POWDERTWIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    POWDERTWIN_BINARY_DIR="${PROJECT_BINARY_DIR}"
+    POWDERTWIN_CLI="$<TARGET_FILE:powdertwin>")
+  gtest_discover_tests(test_${name}
+    DISCOVERY_TIMEOUT 120
+    PROPERTIES ENVIRONMENT "${ARG_ENV}" LABELS ${name})
+endfunction()
+
+powdertwin_test_suite(dem libdem LIBS powdertwin_dem)
+powdertwin_test_suite(common libanalysis/common LIBS powdertwin_analysis)
+powdertwin_test_suite(shear libanalysis/shear LIBS powdertwin_analysis)
+powdertwin_test_suite(drum libanalysis/drum LIBS powdertwin_analysis)
+powdertwin_test_suite(cli tools LIBS powdertwin_analysis)
+powdertwin_test_suite(gui gui LIBS powdertwin_gui_app Qt6::Test
+                      ENV "QT_QPA_PLATFORM=offscreen;POWDERTWIN_SCREENSHOTS=${PROJECT_BINARY_DIR}/screenshots")
+if(TARGET test_cli)
+  add_dependencies(test_cli powdertwin)
+endif()
