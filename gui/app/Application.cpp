@@ -1,0 +1,17 @@
+// The standard window: the views a lab works with, in the order of the workflow.
+#include "gui/app/DrumView.h"
+#include "gui/app/MainWindow.h"
+#include "gui/app/ShearView.h"
+#include "gui/app/SimulationView.h"
+
+namespace powdertwin::gui {
+
+MainWindow* createMainWindow() {
+  auto* window = new MainWindow;
+  window->addView(new ShearView(window->task()));
+  window->addView(new DrumView(window->task()));
+  window->addView(new SimulationView(window->task()));
+  return window;
+}
+
+}  // namespace powdertwin::gui

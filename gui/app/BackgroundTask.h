@@ -1,0 +1,83 @@
+#pragma once
+// Long work (reading and evaluating files, running the DEM drum) runs on a worker thread so the
+// window never freezes. The job polls TaskContext::checkCancelled() often (at least every few
+// hundred milliseconds), which is how "Cancel" stops it within a second.
+#include <QObject>
+#include <QString>
+#include <QFutureWatcher>
+
+#include <atomic>
+#include <exception>
+#include <functional>
+#include <memory>
+#include <mutex>
+
+namespace powdertwin::gui {
+
+// Thrown by checkCancelled() inside a job; the task reports it as "cancelled", not as an error.
+struct TaskCancelled {};
+
+class BackgroundTask;
+
+// What a running job may touch: the cancel flag, the progress report and the UI thread.
+class TaskContext {
+ public:
+  bool cancelRequested() const noexcept { return cancel_->load(); }
+  // Throws TaskCancelled when the user pressed Cancel.
+  void checkCancelled() const;
+  // fraction in [0, 1], or < 0 for "busy, unknown share". Thread-safe; cheap to call often.
+  void reportProgress(double fraction, const QString& message = {}) const;
+  // Runs fn later on the UI thread (for live views). Thread-safe.
+  void postToUi(std::function<void()> fn) const;
+
+ private:
+  friend class BackgroundTask;
+  TaskContext(BackgroundTask* owner, std::shared_ptr<std::atomic<bool>> cancel)
+      : owner_(owner), cancel_(std::move(cancel)) {}
+  BackgroundTask* owner_;
+  std::shared_ptr<std::atomic<bool>> cancel_;
+};
+
+class BackgroundTask : public QObject {
+  Q_OBJECT
+ public:
+  // A job returns what to do on the UI thread with its result (may be empty).
+  using Job = std::function<std::function<void()>(TaskContext&)>;
+
+  explicit BackgroundTask(QObject* parent = nullptr);
+  ~BackgroundTask() override;
+
+  // Starts job on a worker thread. Returns false (and does nothing) when a task already runs.
+  bool start(const QString& title, Job job);
+  bool isRunning() const { return running_; }
+  QString title() const { return title_; }
+  // Asks the job to stop; it does at its next checkCancelled().
+  void cancel();
+  // Blocks until the current job ended (used when the window closes).
+  void waitForFinished();
+
+ signals:
+  void started(const QString& title);
+  void progressChanged(double fraction, const QString& message);
+  void succeeded(const QString& title);
+  void cancelled(const QString& title);
+  // The job threw: error is the exception (see ErrorDialog for turning it into text).
+  void failed(const QString& title, std::exception_ptr error);
+  // Emitted after succeeded / cancelled / failed.
+  void finished();
+
+ private:
+  void onWorkerDone();
+
+  QFutureWatcher<void> watcher_;
+  std::shared_ptr<std::atomic<bool>> cancel_;
+  bool running_ = false;
+  QString title_;
+  std::function<void()> apply_;
+  std::exception_ptr error_;
+  bool wasCancelled_ = false;
+};
+
+}  // namespace powdertwin::gui
+
+Q_DECLARE_METATYPE(std::exception_ptr)

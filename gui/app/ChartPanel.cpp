@@ -1,0 +1,66 @@
+#include "gui/app/ChartPanel.h"
+
+#include <QChart>
+#include <QContextMenuEvent>
+#include <QFileDialog>
+#include <QMenu>
+
+#include <memory>
+
+#include "gui/app/ErrorDialog.h"
+#include "gui/charts/ChartExport.h"
+
+namespace powdertwin::gui {
+
+ChartPanel::ChartPanel(const QString& name, QWidget* parent) : QChartView(parent), name_(name) {
+  setRenderHint(QPainter::Antialiasing);
+  setMinimumSize(320, 240);
+  auto* empty = new QChart;
+  empty->setTitle(tr("No data yet"));
+  empty->legend()->hide();
+  setChart(empty);
+}
+
+void ChartPanel::setFactory(Factory factory) {
+  factory_ = std::move(factory);
+  rebuild();
+}
+
+void ChartPanel::rebuild() {
+  QChart* old = chart();
+  QChart* fresh = factory_ ? factory_() : nullptr;
+  if (!fresh) {
+    fresh = new QChart;
+    fresh->setTitle(tr("No data yet"));
+    fresh->legend()->hide();
+  }
+  setChart(fresh);  // the view owns the new chart; the old one is ours to delete
+  delete old;
+}
+
+void ChartPanel::exportTo(const QString& path, QSize size) const {
+  if (!factory_) throw std::invalid_argument("the plot '" + name_.toStdString() + "' has no data to export");
+  std::unique_ptr<QChart> copy(factory_());
+  charts::exportChart(*copy, path, size);
+}
+
+void ChartPanel::contextMenuEvent(QContextMenuEvent* event) {
+  QMenu menu(this);
+  QAction* png = menu.addAction(tr("Export plot as PNG…"));
+  QAction* svg = menu.addAction(tr("Export plot as SVG…"));
+  png->setEnabled(hasChart());
+  svg->setEnabled(hasChart());
+  QAction* chosen = menu.exec(event->globalPos());
+  if (!chosen) return;
+  const bool asPng = chosen == png;
+  const QString path = QFileDialog::getSaveFileName(this, tr("Export plot"), name_ + (asPng ? ".png" : ".svg"),
+                                                    asPng ? tr("PNG image (*.png)") : tr("SVG drawing (*.svg)"));
+  if (path.isEmpty()) return;
+  try {
+    exportTo(path);
+  } catch (...) {
+    showError(this, describeError(std::current_exception(), tr("Exporting the plot")));
+  }
+}
+
+}  // namespace powdertwin::gui

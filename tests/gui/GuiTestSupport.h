@@ -1,0 +1,85 @@
+#pragma once
+// Shared by the GUI tests: one QApplication per test program (offscreen platform, set by CMake),
+// settings kept in a throw-away folder, screenshots into $POWDERTWIN_SCREENSHOTS, and a way to
+// run the powdertwin CLI for the values the widgets must agree with.
+#include <QApplication>
+#include <QCoreApplication>
+#include <QDir>
+#include <QElapsedTimer>
+#include <QMessageBox>
+#include <QProcess>
+#include <QString>
+#include <QTemporaryDir>
+#include <QWidget>
+
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace powdertwin::gui::testing {
+
+inline QApplication& app() {
+  static int argc = 1;
+  static char name[] = "test_gui";
+  static char* argv[] = {name, nullptr};
+  static QTemporaryDir settingsDir;
+  static QApplication* instance = [] {
+    qputenv("XDG_CONFIG_HOME", settingsDir.path().toUtf8());
+    auto* a = new QApplication(argc, argv);
+    QApplication::setOrganizationName("PowderTwinTest");
+    QApplication::setApplicationName("test_gui");
+    return a;
+  }();
+  return *instance;
+}
+
+// Processes events until done() holds or timeoutMs passed; returns done().
+inline bool waitUntil(const std::function<bool()>& done, int timeoutMs = 20000) {
+  QElapsedTimer timer;
+  timer.start();
+  while (!done() && timer.elapsed() < timeoutMs) {
+    QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
+  }
+  return done();
+}
+
+// Saves the widget as <name>.png for review; returns the path (empty when no folder is set).
+inline QString saveScreenshot(QWidget& widget, const QString& name) {
+  const QString folder = qEnvironmentVariable("POWDERTWIN_SCREENSHOTS");
+  if (folder.isEmpty()) return {};
+  QDir().mkpath(folder);
+  const QString path = QDir(folder).filePath(name + ".png");
+  widget.grab().save(path);
+  return path;
+}
+
+// The first visible error box under any top-level window, or nullptr.
+inline QMessageBox* findErrorDialog() {
+  for (QWidget* w : QApplication::topLevelWidgets()) {
+    if (auto* box = qobject_cast<QMessageBox*>(w); box && box->objectName() == "errorDialog" && box->isVisible())
+      return box;
+    for (auto* box : w->findChildren<QMessageBox*>("errorDialog"))
+      if (box->isVisible()) return box;
+  }
+  return nullptr;
+}
+
+struct CliResult {
+  int exitCode = -1;
+  std::string out;
+  std::string err;
+};
+
+inline CliResult runCli(const QStringList& args) {
+  QProcess process;
+  process.start(QStringLiteral(POWDERTWIN_CLI), args);
+  process.waitForFinished(120000);
+  return {process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -1,
+          process.readAllStandardOutput().toStdString(), process.readAllStandardError().toStdString()};
+}
+
+inline QString sourcePath(const QString& relative) {
+  return QDir(QStringLiteral(POWDERTWIN_SOURCE_DIR)).filePath(relative);
+}
+
+}  // namespace powdertwin::gui::testing
