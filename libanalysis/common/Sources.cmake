@@ -1,2 +1,7 @@
 list(APPEND POWDERTWIN_ANALYSIS_SOURCES
-  ${CMAKE_CURRENT_LIST_DIR}/InputError.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/InputError.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/TextDecoding.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/TextLines.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/DelimitedFields.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/NumberParsing.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/TextFile.cpp)

@@ -1,0 +1,60 @@
+#include "libanalysis/common/NumberParsing.h"
+
+#include <charconv>
+#include <cmath>
+
+#include "libanalysis/common/InputError.h"
+
+namespace powdertwin::text {
+
+std::optional<double> parseNumber(std::string_view text, char decimalSeparator) {
+  if (text.empty() || text.size() > 64) return std::nullopt;
+  char buffer[65];
+  std::size_t n = 0;
+  bool seenDigit = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    char c = text[i];
+    if (c == decimalSeparator) {
+      c = '.';
+    } else if (c == '.' || c == ',') {
+      return std::nullopt;  // the other separator: a thousands mark or a typo
+    } else if (c >= '0' && c <= '9') {
+      seenDigit = true;
+    } else if (!(c == '+' || c == '-' || c == 'e' || c == 'E')) {
+      return std::nullopt;  // letters (nan, inf, units) and anything else
+    }
+    if (c == '+' && i == 0) continue;  // from_chars does not take a leading '+'
+    buffer[n++] = c;
+  }
+  if (!seenDigit) return std::nullopt;
+  double value = 0.0;
+  const auto [end, ec] = std::from_chars(buffer, buffer + n, value);
+  if (ec != std::errc() || end != buffer + n || !std::isfinite(value)) return std::nullopt;
+  return value;
+}
+
+bool looksNumeric(std::string_view text) {
+  return parseNumber(text, '.').has_value() || parseNumber(text, ',').has_value();
+}
+
+char detectDecimalSeparator(const std::vector<std::vector<Field>>& rows, char delimiter) {
+  if (delimiter == ',') return '.';
+  for (const auto& row : rows)
+    for (const auto& f : row)
+      if (f.text.find(',') != std::string::npos && parseNumber(f.text, ',')) return ',';
+  return '.';
+}
+
+double parseNumberField(const Field& f, char decimalSeparator, const std::string& file, std::size_t line,
+                        const std::string& what) {
+  if (auto v = parseNumber(f.text, decimalSeparator)) return *v;
+  std::string found = f.text.empty() ? std::string("an empty cell") : "'" + f.text.substr(0, 40) + "'";
+  std::string hint;
+  const char other = decimalSeparator == '.' ? ',' : '.';
+  if (!f.text.empty() && parseNumber(f.text, other))
+    hint = std::string(" (the file uses the decimal ") + (decimalSeparator == '.' ? "point" : "comma") +
+           "; this cell uses the other one)";
+  throw InputError(file, line, f.column, "expected a number for " + what + ", found " + found + hint);
+}
+
+}  // namespace powdertwin::text

@@ -1,0 +1,103 @@
+#include "libanalysis/shear/ShearEvaluation.h"
+
+#include <gsl/gsl_fit.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+
+#include "libanalysis/common/InputError.h"
+
+namespace powdertwin::shear {
+
+std::vector<EvaluatedLocus> evaluateShearExport(const ShearExport& ex, const SegmentationOptions& options) {
+  std::vector<ShearPoints> loci;
+  try {
+    loci = ex.kind == ShearExport::Kind::TimeSeries ? segmentShearSeries(ex.series, options) : ex.loci;
+  } catch (const std::invalid_argument& e) {
+    throw InputError(ex.file, std::string("cannot segment the shear test: ") + e.what());
+  }
+  std::vector<EvaluatedLocus> out;
+  for (std::size_t i = 0; i < loci.size(); ++i) {
+    EvaluatedLocus l;
+    l.source = ex.file;
+    l.sample = ex.metadata.sample;
+    l.index = i;
+    try {
+      l.result = evaluateLocus(loci[i]);
+    } catch (const std::exception& e) {
+      throw InputError(ex.file, "locus " + std::to_string(i + 1) + ": " + e.what());
+    }
+    const double measured = loci[i].preshear.sigma;
+    const auto declared = ex.metadata.preshearNormalStress;
+    l.nominalPreshear = declared && loci.size() == 1 && std::abs(*declared - measured) < 0.1 * *declared
+                            ? *declared
+                            : std::round(measured / 100.0) * 100.0;
+    out.push_back(std::move(l));
+  }
+  return out;
+}
+
+std::vector<RepeatSummary> summarizeRepeats(const std::vector<EvaluatedLocus>& loci) {
+  std::map<std::pair<std::string, long>, std::vector<const EvaluatedLocus*>> groups;
+  for (const auto& l : loci)
+    if (l.result.valid()) groups[{l.sample, std::lround(l.nominalPreshear)}].push_back(&l);
+  std::vector<RepeatSummary> out;
+  for (const auto& [key, members] : groups) {
+    RepeatSummary s;
+    s.sample = key.first;
+    s.nominalPreshear = static_cast<double>(key.second);
+    s.repeats = members.size();
+    auto collect = [&](auto getter) {
+      std::vector<double> v;
+      for (const auto* m : members) v.push_back(getter(m->result));
+      return meanStd(v);
+    };
+    s.sigmaPre = collect([](const LocusEvaluation& r) { return r.points.preshear.sigma; });
+    s.tauPre = collect([](const LocusEvaluation& r) { return r.points.preshear.tau; });
+    s.sigma1 = collect([](const LocusEvaluation& r) { return r.sigma1; });
+    s.sigma2 = collect([](const LocusEvaluation& r) { return r.sigma2; });
+    s.sigmaC = collect([](const LocusEvaluation& r) { return r.sigmaC; });
+    s.ffc = collect([](const LocusEvaluation& r) { return r.ffc; });
+    s.phiE = collect([](const LocusEvaluation& r) { return r.phiE; });
+    s.phiLin = collect([](const LocusEvaluation& r) { return r.phiLin; });
+    s.phiSf = collect([](const LocusEvaluation& r) { return r.phiSf; });
+    s.tauC = collect([](const LocusEvaluation& r) { return r.tauC; });
+    s.staticFriction = collect([](const LocusEvaluation& r) { return r.friction.staticMean; });
+    s.dynamicFriction = collect([](const LocusEvaluation& r) { return r.friction.dynamicMean; });
+    out.push_back(s);
+  }
+  return out;
+}
+
+std::vector<FlowFunction> flowFunctions(const std::vector<EvaluatedLocus>& loci) {
+  std::map<std::string, FlowFunction> bySample;
+  for (const auto& l : loci) {
+    if (!l.result.valid()) continue;
+    auto& f = bySample[l.sample];
+    f.sample = l.sample;
+    f.points.push_back({l.result.sigma1, l.result.sigmaC});
+  }
+  std::vector<FlowFunction> out;
+  for (auto& [name, f] : bySample) {
+    std::sort(f.points.begin(), f.points.end(), [](auto& a, auto& b) { return a.sigma1 < b.sigma1; });
+    std::set<long> levels;
+    for (const auto& p : f.points) levels.insert(std::lround(p.sigma1 / 50.0));
+    if (levels.size() >= 2) {
+      std::vector<double> x, y;
+      for (const auto& p : f.points) {
+        x.push_back(p.sigma1);
+        y.push_back(p.sigmaC);
+      }
+      double c0, c1, c00, c01, c11, ss;
+      gsl_fit_linear(x.data(), 1, y.data(), 1, x.size(), &c0, &c1, &c00, &c01, &c11, &ss);
+      f.intercept = c0;
+      f.slope = c1;
+    }
+    out.push_back(f);
+  }
+  return out;
+}
+
+}  // namespace powdertwin::shear

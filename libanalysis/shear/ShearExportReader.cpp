@@ -1,0 +1,468 @@
+#include "libanalysis/shear/ShearExportReader.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+#include "libanalysis/common/DelimitedFields.h"
+#include "libanalysis/common/InputError.h"
+#include "libanalysis/common/NumberParsing.h"
+#include "libanalysis/common/TextDecoding.h"
+#include "libanalysis/common/TextFile.h"
+#include "libanalysis/common/TextLines.h"
+
+namespace powdertwin::shear {
+
+namespace {
+
+using text::Field;
+using text::TextLine;
+
+struct Column {
+  ColumnRole role;
+  std::size_t index = 0;  // 0-based field index
+  double factor = 1.0;    // to SI
+  std::string label;      // "shear stress [kPa]" for messages
+};
+
+std::string lowerAscii(std::string_view s) {
+  std::string o(s);
+  for (auto& c : o)
+    if (static_cast<unsigned char>(c) < 0x80) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return o;
+}
+
+std::string compact(std::string_view s) {
+  std::string o;
+  for (char c : lowerAscii(s))
+    if (c != ' ' && c != '_' && c != '-' && c != '.' && c != ':') o += c;
+  return o;
+}
+
+// ---- metadata ---------------------------------------------------------------------------
+
+enum class MetaKey { Sample, Cell, ShearArea, Preshear, BulkDensity, Date, Other };
+
+MetaKey metaKey(std::string_view name) {
+  const std::string k = compact(name);
+  auto any = [&](std::initializer_list<const char*> names) {
+    for (const char* n : names)
+      if (k == n) return true;
+    return false;
+  };
+  if (any({"sample", "samplename", "probe", "probenname", "material", "produkt", "product", "substance", "stoff",
+           "bezeichnung", "name"}))
+    return MetaKey::Sample;
+  if (any({"cell", "celltype", "shearcell", "zelle", "messzelle", "scherzelle", "zellentyp", "zelltyp"})) return MetaKey::Cell;
+  if (any({"sheararea", "area", "scherfläche", "scherflaeche", "fläche", "flaeche", "cellarea"})) return MetaKey::ShearArea;
+  if (any({"preshearnormalstress", "preshearstress", "preshear", "anscherspannung", "anschernormalspannung",
+           "normalspannunganscheren", "σpre", "sigmapre", "consolidationstress", "verfestigungsspannung",
+           "normalstresspreshear"}))
+    return MetaKey::Preshear;
+  if (any({"bulkdensity", "density", "schüttdichte", "schuettdichte", "dichte"})) return MetaKey::BulkDensity;
+  if (any({"date", "datum", "testdate", "messdatum"})) return MetaKey::Date;
+  return MetaKey::Other;
+}
+
+// "4,0 kPa" -> value and unit; decimal separator as the file uses it (or either when unknown).
+std::optional<std::pair<double, std::string>> valueWithUnit(std::string_view v, char decimal) {
+  v = text::trim(v);
+  std::size_t n = 0;
+  while (n < v.size() && (std::isdigit(static_cast<unsigned char>(v[n])) || v[n] == '.' || v[n] == ',' || v[n] == '-' ||
+                          v[n] == '+' || ((v[n] == 'e' || v[n] == 'E') && n > 0)))
+    ++n;
+  const std::string_view num = v.substr(0, n);
+  auto parsed = text::parseNumber(num, decimal);
+  if (!parsed) parsed = text::parseNumber(num, decimal == '.' ? ',' : '.');
+  if (!parsed) return std::nullopt;
+  return std::make_pair(*parsed, std::string(text::trim(v.substr(n))));
+}
+
+void storeMetadata(ShearMetadata& md, const std::string& file, const TextLine& line, const Field& keyField,
+                   const std::string& value, std::size_t valueColumn, char decimal) {
+  const ColumnHeader key = splitHeader(keyField.text);
+  auto quantity = [&](Quantity q, const char* what) -> double {
+    const auto vu = valueWithUnit(value, decimal);
+    if (!vu)
+      throw InputError(file, line.number, valueColumn,
+                       std::string("expected a number for the ") + what + " in the metadata, found '" + value + "'");
+    std::string unit = !vu->second.empty() ? vu->second : key.unit;
+    if (unit.empty())
+      throw InputError(file, line.number, valueColumn,
+                       std::string("the ") + what + " has no unit: write e.g. '" + keyField.text + " [" +
+                           (q == Quantity::Area ? "cm²" : q == Quantity::Stress ? "kPa" : "kg/m³") + "]'");
+    const auto f = toSiFactor(q, unit);
+    if (!f)
+      throw InputError(file, line.number, valueColumn,
+                       "unknown unit '" + unit + "' for the " + what + "; expected " + acceptedUnits(q));
+    if (!(vu->first > 0))
+      throw InputError(file, line.number, valueColumn, std::string("the ") + what + " must be positive");
+    return vu->first * *f;
+  };
+  switch (metaKey(key.name)) {
+    case MetaKey::Sample: md.sample = value; break;
+    case MetaKey::Cell: md.cell = value; break;
+    case MetaKey::ShearArea: md.shearArea = quantity(Quantity::Area, "shear area"); break;
+    case MetaKey::Preshear: md.preshearNormalStress = quantity(Quantity::Stress, "pre-shear normal stress"); break;
+    case MetaKey::BulkDensity: md.bulkDensity = quantity(Quantity::Density, "bulk density"); break;
+    case MetaKey::Date: md.date = value; break;
+    case MetaKey::Other: md.other[keyField.text] = value; break;
+  }
+}
+
+// ---- header -----------------------------------------------------------------------------
+
+bool isDataRow(const std::vector<Field>& fields) {
+  std::size_t numeric = 0, nonEmpty = 0;
+  for (const auto& f : fields) {
+    if (f.text.empty()) continue;
+    ++nonEmpty;
+    if (text::looksNumeric(f.text)) ++numeric;
+  }
+  return nonEmpty >= 2 && numeric * 2 >= nonEmpty + 1;
+}
+
+std::size_t recognisedCount(const std::vector<Field>& fields) {
+  std::size_t n = 0;
+  for (const auto& f : fields)
+    if (recognizeColumn(splitHeader(f.text).name)) ++n;
+  return n;
+}
+
+std::string listHeaders(const std::vector<Field>& fields) {
+  std::string s;
+  for (const auto& f : fields) s += (s.empty() ? "'" : ", '") + f.text + "'";
+  return s.empty() ? "none" : s;
+}
+
+ShearPhase parsePhase(std::string_view v) {
+  const std::string k = compact(v);
+  if (k.empty()) return ShearPhase::Unknown;
+  for (const char* n : {"preshear", "pre", "p", "anscheren", "an", "consolidation", "steadystate", "vorscheren"})
+    if (k == n) return ShearPhase::PreShear;
+  for (const char* n : {"shear", "s", "sheartofailure", "abscheren", "ab", "failure", "shearpoint"})
+    if (k == n) return ShearPhase::ShearToFailure;
+  return ShearPhase::Unknown;
+}
+
+}  // namespace
+
+ShearExport parseShearExport(std::string_view bytes, const std::string& file, const ReadOptions& options) {
+  ShearExport out;
+  out.file = file;
+  const text::DecodedText decoded = text::decodeText(bytes, file);
+  out.dialect.encoding = text::encodingName(decoded.encoding);
+  out.dialect.lineEnding = text::dominantLineEnding(decoded.utf8);
+  std::vector<TextLine> lines = text::splitLines(decoded.utf8);
+  std::vector<TextLine> nonEmpty;
+  for (const auto& l : lines)
+    if (!text::trim(l.text).empty()) nonEmpty.push_back(l);
+
+  const char delimiter = text::detectDelimiter(nonEmpty);
+  if (delimiter == '\0')
+    throw InputError(file, nonEmpty.front().number, 1,
+                     "no table found: expected columns separated by tabs, semicolons or commas");
+  out.dialect.delimiter = text::delimiterName(delimiter);
+
+  std::vector<std::vector<Field>> split;
+  split.reserve(nonEmpty.size());
+  for (const auto& l : nonEmpty) split.push_back(text::splitFields(l.text, delimiter));
+
+  // The header is the first row naming at least two known columns (or holding a mapped
+  // header text); with a mapping by column numbers alone, data start at the first numeric row.
+  const bool mappingByNumber =
+      !options.columns.empty() && std::all_of(options.columns.entries.begin(), options.columns.entries.end(),
+                                              [](const auto& e) { return e.second.index > 0; });
+  std::optional<std::size_t> header;
+  for (std::size_t i = 0; i < split.size(); ++i) {
+    if (isDataRow(split[i])) {
+      if (mappingByNumber) break;
+      continue;
+    }
+    bool mapped = false;
+    for (const auto& [role, e] : options.columns.entries)
+      for (const auto& f : split[i])
+        if (!e.header.empty() && f.text == e.header) mapped = true;
+    if (recognisedCount(split[i]) >= 2 || mapped) {
+      header = i;
+      break;
+    }
+  }
+  std::size_t firstData = 0;
+  if (header) {
+    firstData = *header + 1;
+  } else if (mappingByNumber) {
+    while (firstData < split.size() && !isDataRow(split[firstData])) ++firstData;
+  } else {
+    std::size_t firstNumeric = 0;
+    while (firstNumeric < split.size() && !isDataRow(split[firstNumeric])) ++firstNumeric;
+    const std::size_t at = firstNumeric < split.size() && firstNumeric > 0 ? firstNumeric - 1 : 0;
+    throw InputError(file, nonEmpty[at].number, 1,
+                     "no header row naming the columns: expected e.g. 'Time [s]" + std::string(1, delimiter) +
+                         "Normal stress [Pa]" + std::string(1, delimiter) +
+                         "Shear stress [Pa]' (or German Zeit, Normalspannung, Schubspannung), found " +
+                         listHeaders(split[at]) + "; for other layouts pass a column mapping (--columns)");
+  }
+  // A units row right below the header ("[s];[kPa];[kPa]").
+  std::vector<std::string> unitRow;
+  if (header && firstData < split.size() && !isDataRow(split[firstData])) {
+    bool allUnits = true;
+    for (const auto& f : split[firstData]) {
+      std::string t = f.text;
+      if (t.size() >= 2 && (t.front() == '[' || t.front() == '(')) t = t.substr(1, t.size() - 2);
+      unitRow.push_back(t);
+      if (!f.text.empty() && f.text.front() != '[' && f.text.front() != '(') allUnits = false;
+    }
+    if (allUnits) ++firstData;
+    else unitRow.clear();
+  }
+
+  // Decimal separator from the data rows (the metadata is parsed with it too).
+  std::vector<std::vector<Field>> dataRows(split.begin() + static_cast<std::ptrdiff_t>(std::min(firstData, split.size())), split.end());
+  const char decimal = text::detectDecimalSeparator(dataRows, delimiter);
+  out.dialect.decimalSeparator = decimal;
+
+  // Metadata: every line before the header.
+  const std::size_t metaEnd = header ? *header : firstData;
+  for (std::size_t i = 0; i < metaEnd; ++i) {
+    const auto& fields = split[i];
+    Field key;
+    std::string value;
+    std::size_t valueColumn = 1;
+    if (fields.size() >= 2) {
+      key = fields[0];
+      for (std::size_t k = 1; k < fields.size(); ++k)
+        if (!fields[k].text.empty()) {
+          if (value.empty()) valueColumn = fields[k].column;
+          value += (value.empty() ? "" : " ") + fields[k].text;
+        }
+    } else {
+      const std::string t = fields.empty() ? std::string() : fields[0].text;
+      const auto at = t.find_first_of(":=");
+      if (at == std::string::npos) {
+        out.metadata.other["line " + std::to_string(nonEmpty[i].number)] = t;
+        continue;
+      }
+      key.text = std::string(text::trim(t.substr(0, at)));
+      key.column = fields[0].column;
+      value = std::string(text::trim(t.substr(at + 1)));
+      valueColumn = fields[0].column + at + 1;
+    }
+    if (!key.text.empty() && key.text.back() == ':') key.text.pop_back();
+    if (key.text.empty()) continue;
+    storeMetadata(out.metadata, file, nonEmpty[i], key, value, valueColumn, decimal);
+  }
+  if (options.shearArea) out.metadata.shearArea = options.shearArea;
+
+  // Columns.
+  std::vector<Column> columns;
+  const std::vector<Field> headerFields = header ? split[*header] : std::vector<Field>{};
+  const std::size_t headerLineNo = header ? nonEmpty[*header].number : 0;
+  out.dialect.headerLine = headerLineNo;
+  auto addColumn = [&](ColumnRole role, std::size_t index, std::string unit, std::size_t column, const std::string& title) {
+    for (const auto& c : columns)
+      if (c.role == role) return;  // the first column of a role wins (e.g. two "Zeit" columns)
+    Column c{role, index, 1.0, title};
+    if (const auto q = roleQuantity(role)) {
+      if (unit.empty())
+        throw InputError(file, headerLineNo, column,
+                         "the " + std::string(roleName(role)) + " column '" + title + "' has no unit: write it as '" +
+                             title + " [" + (q == Quantity::Time ? "s" : q == Quantity::Force ? "N" : q == Quantity::Length ? "mm" : "Pa") +
+                             "]' or give it in the column mapping (--columns " + roleKeyword(role) + "=" +
+                             std::to_string(index + 1) + ":UNIT)");
+      const auto f = toSiFactor(*q, unit);
+      if (!f)
+        throw InputError(file, headerLineNo, column,
+                         "unknown unit '" + unit + "' for " + roleName(role) + " in column '" + title + "'; expected " +
+                             acceptedUnits(*q));
+      c.factor = *f;
+      c.label = std::string(roleName(role)) + " [" + unit + "]";
+    } else {
+      c.label = roleName(role);
+    }
+    columns.push_back(c);
+  };
+  if (!options.columns.empty()) {
+    for (const auto& [role, e] : options.columns.entries) {
+      std::size_t index = e.index ? e.index - 1 : headerFields.size();
+      if (!e.index)
+        for (std::size_t k = 0; k < headerFields.size(); ++k)
+          if (headerFields[k].text == e.header) index = k;
+      if (index >= headerFields.size() && !e.index)
+        throw InputError(file, headerLineNo, 1,
+                         "the column mapping names '" + e.header + "' but the header has " + listHeaders(headerFields));
+      std::string unit = e.unit;
+      std::string title = index < headerFields.size() ? headerFields[index].text : "column " + std::to_string(index + 1);
+      if (unit.empty() && index < headerFields.size()) unit = splitHeader(headerFields[index].text).unit;
+      if (unit.empty() && index < unitRow.size()) unit = unitRow[index];
+      addColumn(role, index, unit, index < headerFields.size() ? headerFields[index].column : 1, title);
+    }
+  }
+  for (std::size_t k = 0; k < headerFields.size(); ++k) {
+    const ColumnHeader h = splitHeader(headerFields[k].text);
+    const auto role = recognizeColumn(h.name);
+    if (!role) continue;
+    bool mappedElsewhere = options.columns.entries.count(*role) > 0;
+    if (mappedElsewhere) continue;
+    std::string unit = h.unit;
+    if (unit.empty() && k < unitRow.size()) unit = unitRow[k];
+    addColumn(*role, k, unit, headerFields[k].column, headerFields[k].text);
+  }
+  auto find = [&](ColumnRole r) -> const Column* {
+    for (const auto& c : columns)
+      if (c.role == r) return &c;
+    return nullptr;
+  };
+  for (const auto& c : columns) out.dialect.columns.push_back(c.label);
+
+  const bool points = find(ColumnRole::PreshearSigma) || find(ColumnRole::ShearSigma);
+  const std::size_t headerColumnForErrors = 1;
+  std::vector<const Column*> used;
+  if (points) {
+    out.kind = ShearExport::Kind::EvaluatedPoints;
+    for (ColumnRole r : {ColumnRole::PreshearSigma, ColumnRole::PreshearTau, ColumnRole::ShearSigma, ColumnRole::ShearTau}) {
+      if (!find(r))
+        throw InputError(file, headerLineNo, headerColumnForErrors,
+                         "a table of evaluated points needs σ_pre, τ_pre, σ_sh and τ_sh columns; the " +
+                             std::string(roleName(r)) + " column is missing (found " + listHeaders(headerFields) + ")");
+      used.push_back(find(r));
+    }
+    if (auto* c = find(ColumnRole::ShearTauSteady)) used.push_back(c);
+  } else {
+    const Column* shear = find(ColumnRole::ShearStress);
+    const Column* shearForce = find(ColumnRole::ShearForce);
+    const Column* normal = find(ColumnRole::NormalStress);
+    const Column* normalForce = find(ColumnRole::NormalForce);
+    if (!shear && !shearForce)
+      throw InputError(file, headerLineNo, headerColumnForErrors,
+                       "no shear stress column: expected 'Shear stress [Pa]' / 'Schubspannung [Pa]' (or a shear force "
+                       "column with the shear area in the metadata), found " + listHeaders(headerFields));
+    if (!normal && !normalForce)
+      throw InputError(file, headerLineNo, headerColumnForErrors,
+                       "no normal stress column: expected 'Normal stress [Pa]' / 'Normalspannung [Pa]' (or a normal "
+                       "force column with the shear area), found " + listHeaders(headerFields));
+    if (!find(ColumnRole::Time))
+      throw InputError(file, headerLineNo, headerColumnForErrors,
+                       "no time column: expected 'Time [s]' / 'Zeit [s]', found " + listHeaders(headerFields));
+    if ((!shear || !normal) && !out.metadata.shearArea)
+      throw InputError(file, headerLineNo, (shear ? normalForce : shearForce) ? 1 : 1,
+                       "force columns need the cell's shear area: add a metadata line 'Shear area [cm²]" +
+                           std::string(1, delimiter) + "...' or pass --shear-area-cm2");
+    used.push_back(find(ColumnRole::Time));
+    used.push_back(normal ? normal : normalForce);
+    used.push_back(shear ? shear : shearForce);
+    if (auto* c = find(ColumnRole::LidHeight)) used.push_back(c);
+  }
+  std::size_t required = 0;
+  for (const auto* c : used) required = std::max(required, c->index + 1);
+  const Column* phaseColumn = out.kind == ShearExport::Kind::TimeSeries ? find(ColumnRole::Phase) : nullptr;
+  const Column* testColumn = out.kind == ShearExport::Kind::EvaluatedPoints ? find(ColumnRole::Test) : nullptr;
+  std::string expectedNames;
+  for (const auto* c : used) expectedNames += (expectedNames.empty() ? "" : ", ") + std::string(roleName(c->role));
+
+  if (firstData >= split.size())
+    throw InputError(file, headerLineNo ? headerLineNo : nonEmpty.back().number, 1,
+                     "the header is not followed by any data rows");
+
+  // Rows.
+  const double area = out.metadata.shearArea.value_or(0.0);
+  auto valueOf = [&](const std::vector<Field>& row, const Column& c, std::size_t lineNo) {
+    double v = text::parseNumberField(row[c.index], decimal, file, lineNo, c.label) * c.factor;
+    if (c.role == ColumnRole::ShearForce || c.role == ColumnRole::NormalForce) v /= area;
+    return v;
+  };
+  std::vector<std::size_t> blankBefore;  // typed tables: blank lines separate loci
+  {
+    std::size_t k = 0;
+    for (const auto& l : lines) {
+      if (k < nonEmpty.size() && l.number == nonEmpty[k].number) {
+        ++k;
+        continue;
+      }
+      blankBefore.push_back(l.number);
+    }
+  }
+  auto blankBetween = [&](std::size_t a, std::size_t b) {
+    return std::any_of(blankBefore.begin(), blankBefore.end(), [&](std::size_t n) { return n > a && n < b; });
+  };
+
+  std::size_t previousLine = 0;
+  std::string previousTest;
+  for (std::size_t i = firstData; i < split.size(); ++i) {
+    const auto& row = split[i];
+    const std::size_t lineNo = nonEmpty[i].number;
+    if (row.size() < required) {
+      const std::size_t endColumn = text::characterColumn(nonEmpty[i].text, nonEmpty[i].text.size());
+      throw InputError(file, lineNo, endColumn,
+                       "truncated row: it has " + std::to_string(row.size()) + " field(s), expected at least " +
+                           std::to_string(required) + " (" + expectedNames + ")");
+    }
+    if (out.kind == ShearExport::Kind::TimeSeries) {
+      auto& s = out.series;
+      const double t = valueOf(row, *used[0], lineNo);
+      if (!s.time.empty() && t < s.time.back()) {
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "time goes backwards: %g s here after %g s on line %zu", t, s.time.back(), previousLine);
+        throw InputError(file, lineNo, row[used[0]->index].column, buf);
+      }
+      s.time.push_back(t);
+      s.normalStress.push_back(valueOf(row, *used[1], lineNo));
+      s.shearStress.push_back(valueOf(row, *used[2], lineNo));
+      if (used.size() > 3) s.lidHeight.push_back(valueOf(row, *used[3], lineNo));
+      if (phaseColumn) s.phase.push_back(phaseColumn->index < row.size() ? parsePhase(row[phaseColumn->index].text) : ShearPhase::Unknown);
+    } else {
+      const StressPoint pre{valueOf(row, *used[0], lineNo), valueOf(row, *used[1], lineNo)};
+      ShearToFailure f;
+      f.sigma = valueOf(row, *used[2], lineNo);
+      f.tauPeak = valueOf(row, *used[3], lineNo);
+      f.preshear = pre;
+      if (used.size() > 4 && !row[used[4]->index].text.empty()) {
+        f.tauSteady = valueOf(row, *used[4], lineNo);
+        f.hasSteady = true;
+      }
+      const std::string test = testColumn && testColumn->index < row.size() ? row[testColumn->index].text : "";
+      bool newLocus = out.loci.empty() || (previousLine && blankBetween(previousLine, lineNo));
+      if (!newLocus && testColumn) newLocus = test != previousTest;
+      if (!newLocus && !testColumn) {
+        const double level = out.loci.back().preshears.front().sigma;
+        newLocus = std::abs(pre.sigma - level) > 0.04 * std::max(std::abs(level), std::abs(pre.sigma));
+      }
+      if (newLocus) out.loci.emplace_back();
+      out.loci.back().preshears.push_back(pre);
+      out.loci.back().preshearTimes.push_back(0.0);
+      out.loci.back().points.push_back(f);
+      previousTest = test;
+      if (!(f.sigma > 0 && pre.sigma > 0))
+        throw InputError(file, lineNo, row[used[0]->index].column, "normal stresses must be positive");
+      if (!(f.sigma < pre.sigma))
+        throw InputError(file, lineNo, row[used[2]->index].column,
+                         "the shear point's normal stress must be below its pre-shear normal stress");
+    }
+    previousLine = lineNo;
+  }
+  if (out.kind == ShearExport::Kind::EvaluatedPoints) {
+    for (auto& l : out.loci) {
+      StressPoint m;
+      for (const auto& p : l.preshears) {
+        m.sigma += p.sigma;
+        m.tau += p.tau;
+      }
+      m.sigma /= static_cast<double>(l.preshears.size());
+      m.tau /= static_cast<double>(l.preshears.size());
+      l.preshear = m;
+    }
+  } else {
+    const auto& s = out.series;
+    if (s.size() < 3)
+      throw InputError(file, nonEmpty.back().number, 1,
+                       "only " + std::to_string(s.size()) + " data row(s): a shear test needs a time series");
+  }
+  return out;
+}
+
+ShearExport readShearExport(const std::filesystem::path& path, const ReadOptions& options) {
+  return parseShearExport(text::readFileBytes(path), path.string(), options);
+}
+
+}  // namespace powdertwin::shear

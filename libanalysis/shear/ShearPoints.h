@@ -1,0 +1,30 @@
+#pragma once
+// The evaluated points of one yield locus: the steady-state (pre-shear) points and, for
+// each shear to failure, its normal stress, its peak (incipient flow) and the steady value
+// after the peak. Segmentation of a ShearSeries or a typed table of points produces this.
+#include <vector>
+
+namespace powdertwin::shear {
+
+struct StressPoint {
+  double sigma = 0.0;  // normal stress, Pa
+  double tau = 0.0;    // shear stress, Pa
+};
+
+struct ShearToFailure {
+  double sigma = 0.0;      // normal stress during the shear, Pa
+  double tauPeak = 0.0;    // incipient flow: the peak shear stress, Pa
+  double tauSteady = 0.0;  // the steady shear stress after the peak, Pa (0 when unknown)
+  bool hasSteady = false;
+  double timePeak = 0.0;   // s since the start of the series (0 when unknown)
+  StressPoint preshear;    // the pre-shear that consolidated the sample for this point
+};
+
+struct ShearPoints {
+  StressPoint preshear;                  // mean of the pre-shear points: the locus's consolidation
+  std::vector<StressPoint> preshears;    // every pre-shear's steady point, in order
+  std::vector<double> preshearTimes;     // s, the time of each pre-shear's steady point (0 when unknown)
+  std::vector<ShearToFailure> points;    // shears to failure, in order
+};
+
+}  // namespace powdertwin::shear

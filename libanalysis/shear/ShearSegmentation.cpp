@@ -1,0 +1,228 @@
+#include "libanalysis/shear/ShearSegmentation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+namespace powdertwin::shear {
+
+namespace {
+
+struct Plateau {
+  std::size_t begin = 0, end = 0;  // [begin, end)
+  double level = 0.0;              // mean normal stress
+  ShearPhase phase = ShearPhase::Unknown;
+};
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
+  std::nth_element(v.begin(), mid, v.end());
+  return *mid;
+}
+
+// White-noise standard deviation from second differences (insensitive to slow trends and steps).
+double noiseLevel(const std::vector<double>& x) {
+  if (x.size() < 5) return 0.0;
+  std::vector<double> d;
+  d.reserve(x.size());
+  for (std::size_t i = 1; i + 1 < x.size(); ++i) d.push_back(std::abs(x[i + 1] - 2 * x[i] + x[i - 1]));
+  return 1.4826 * median(d) / std::sqrt(6.0);
+}
+
+std::string kPa(double pa) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.2f kPa", pa / 1000.0);
+  return buf;
+}
+
+double mean(const std::vector<double>& v, std::size_t b, std::size_t e) {
+  double s = 0;
+  for (std::size_t i = b; i < e; ++i) s += v[i];
+  return e > b ? s / static_cast<double>(e - b) : 0.0;
+}
+
+std::vector<Plateau> plateausFromLabels(const ShearSeries& s) {
+  std::vector<Plateau> out;
+  std::size_t i = 0;
+  while (i < s.size()) {
+    std::size_t j = i;
+    while (j < s.size() && s.phase[j] == s.phase[i]) ++j;
+    if (s.phase[i] != ShearPhase::Unknown) out.push_back({i, j, mean(s.normalStress, i, j), s.phase[i]});
+    i = j;
+  }
+  return out;
+}
+
+std::vector<Plateau> plateausFromLevels(const ShearSeries& s, const SegmentationOptions& o) {
+  const auto& sig = s.normalStress;
+  const double noise = noiseLevel(sig);
+  double top = 0;
+  for (double v : sig) top = std::max(top, std::abs(v));
+  auto tolerance = [&](double level) { return std::max({o.levelTolerance * std::abs(level), 5.0 * noise, 1e-3 * top}); };
+
+  std::vector<Plateau> raw;
+  Plateau cur{0, 1, sig[0]};
+  double sum = sig[0];
+  for (std::size_t i = 1; i < sig.size(); ++i) {
+    const double m = sum / static_cast<double>(i - cur.begin);
+    const bool off = std::abs(sig[i] - m) > tolerance(m);
+    // A single outlying sample is a spike, not a load change.
+    const bool nextOff = i + 1 >= sig.size() || std::abs(sig[i + 1] - m) > tolerance(m);
+    if (off && nextOff) {
+      cur.end = i;
+      cur.level = m;
+      raw.push_back(cur);
+      cur = Plateau{i, i + 1, sig[i]};
+      sum = sig[i];
+    } else {
+      sum += sig[i];
+    }
+  }
+  cur.end = sig.size();
+  cur.level = sum / static_cast<double>(cur.end - cur.begin);
+  raw.push_back(cur);
+
+  // Drop the short pieces made by load ramps, then join neighbours at the same level.
+  std::vector<Plateau> out;
+  for (const auto& p : raw) {
+    if (p.end - p.begin < o.minPlateauSamples) continue;
+    if (!out.empty() && std::abs(out.back().level - p.level) <= tolerance(out.back().level)) {
+      const double n1 = static_cast<double>(out.back().end - out.back().begin);
+      const double n2 = static_cast<double>(p.end - p.begin);
+      out.back().level = (out.back().level * n1 + p.level * n2) / (n1 + n2);
+      out.back().end = p.end;
+    } else {
+      out.push_back(p);
+    }
+  }
+  // Pre-shears are local maxima of the level sequence, or a level that recurs two plateaus
+  // later with a lower one between (the protocol pre-shear, shear, pre-shear, ...).
+  auto same = [&](double a, double b) { return std::abs(a - b) <= tolerance(std::max(a, b)); };
+  for (std::size_t k = 0; k < out.size(); ++k) {
+    const double L = out[k].level;
+    const bool aboveLeft = k == 0 || L >= out[k - 1].level - tolerance(L);
+    const bool aboveRight = k + 1 >= out.size() || L >= out[k + 1].level - tolerance(L);
+    const bool recursRight = k + 2 < out.size() && same(out[k + 2].level, L) && out[k + 1].level < L;
+    const bool recursLeft = k >= 2 && same(out[k - 2].level, L) && out[k - 1].level < L &&
+                            out[k - 2].phase == ShearPhase::PreShear;
+    out[k].phase = (aboveLeft && aboveRight) || recursRight || recursLeft ? ShearPhase::PreShear
+                                                                            : ShearPhase::ShearToFailure;
+  }
+  return out;
+}
+
+// The span of a phase where the sample is being sheared: from the first to the last sample
+// with τ ≥ half the phase's maximum (excludes the unloaded start and the unloading at the end).
+std::pair<std::size_t, std::size_t> activeSpan(const std::vector<double>& tau, std::size_t b, std::size_t e) {
+  double top = tau[b];
+  for (std::size_t i = b; i < e; ++i) top = std::max(top, tau[i]);
+  std::size_t first = b, last = e - 1;
+  while (first < e && tau[first] < 0.5 * top) ++first;
+  while (last > first && tau[last] < 0.5 * top) --last;
+  return {first, last + 1};
+}
+
+// The steady part after `from`: ends at the last sample still near the late level (before
+// unloading); the steady value is the mean over its final fraction.
+struct Steady {
+  double tau = 0, sigma = 0, time = 0;
+  std::size_t count = 0;
+};
+
+Steady steadyValue(const ShearSeries& s, std::size_t from, std::size_t end, double noise, double fraction) {
+  const auto& tau = s.shearStress;
+  std::vector<double> late(tau.begin() + static_cast<std::ptrdiff_t>(from + (end - from) / 2),
+                           tau.begin() + static_cast<std::ptrdiff_t>(end));
+  const double level = median(late);
+  std::size_t last = end;
+  while (last > from + 1 && std::abs(tau[last - 1] - level) > 0.02 * std::abs(level) + 4 * noise) --last;
+  const std::size_t span = last - from;
+  std::size_t n = std::max<std::size_t>(3, static_cast<std::size_t>(std::ceil(fraction * static_cast<double>(span))));
+  n = std::min(n, span);
+  Steady st;
+  st.tau = mean(tau, last - n, last);
+  st.sigma = mean(s.normalStress, last - n, last);
+  st.time = s.time[last - n + n / 2];
+  st.count = n;
+  return st;
+}
+
+}  // namespace
+
+std::vector<ShearPoints> segmentShearSeries(const ShearSeries& s, const SegmentationOptions& o) {
+  if (s.size() < 2 * o.minPlateauSamples + 2)
+    throw std::invalid_argument("the series has only " + std::to_string(s.size()) +
+                                " samples: too few for a pre-shear and a shear to failure");
+  if (s.normalStress.size() != s.size() || s.shearStress.size() != s.size())
+    throw std::invalid_argument("the series' columns differ in length");
+  const bool labelled = s.phase.size() == s.size() &&
+                        std::any_of(s.phase.begin(), s.phase.end(), [](ShearPhase p) { return p != ShearPhase::Unknown; });
+  const std::vector<Plateau> plateaus = labelled ? plateausFromLabels(s) : plateausFromLevels(s, o);
+  const double noise = noiseLevel(s.shearStress);
+
+  std::vector<ShearPoints> loci;
+  double level = NAN;
+  auto sameLevel = [&](double a, double b) { return std::abs(a - b) <= o.levelTolerance * std::max(std::abs(a), std::abs(b)); };
+  for (const auto& p : plateaus) {
+    if (p.end - p.begin < 3) continue;
+    const auto [a, e] = activeSpan(s.shearStress, p.begin, p.end);
+    if (e - a < 3) continue;  // never sheared (e.g. the lid resting before the test starts)
+    if (p.phase == ShearPhase::PreShear) {
+      const Steady st = steadyValue(s, a, e, noise, o.steadyFraction);
+      if (loci.empty() || !sameLevel(level, st.sigma)) {
+        loci.emplace_back();
+        level = st.sigma;
+      }
+      loci.back().preshears.push_back({st.sigma, st.tau});
+      loci.back().preshearTimes.push_back(st.time);
+    } else {
+      if (loci.empty()) continue;  // a shear before any pre-shear has no consolidation
+      std::size_t peak = a;
+      for (std::size_t i = a; i < e; ++i)
+        if (s.shearStress[i] > s.shearStress[peak]) peak = i;
+      ShearToFailure f;
+      f.tauPeak = s.shearStress[peak];
+      f.timePeak = s.time[peak];
+      f.preshear = loci.back().preshears.back();
+      f.sigma = mean(s.normalStress, a, e);
+      if (e - peak >= 4) {
+        const Steady st = steadyValue(s, peak, e, noise, o.steadyFraction);
+        // A steady value equal to the peak means the shear was stopped at the peak.
+        f.tauSteady = st.tau;
+        f.hasSteady = st.count >= 2;
+      }
+      if (!(f.sigma < level)) {
+        throw std::invalid_argument("a shear at " + kPa(f.sigma) + " (t = " + std::to_string(s.time[a]) +
+                                    " s) is not below its pre-shear stress " + kPa(level));
+      }
+      loci.back().points.push_back(f);
+    }
+  }
+  if (loci.empty())
+    throw std::invalid_argument("no pre-shear found: expected a phase at the consolidation stress where the shear "
+                                "stress reaches a steady value");
+  std::vector<ShearPoints> out;
+  for (auto& l : loci) {
+    StressPoint m;
+    for (const auto& p : l.preshears) {
+      m.sigma += p.sigma;
+      m.tau += p.tau;
+    }
+    m.sigma /= static_cast<double>(l.preshears.size());
+    m.tau /= static_cast<double>(l.preshears.size());
+    l.preshear = m;
+    if (l.points.empty()) continue;  // a trailing pre-shear only, e.g. an aborted locus
+    if (l.points.size() < 2)
+      throw std::invalid_argument("the locus pre-sheared at " + kPa(m.sigma) +
+                                  " has only one shear to failure: a yield locus needs at least two");
+    out.push_back(std::move(l));
+  }
+  if (out.empty())
+    throw std::invalid_argument("no shear to failure found: expected phases at a lower normal stress than the "
+                                "pre-shear with a shear-stress peak");
+  return out;
+}
+
+}  // namespace powdertwin::shear

@@ -1,0 +1,118 @@
+#include "libanalysis/shear/SyntheticShearTest.h"
+
+#include <cmath>
+#include <functional>
+#include <random>
+#include <stdexcept>
+
+namespace powdertwin::shear {
+
+LocusTruth locusFromFlowability(double sigmaPre, double phiLinDeg, double ffc, double steadyRatio, double alphaDeg) {
+  constexpr double kDeg = M_PI / 180.0;
+  const double phi = phiLinDeg * kDeg, alpha = alphaDeg * kDeg;
+  const double sp = std::sin(phi), cp = std::cos(phi);
+  if (!(ffc > 1) || !(phi > 0) || !(phi < M_PI / 2) || !(sigmaPre > 0))
+    throw std::invalid_argument("locusFromFlowability: need σ_pre > 0, 0 < φ < 90°, ffc > 1");
+  if (!(alpha < M_PI / 2 + phi))
+    throw std::invalid_argument("locusFromFlowability: the pre-shear point must lie right of the tangent point");
+  LocusTruth t;
+  const double s = (2 * ffc * sp + 1 - sp) / (2 * ffc - 1 + sp);  // sin φe
+  t.center = sigmaPre / (1 + s * std::cos(alpha));
+  t.radius = s * t.center;
+  t.sigmaPre = sigmaPre;
+  t.tauPre = t.radius * std::sin(alpha);
+  t.phiLin = phi;
+  t.slope = std::tan(phi);
+  t.cohesion = t.center * (s - sp) / cp;  // the line at distance R from the centre
+  t.tensileStrength = t.cohesion / t.slope;
+  t.sigma1 = t.center + t.radius;
+  t.sigma2 = t.center - t.radius;
+  t.sigmaC = 2 * t.cohesion * cp / (1 - sp);
+  t.ffc = t.sigma1 / t.sigmaC;
+  t.phiE = std::asin(s);
+  t.steadyRatio = steadyRatio;
+  return t;
+}
+
+namespace {
+
+struct Piece {
+  double begin = 0, end = 0;
+  ShearPhase phase = ShearPhase::Unknown;
+  std::function<double(double)> sigma, tau;  // of the time since `begin`
+};
+
+}  // namespace
+
+ShearSeries synthesizeShearTest(const std::vector<LocusTruth>& loci, const SynthesisOptions& o, std::uint64_t seed) {
+  if (loci.empty()) throw std::invalid_argument("synthesizeShearTest: no locus");
+  std::vector<Piece> pieces;
+  double t = 0;
+  auto add = [&](double duration, ShearPhase phase, std::function<double(double)> sig, std::function<double(double)> tau) {
+    pieces.push_back({t, t + duration, phase, std::move(sig), std::move(tau)});
+    t += duration;
+  };
+  auto constant = [](double v) { return [v](double) { return v; }; };
+  auto ramp = [](double a, double b, double d) { return [=](double x) { return a + (b - a) * std::min(1.0, x / d); }; };
+  const double tauRise = 4.0;  // s, approach to steady-state flow
+  double lastSigma = 0;
+  for (std::size_t li = 0; li < loci.size(); ++li) {
+    const LocusTruth& L = loci[li];
+    const double sp = L.sigmaPre, tp = L.tauPre;
+    if (li > 0) add(o.ramp, ShearPhase::Unknown, ramp(lastSigma, sp, o.ramp), constant(0.0));
+    auto preshear = [&](double duration) {
+      add(duration, ShearPhase::PreShear, constant(sp), [=](double x) { return tp * (1 - std::exp(-x / tauRise)); });
+      add(o.unload, ShearPhase::PreShear, constant(sp), ramp(tp, 0.0, o.unload));
+    };
+    preshear(li == 0 ? o.firstPreshear : o.preshear);
+    for (std::size_t k = 0; k < L.shearFractions.size(); ++k) {
+      const double ss = L.shearFractions[k] * sp;
+      const double peak = L.tauPeakAt(ss), steady = L.steadyRatio * peak;
+      const double tpk = o.peakTime, width = 0.2 * (o.shear - o.peakTime);
+      add(o.ramp, ShearPhase::Unknown, ramp(sp, ss, o.ramp), constant(0.0));
+      add(o.shear, ShearPhase::ShearToFailure, constant(ss), [=](double x) {
+        if (x <= tpk) {
+          const double u = 1 - x / tpk;
+          return peak * (1 - u * u);
+        }
+        const double v = (x - tpk) / width;
+        return steady + (peak - steady) * std::exp(-v * v);
+      });
+      add(o.unload, ShearPhase::ShearToFailure, constant(ss), ramp(steady, 0.0, o.unload));
+      const bool last = k + 1 == L.shearFractions.size();
+      if (!last || o.finalPreshear) {
+        add(o.ramp, ShearPhase::Unknown, ramp(ss, sp, o.ramp), constant(0.0));
+        preshear(o.preshear);
+      }
+      lastSigma = last && !o.finalPreshear ? ss : sp;
+    }
+  }
+
+  ShearSeries s;
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> tauNoise(0.0, o.tauNoise > 0 ? o.tauNoise : 1.0);
+  std::normal_distribution<double> sigmaNoise(0.0, o.sigmaNoise > 0 ? o.sigmaNoise : 1.0);
+  const std::size_t n = static_cast<std::size_t>(std::floor(t / o.sampleInterval));
+  double sigmaMax = 0;
+  for (const auto& L : loci) sigmaMax = std::max(sigmaMax, L.sigmaPre);
+  std::size_t piece = 0;
+  for (std::size_t i = 0; i <= n; ++i) {
+    const double ti = static_cast<double>(i) * o.sampleInterval;
+    while (piece + 1 < pieces.size() && ti >= pieces[piece].end) ++piece;
+    const Piece& p = pieces[piece];
+    const double x = std::min(ti, p.end) - p.begin;
+    double sig = p.sigma(x), tau = p.tau(x);
+    if (o.sigmaNoise > 0) sig += sigmaNoise(rng);
+    if (o.tauNoise > 0) tau += tauNoise(rng);
+    s.time.push_back(ti);
+    s.normalStress.push_back(sig);
+    s.shearStress.push_back(tau);
+    // The lid settles under load and rises a little while the sample dilates in shear.
+    const double settle = 0.35e-3 * std::sqrt(std::max(0.0, p.sigma(x)) / sigmaMax) + 0.05e-3 * (1 - std::exp(-ti / 300));
+    s.lidHeight.push_back(o.lidHeight - settle + 0.01e-3 * std::max(0.0, p.tau(x)) / std::max(1.0, sigmaMax));
+    if (o.labelPhases) s.phase.push_back(p.phase);
+  }
+  return s;
+}
+
+}  // namespace powdertwin::shear

@@ -1,0 +1,50 @@
+#pragma once
+// A virtual ring shear test with a known answer: a yield locus built from its steady-state
+// Mohr circle (closed forms), and the time series an RST-01 would record for it (pre-shear to
+// steady state, shears to failure with peak and steady value, re-pre-shear, sensor noise with
+// a seed). The data recipe, the tests and the benchmark all build their exports from this.
+#include <cstdint>
+#include <vector>
+
+#include "libanalysis/shear/ShearSeries.h"
+
+namespace powdertwin::shear {
+
+// The construction and everything the evaluation must return for it (SI units, radians).
+struct LocusTruth {
+  double sigmaPre = 0, tauPre = 0;      // pre-shear point, on the steady-state circle
+  double phiLin = 0, slope = 0, cohesion = 0, tensileStrength = 0;
+  double center = 0, radius = 0;        // steady-state circle
+  double sigma1 = 0, sigma2 = 0, sigmaC = 0, ffc = 0, phiE = 0;
+  double steadyRatio = 0.9;             // τ_steady / τ_peak of the shear points
+  std::vector<double> shearFractions{0.2, 0.4, 0.6, 0.8};  // σ_sh / σ_pre
+
+  double tauPeakAt(double sigma) const { return cohesion + slope * sigma; }
+};
+
+// Builds the locus for a pre-shear normal stress, a linearised friction angle and a target
+// ffc. The pre-shear point sits on the steady-state circle at `preshearAngleDeg` from the
+// σ-axis seen from the centre (90° = the circle's top; it must lie right of the tangent,
+// i.e. below 90° + φlin). With sinφe = s: ffc = (1+s)(1−sinφ) / (2(s − sinφ)) is solved for s.
+LocusTruth locusFromFlowability(double preshearStress, double phiLinDeg, double ffc, double steadyRatio = 0.9,
+                                double preshearAngleDeg = 90.0);
+
+struct SynthesisOptions {
+  double sampleInterval = 1.0;     // s
+  double tauNoise = 3.0;           // Pa, standard deviation of the shear-stress sensor
+  double sigmaNoise = 2.0;         // Pa
+  double firstPreshear = 90.0;     // s
+  double preshear = 45.0;          // s, each re-pre-shear
+  double shear = 30.0;             // s, each shear to failure
+  double peakTime = 8.0;           // s from the start of a shear to its peak
+  double unload = 4.0;             // s, shear stress back to zero
+  double ramp = 2.0;               // s, normal load change
+  double lidHeight = 0.012;        // m, at the start
+  bool labelPhases = false;        // fill ShearSeries::phase
+  bool finalPreshear = false;      // end every locus with a pre-shear
+};
+
+// One series holding the loci one after another (a flow-function run when several).
+ShearSeries synthesizeShearTest(const std::vector<LocusTruth>& loci, const SynthesisOptions& options, std::uint64_t seed);
+
+}  // namespace powdertwin::shear
