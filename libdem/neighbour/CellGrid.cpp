@@ -1,0 +1,49 @@
+#include "libdem/neighbour/CellGrid.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace powdertwin::dem {
+
+CellGrid makeCellGrid(const std::vector<Vec3>& x, double minCell, std::vector<std::uint32_t>& newToOld) {
+  CellGrid g;
+  const std::size_t n = x.size();
+  Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
+  for (const auto& p : x) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  if (n == 0) lo = hi = Vec3::Zero();
+  const Vec3 ext = hi - lo;
+  double cell = minCell;
+  const double maxCells = 4.0 * static_cast<double>(n) + 64.0;
+  while ((std::floor(ext.x() / cell) + 1) * (std::floor(ext.y() / cell) + 1) * (std::floor(ext.z() / cell) + 1) > maxCells)
+    cell *= 1.25;
+  g.lower = lo;
+  g.cell = cell;
+  g.nx = static_cast<int>(ext.x() / cell) + 1;
+  g.ny = static_cast<int>(ext.y() / cell) + 1;
+  g.nz = static_cast<int>(ext.z() / cell) + 1;
+  const std::size_t nc = g.cells();
+  std::vector<std::uint32_t> cellOf(n);
+  const double inv = 1.0 / cell;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3 r = (x[i] - lo) * inv;
+    const int cx = std::min(static_cast<int>(r.x()), g.nx - 1);
+    const int cy = std::min(static_cast<int>(r.y()), g.ny - 1);
+    const int cz = std::min(static_cast<int>(r.z()), g.nz - 1);
+    cellOf[i] = static_cast<std::uint32_t>((static_cast<std::size_t>(cz) * static_cast<std::size_t>(g.ny) +
+                                            static_cast<std::size_t>(cy)) * static_cast<std::size_t>(g.nx) +
+                                           static_cast<std::size_t>(cx));
+  }
+  // Counting sort: stable, so the order is a pure function of the positions and the old order.
+  g.cellStart.assign(nc + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) ++g.cellStart[cellOf[i] + 1];
+  for (std::size_t c = 0; c < nc; ++c) g.cellStart[c + 1] += g.cellStart[c];
+  std::vector<std::uint32_t> fill(g.cellStart.begin(), g.cellStart.end() - 1);
+  newToOld.resize(n);
+  for (std::size_t i = 0; i < n; ++i) newToOld[fill[cellOf[i]]++] = static_cast<std::uint32_t>(i);
+  return g;
+}
+
+}  // namespace powdertwin::dem

@@ -1,0 +1,99 @@
+#include "libdem/neighbour/NeighbourList.h"
+
+#include <algorithm>
+
+namespace powdertwin::dem {
+
+std::size_t NeighbourList::memoryBytes() const {
+  return start.capacity() * 4 + neighbour.capacity() * 4 + tangential.capacity() * sizeof(Vec3) +
+         state.capacity() + rolling.capacity() * sizeof(Vec3);
+}
+
+namespace {
+
+// Visits the candidates j > i of particle i: later particles of its own cell, then every
+// particle of the 13 "forward" neighbour cells (positive linear offset).
+template <class F>
+void forEachForwardCandidate(const CellGrid& g, const Vec3& xi, std::uint32_t i, F&& f) {
+  const Vec3 r = (xi - g.lower) / g.cell;
+  const int cx = std::min(static_cast<int>(r.x()), g.nx - 1);
+  const int cy = std::min(static_cast<int>(r.y()), g.ny - 1);
+  const int cz = std::min(static_cast<int>(r.z()), g.nz - 1);
+  const auto cellIndex = [&](int x, int y, int z) {
+    return (static_cast<std::size_t>(z) * static_cast<std::size_t>(g.ny) + static_cast<std::size_t>(y)) *
+               static_cast<std::size_t>(g.nx) + static_cast<std::size_t>(x);
+  };
+  const std::size_t own = cellIndex(cx, cy, cz);
+  for (std::uint32_t j = i + 1; j < g.cellStart[own + 1]; ++j) f(j);
+  for (int dz = 0; dz <= 1; ++dz)
+    for (int dy = (dz == 0 ? 0 : -1); dy <= 1; ++dy)
+      for (int dx = (dz == 0 && dy == 0 ? 1 : -1); dx <= 1; ++dx) {
+        const int x = cx + dx, y = cy + dy, z = cz + dz;
+        if (x < 0 || y < 0 || x >= g.nx || y >= g.ny || z >= g.nz) continue;
+        const std::size_t c = cellIndex(x, y, z);
+        for (std::uint32_t j = g.cellStart[c]; j < g.cellStart[c + 1]; ++j) f(j);
+      }
+}
+
+}  // namespace
+
+NeighbourList buildNeighbourList(const CellGrid& g, const std::vector<Vec3>& x, const std::vector<double>& rad,
+                                 double skin, int threads, const NeighbourList& old,
+                                 const std::vector<std::uint32_t>& newToOld, bool withRolling) {
+  const auto n = static_cast<std::uint32_t>(x.size());
+  NeighbourList list;
+  list.start.assign(n + 1, 0);
+  const auto near = [&](std::uint32_t i, std::uint32_t j) {
+    const double cut = rad[i] + rad[j] + skin;
+    return (x[i] - x[j]).squaredNorm() < cut * cut;
+  };
+  // Pass 1 counts, pass 2 fills: both parallel over rows and independent of the thread count.
+#pragma omp parallel for num_threads(threads) schedule(static)
+  for (std::int64_t ii = 0; ii < static_cast<std::int64_t>(n); ++ii) {
+    const auto i = static_cast<std::uint32_t>(ii);
+    std::uint32_t count = 0;
+    forEachForwardCandidate(g, x[i], i, [&](std::uint32_t j) { count += near(i, j) ? 1u : 0u; });
+    list.start[i + 1] = count;
+  }
+  for (std::uint32_t i = 0; i < n; ++i) list.start[i + 1] += list.start[i];
+  const std::size_t total = list.start[n];
+  list.neighbour.resize(total);
+  list.tangential.assign(total, Vec3::Zero());
+  list.state.assign(total, 0);
+  if (withRolling) list.rolling.assign(total, Vec3::Zero());
+  const bool carry = !newToOld.empty() && !old.start.empty();
+  // Particles added since the old build have no history.
+  const std::uint32_t oldN = old.start.empty() ? 0 : static_cast<std::uint32_t>(old.start.size() - 1);
+  const bool oldRolling = !old.rolling.empty();
+#pragma omp parallel for num_threads(threads) schedule(static)
+  for (std::int64_t ii = 0; ii < static_cast<std::int64_t>(n); ++ii) {
+    const auto i = static_cast<std::uint32_t>(ii);
+    std::uint32_t k = list.start[i];
+    forEachForwardCandidate(g, x[i], i, [&](std::uint32_t j) {
+      if (!near(i, j)) return;
+      list.neighbour[k] = j;
+      if (carry) {
+        const std::uint32_t oi = newToOld[i], oj = newToOld[j];
+        const std::uint32_t a = std::min(oi, oj), b = std::max(oi, oj);
+        if (b >= oldN) {
+          ++k;
+          return;
+        }
+        for (std::uint32_t m = old.start[a]; m < old.start[a + 1]; ++m) {
+          if (old.neighbour[m] != b) continue;
+          if (old.state[m] != 0) {
+            const double sign = (oi == a) ? 1.0 : -1.0;
+            list.tangential[k] = sign * old.tangential[m];
+            list.state[k] = old.state[m];
+            if (withRolling && oldRolling) list.rolling[k] = sign * old.rolling[m];
+          }
+          break;
+        }
+      }
+      ++k;
+    });
+  }
+  return list;
+}
+
+}  // namespace powdertwin::dem

@@ -1,0 +1,603 @@
+#include "libdem/sim/Simulation.h"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <variant>
+
+#include "libdem/contact/ContactLaw.h"
+#include "libdem/core/Errors.h"
+#include "libdem/core/RayleighTimeStep.h"
+#include "libdem/neighbour/CellGrid.h"
+
+namespace powdertwin::dem {
+
+Simulation::Simulation(MaterialTable materials, SimulationSettings settings)
+    : materials_(std::move(materials)), settings_(std::move(settings)) {
+  const auto& s = settings_;
+  if (!std::isfinite(s.timeStep) || !(s.timeStep > 0.0))
+    throw ParameterError("time step must be a positive number of seconds");
+  if (!std::isfinite(s.maxRayleighFraction) || !(s.maxRayleighFraction > 0.0))
+    throw ParameterError("allowed fraction of the Rayleigh time must be positive");
+  if (!s.gravity.allFinite()) throw ParameterError("gravity is not finite");
+  if (!std::isfinite(s.skin) || !(s.skin > 0.0)) throw ParameterError("neighbour skin must be positive (m)");
+  if (s.threads < 1) throw ParameterError("thread count must be at least 1");
+  if (!(s.maxSpeed > 0.0)) throw ParameterError("runaway speed limit must be positive (m/s)");
+  validate(s.drag);
+}
+
+std::int64_t Simulation::addParticle(const Vec3& x, double r, int material, const Vec3& v, const Vec3& w) {
+  if (!x.allFinite() || !v.allFinite() || !w.allFinite())
+    throw ParameterError("particle " + std::to_string(particles_.size()) + ": position or velocity is not finite");
+  if (!std::isfinite(r) || !(r > 0.0))
+    throw ParameterError("particle " + std::to_string(particles_.size()) + ": radius must be positive");
+  if (material < 0 || material >= materials_.size())
+    throw ParameterError("particle " + std::to_string(particles_.size()) + ": unknown material index " +
+                         std::to_string(material));
+  const auto pid = static_cast<std::int64_t>(particles_.size());
+  particles_.add(pid, material, r, materials_.material(material).density, x, v, w);
+  for (std::size_t k = 0; k < walls_.size(); ++k) {
+    wallTangential_[k].push_back(Vec3::Zero());
+    wallState_[k].push_back(0);
+    wallRolling_[k].push_back(Vec3::Zero());
+  }
+  ready_ = false;
+  needRebuild_ = true;
+  return pid;
+}
+
+int Simulation::addWall(Wall w) {
+  if (w.material < 0 || w.material >= materials_.size())
+    throw ParameterError("wall '" + w.name + "': unknown material index " + std::to_string(w.material));
+  validate(w);
+  walls_.push_back(std::move(w));
+  loads_.emplace_back();
+  const std::size_t n = particles_.size();
+  wallTangential_.emplace_back(n, Vec3::Zero());
+  wallState_.emplace_back(n, 0);
+  wallRolling_.emplace_back(n, Vec3::Zero());
+  ready_ = false;
+  return static_cast<int>(walls_.size()) - 1;
+}
+
+void Simulation::setWallMotion(int index, const WallMotion& motion) {
+  Wall& w = walls_.at(static_cast<std::size_t>(index));
+  Wall probe = w;
+  probe.motion = motion;
+  validate(probe);
+  w.motion = motion;
+}
+
+void Simulation::setWallControl(int index, const ForceControl& control) {
+  Wall& w = walls_.at(static_cast<std::size_t>(index));
+  Wall probe = w;
+  probe.control = control;
+  validate(probe);
+  w.control = control;
+}
+
+void Simulation::resetWallHistory(int index) {
+  const auto k = static_cast<std::size_t>(index);
+  std::fill(wallTangential_.at(k).begin(), wallTangential_[k].end(), Vec3::Zero());
+  std::fill(wallState_[k].begin(), wallState_[k].end(), 0);
+  std::fill(wallRolling_[k].begin(), wallRolling_[k].end(), Vec3::Zero());
+}
+
+void Simulation::setThreads(int threads) {
+  if (threads < 1) throw ParameterError("thread count must be at least 1");
+  settings_.threads = threads;
+  if (ready_) balanceRows();
+}
+
+void Simulation::setParticleState(std::int64_t id, const Vec3& x, const Vec3& v, const Vec3& w) {
+  for (std::size_t i = 0; i < particles_.size(); ++i)
+    if (particles_.id[i] == id) {
+      particles_.position[i] = x;
+      particles_.velocity[i] = v;
+      particles_.angularVelocity[i] = w;
+      ready_ = false;
+      needRebuild_ = true;
+      return;
+    }
+  throw ParameterError("no particle with id " + std::to_string(id));
+}
+
+void Simulation::lockRotation(std::int64_t id) {
+  for (std::size_t i = 0; i < particles_.size(); ++i)
+    if (particles_.id[i] == id) {
+      particles_.invInertia[i] = 0.0;
+      particles_.angularVelocity[i].setZero();
+      return;
+    }
+  throw ParameterError("no particle with id " + std::to_string(id));
+}
+
+void Simulation::prepare() {
+  if (!ready_) setup();
+}
+
+double Simulation::rayleighTimeStep() const {
+  double best = 1e300;
+  for (std::size_t i = 0; i < particles_.size(); ++i) {
+    const Material& m = materials_.material(particles_.material[i]);
+    best = std::min(best, dem::rayleighTimeStep(particles_.radius[i], m.density, m.youngsModulus, m.poissonRatio));
+  }
+  return best;
+}
+
+void Simulation::validateTimeStep() const {
+  if (settings_.forceTimeStep || particles_.size() == 0) return;
+  const double tr = rayleighTimeStep();
+  const double frac = settings_.timeStep / tr;
+  if (frac > settings_.maxRayleighFraction) {
+    std::ostringstream s;
+    s.precision(4);
+    s << "time step " << settings_.timeStep << " s is " << 100.0 * frac << " % of the Rayleigh time "
+      << tr << " s (eq. 17, smallest particle); the limit is " << 100.0 * settings_.maxRayleighFraction
+      << " %: use a time step of at most " << settings_.maxRayleighFraction * tr
+      << " s, or force it (--force-dt) if you know the run is stable";
+    throw ParameterError(s.str());
+  }
+}
+
+void Simulation::setup() {
+  coeff_ = materials_.resolve();
+  nMaterials_ = materials_.size();
+  anyRolling_ = anyEpsd2_ = anyCohesion_ = false;
+  for (const auto& c : coeff_) {
+    anyRolling_ = anyRolling_ || c.rolling != RollingModel::None;
+    anyEpsd2_ = anyEpsd2_ || c.rolling == RollingModel::EPSD2;
+    anyCohesion_ = anyCohesion_ || c.cohesionEnergyDensity > 0.0;
+  }
+  validateTimeStep();
+  double rmax = 0.0;
+  for (double r : particles_.radius) rmax = std::max(rmax, r);
+  for (auto& w : walls_)
+    if (auto* m = std::get_if<TriangleMesh>(&w.geometry)) prepareMesh(*m, std::max(rmax, 1e-6));
+  if (anyEpsd2_ && list_.rolling.size() != list_.neighbour.size()) needRebuild_ = true;
+  if (needRebuild_ || list_.start.size() != particles_.size() + 1) rebuild();
+  needRebuild_ = false;
+  balanceRows();
+  ready_ = true;
+  // Forces of the current state; histories are not advanced by this evaluation.
+  computeForces<false>();
+}
+
+void Simulation::rebuild() {
+  double rmax = 0.0;
+  for (double r : particles_.radius) rmax = std::max(rmax, r);
+  std::vector<std::uint32_t> newToOld;
+  const CellGrid grid = makeCellGrid(particles_.position, 2.0 * rmax + settings_.skin, newToOld);
+  bool identity = true;
+  for (std::size_t k = 0; k < newToOld.size() && identity; ++k) identity = newToOld[k] == k;
+  if (!identity) {
+    particles_.permute(newToOld);
+    std::vector<Vec3> sv;
+    std::vector<std::uint8_t> sb;
+    for (std::size_t w = 0; w < walls_.size(); ++w) {
+      permuteArray(wallTangential_[w], newToOld, sv);
+      permuteArray(wallState_[w], newToOld, sb);
+      permuteArray(wallRolling_[w], newToOld, sv);
+    }
+  }
+  list_ = buildNeighbourList(grid, particles_.position, particles_.radius, settings_.skin, settings_.threads,
+                             list_, newToOld, anyEpsd2_);
+  reference_ = particles_.position;
+  ++builds_;
+  balanceRows();
+}
+
+void Simulation::balanceRows() {
+  const int t = settings_.threads;
+  const auto n = static_cast<std::uint32_t>(particles_.size());
+  rowChunk_.assign(static_cast<std::size_t>(t) + 1, n);
+  rowChunk_[0] = 0;
+  if (list_.start.size() == n + 1) {
+    // Cost of a row ~ pairs + a constant for the row itself.
+    const double total = static_cast<double>(list_.start[n]) + 2.0 * n;
+    std::uint32_t i = 0;
+    for (int k = 1; k < t; ++k) {
+      const double target = total * k / t;
+      while (i < n && static_cast<double>(list_.start[i]) + 2.0 * i < target) ++i;
+      rowChunk_[static_cast<std::size_t>(k)] = i;
+    }
+  }
+  bufForce_.resize(static_cast<std::size_t>(t));
+  bufTorque_.resize(static_cast<std::size_t>(t));
+  bufLoads_.resize(static_cast<std::size_t>(t));
+  for (int k = 0; k < t; ++k) {
+    bufForce_[static_cast<std::size_t>(k)].resize(n);
+    bufTorque_[static_cast<std::size_t>(k)].resize(n);
+    bufLoads_[static_cast<std::size_t>(k)].resize(walls_.size());
+  }
+}
+
+template <bool Update>
+void Simulation::computeForces() {
+  if (anyRolling_) {
+    if (anyCohesion_) forcesImpl<true, true, Update>();
+    else forcesImpl<true, false, Update>();
+  } else {
+    if (anyCohesion_) forcesImpl<false, true, Update>();
+    else forcesImpl<false, false, Update>();
+  }
+}
+
+template <bool Rolling, bool Cohesion, bool Update>
+void Simulation::forcesImpl() {
+  const int nt = settings_.threads;
+  const std::size_t n = particles_.size();
+  ParticleSet& P = particles_;
+  const double dt = settings_.timeStep;
+  const double half = 0.5 * dt;
+  const Vec3 g = settings_.gravity;
+  const AirDrag drag = settings_.drag;
+  const bool withDrag = drag.enabled();
+  const double vmax2 = settings_.maxSpeed * settings_.maxSpeed;
+  const auto nm = static_cast<std::size_t>(nMaterials_);
+  const PairCoefficients* coeff = coeff_.data();
+  const std::uint32_t* start = list_.start.data();
+  const std::uint32_t* nb = list_.neighbour.data();
+  Vec3* tang = list_.tangential.data();
+  std::uint8_t* state = list_.state.data();
+  Vec3* roll = anyEpsd2_ ? list_.rolling.data() : nullptr;
+  const Vec3* x = P.position.data();
+  const Vec3* v = P.velocity.data();
+  const Vec3* w = P.angularVelocity.data();
+  const double* rad = P.radius.data();
+  const double* mass = P.mass.data();
+  const std::uint16_t* mat = P.material.data();
+  std::vector<std::int64_t> bad(static_cast<std::size_t>(nt), -1);
+
+#pragma omp parallel num_threads(nt)
+  {
+    const int t = omp_get_thread_num();
+    const auto tu = static_cast<std::size_t>(t);
+    Vec3* F = bufForce_[tu].data();
+    Vec3* M = bufTorque_[tu].data();
+    const std::uint32_t r0 = rowChunk_[tu], r1 = rowChunk_[tu + 1];
+    std::fill(F + r0, F + n, Vec3::Zero());
+    std::fill(M + r0, M + n, Vec3::Zero());
+
+    // --- particle pairs (half list, this thread's rows) ---
+    for (std::uint32_t i = r0; i < r1; ++i) {
+      const Vec3 xi = x[i], vi = v[i], wi = w[i];
+      const double ri = rad[i], mi = mass[i];
+      const std::size_t rowMat = mat[i] * nm;
+      Vec3 fi = Vec3::Zero(), ti = Vec3::Zero();
+      for (std::uint32_t k = start[i]; k < start[i + 1]; ++k) {
+        const std::uint32_t j = nb[k];
+        const Vec3 d = xi - x[j];
+        const double r2 = d.squaredNorm();
+        const double rj = rad[j];
+        const double rs = ri + rj;
+        if (r2 >= rs * rs) {
+          if constexpr (Update) {
+            if (state[k] != 0) {
+              state[k] = 0;
+              tang[k].setZero();
+              if (roll) roll[k].setZero();
+            }
+          }
+          continue;
+        }
+        const double dist = std::sqrt(r2);
+        const Vec3 nrm = d / dist;
+        const double overlap = rs - dist;
+        const double mj = mass[j];
+        ContactInput in{nrm,           overlap,          ri * rj / rs,       mi * mj / (mi + mj),
+                        ri - 0.5 * overlap, rj - 0.5 * overlap, vi - v[j], wi, w[j], 0.0};
+        if constexpr (Cohesion) in.cohesionArea = pairContactArea(dist, ri, rj);
+        const ContactOutput out = evaluateContact<Rolling, Cohesion, Update>(
+            coeff[rowMat + mat[j]], in, ContactHistoryRef{tang[k], state[k], roll ? roll + k : nullptr}, dt);
+        fi += out.force;
+        ti += out.torqueI;
+        F[j] -= out.force;
+        M[j] += out.torqueJ;
+      }
+      F[i] += fi;
+      M[i] += ti;
+    }
+#pragma omp barrier
+
+    // --- per particle: sum the buffers in thread order, body forces, walls, final kick ---
+    const std::size_t p0 = n * tu / static_cast<std::size_t>(nt);
+    const std::size_t p1 = n * (tu + 1) / static_cast<std::size_t>(nt);
+    for (std::size_t i = p0; i < p1; ++i) {
+      Vec3 f = Vec3::Zero(), m = Vec3::Zero();
+      for (int s = 0; s < nt; ++s) {
+        const auto su = static_cast<std::size_t>(s);
+        if (rowChunk_[su] <= i) {
+          f += bufForce_[su][i];
+          m += bufTorque_[su][i];
+        }
+      }
+      f += mass[i] * g;
+      if (withDrag) f += airDragForce(drag, v[i], 2.0 * rad[i]);
+      P.force[i] = f;
+      P.torque[i] = m;
+    }
+
+    std::vector<WallLoad>& L = bufLoads_[tu];
+    for (std::size_t wi = 0; wi < walls_.size(); ++wi) {
+      const Wall& wall = walls_[wi];
+      L[wi] = WallLoad{};
+      Vec3* wt = wallTangential_[wi].data();
+      std::uint8_t* ws = wallState_[wi].data();
+      Vec3* wr = wallRolling_[wi].data();
+      const WallMotion motion = wall.motion;
+      const auto wallMat = static_cast<std::size_t>(wall.material);
+      Vec3 loadF = Vec3::Zero(), loadT = Vec3::Zero();
+      const auto touch = [&](std::size_t i, double dist, const Vec3& nrm, const Vec3& c) {
+        const double r = rad[i];
+        const Vec3 vw = motion.velocity + motion.angularVelocity.cross(c - motion.origin);
+        ContactInput in{nrm, r - dist, r, mass[i], dist, 0.0, v[i] - vw, w[i], Vec3::Zero(), 0.0};
+        if constexpr (Cohesion) in.cohesionArea = wallContactArea(r, dist);
+        const ContactOutput out = evaluateContact<Rolling, Cohesion, Update>(
+            coeff[mat[i] * nm + wallMat], in, ContactHistoryRef{wt[i], ws[i], wr + i}, dt);
+        P.force[i] += out.force;
+        P.torque[i] += out.torqueI;
+        loadF -= out.force;
+        loadT += (c - motion.origin).cross(-out.force) + out.torqueJ;
+      };
+      const auto miss = [&](std::size_t i) {
+        if constexpr (Update) {
+          if (ws[i] != 0) {
+            ws[i] = 0;
+            wt[i].setZero();
+            wr[i].setZero();
+          }
+        }
+      };
+      std::visit(
+          [&](const auto& geo) {
+            using G = std::decay_t<decltype(geo)>;
+            for (std::size_t i = p0; i < p1; ++i) {
+              const double r = rad[i];
+              if constexpr (std::is_same_v<G, PlaneWall>) {
+                const double dist = (x[i] - geo.point).dot(geo.normal);
+                if (dist < r && dist > -r) touch(i, dist, geo.normal, x[i] - dist * geo.normal);
+                else miss(i);
+              } else if constexpr (std::is_same_v<G, CylinderWall>) {
+                const Vec3 a = x[i] - geo.axisPoint;
+                const double s = a.dot(geo.axis);
+                const Vec3 radial = a - s * geo.axis;
+                const double rho = radial.norm();
+                const double dist = geo.inside ? geo.radius - rho : rho - geo.radius;
+                if (dist < r && s >= geo.axialMin && s <= geo.axialMax && rho > 0.0) {
+                  const Vec3 nrm = geo.inside ? Vec3(-radial / rho) : Vec3(radial / rho);
+                  touch(i, dist, nrm, x[i] - dist * nrm);
+                } else {
+                  miss(i);
+                }
+              } else {
+                Vec3 q;
+                if (nearestMeshPoint(geo, x[i], r, q)) {
+                  const Vec3 dv = x[i] - q;
+                  const double dist = dv.norm();
+                  if (dist > 0.0) touch(i, dist, dv / dist, q);
+                  else miss(i);
+                } else {
+                  miss(i);
+                }
+              }
+            }
+          },
+          wall.geometry);
+      L[wi].force = loadF;
+      L[wi].torque = loadT;
+    }
+
+    if constexpr (Update) {
+      const double* invM = P.invMass.data();
+      const double* invI = P.invInertia.data();
+      Vec3* vv = P.velocity.data();
+      Vec3* ww = P.angularVelocity.data();
+      std::int64_t firstBad = -1;
+      for (std::size_t i = p0; i < p1; ++i) {
+        vv[i] += (half * invM[i]) * P.force[i];
+        ww[i] += (half * invI[i]) * P.torque[i];
+        if (!(vv[i].squaredNorm() <= vmax2) || !ww[i].allFinite()) {
+          if (firstBad < 0) firstBad = static_cast<std::int64_t>(i);
+        }
+      }
+      bad[tu] = firstBad;
+    }
+  }
+
+  for (std::size_t k = 0; k < walls_.size(); ++k) {
+    WallLoad sum;
+    for (int t = 0; t < nt; ++t) {
+      sum.force += bufLoads_[static_cast<std::size_t>(t)][k].force;
+      sum.torque += bufLoads_[static_cast<std::size_t>(t)][k].torque;
+    }
+    loads_[k] = sum;
+  }
+  for (std::int64_t b : bad)
+    if (b >= 0) reportDivergence(static_cast<std::size_t>(b));
+}
+
+void Simulation::reportDivergence(std::size_t i) const {
+  const ParticleSet& P = particles_;
+  std::ostringstream s;
+  s.precision(4);
+  const Vec3 v = P.velocity[i];
+  s << "run stopped at step " << step_ << " (t = " << time_ << " s): particle " << P.id[i];
+  if (!v.allFinite() || !P.angularVelocity[i].allFinite() || !P.position[i].allFinite()) {
+    s << " has a non-finite (NaN) velocity";
+  } else {
+    s << " moves at " << v.norm() << " m/s, above the runaway limit of " << settings_.maxSpeed << " m/s";
+  }
+  s << " (position " << P.position[i].x() << ", " << P.position[i].y() << ", " << P.position[i].z()
+    << " m); the time step is " << 100.0 * settings_.timeStep / rayleighTimeStep()
+    << " % of the Rayleigh time";
+  throw DivergenceError(s.str(), step_, P.id[i]);
+}
+
+void Simulation::updateWallControl() {
+  for (std::size_t k = 0; k < walls_.size(); ++k) {
+    Wall& w = walls_[k];
+    if (!w.control.enabled) continue;
+    const auto& plane = std::get<PlaneWall>(w.geometry);
+    const double pushed = -loads_[k].force.dot(plane.normal);
+    const double err = w.control.gain * (w.control.targetForce - pushed) / w.control.targetForce;
+    w.motion.velocity = std::clamp(err, -1.0, 1.0) * w.control.maxSpeed * plane.normal;
+  }
+}
+
+void Simulation::step() {
+  if (!ready_) setup();
+  const int nt = settings_.threads;
+  const double dt = settings_.timeStep;
+  const double half = 0.5 * dt;
+  ParticleSet& P = particles_;
+  const auto n = static_cast<std::int64_t>(P.size());
+  double maxd2 = 0.0;
+#pragma omp parallel for num_threads(nt) schedule(static) reduction(max : maxd2)
+  for (std::int64_t ii = 0; ii < n; ++ii) {
+    const auto i = static_cast<std::size_t>(ii);
+    P.velocity[i] += (half * P.invMass[i]) * P.force[i];
+    P.angularVelocity[i] += (half * P.invInertia[i]) * P.torque[i];
+    P.position[i] += dt * P.velocity[i];
+    maxd2 = std::max(maxd2, (P.position[i] - reference_[i]).squaredNorm());
+  }
+  ++step_;
+  time_ += dt;
+  for (auto& w : walls_) {
+    const Vec3 dx = dt * w.motion.velocity;
+    if (dx.isZero(0.0)) continue;
+    w.motion.origin += dx;
+    std::visit(
+        [&](auto& geo) {
+          using G = std::decay_t<decltype(geo)>;
+          if constexpr (std::is_same_v<G, PlaneWall>) geo.point += dx;
+          else if constexpr (std::is_same_v<G, CylinderWall>) geo.axisPoint += dx;
+          else geo.offset += dx;
+        },
+        w.geometry);
+  }
+  const double halfSkin = 0.5 * settings_.skin;
+  if (needRebuild_ || maxd2 > halfSkin * halfSkin) {
+    rebuild();
+    needRebuild_ = false;
+  }
+  computeForces<true>();
+  updateWallControl();
+}
+
+RunResult Simulation::run(std::int64_t steps, const RunControl& control) {
+  RunResult result;
+  const std::int64_t every = std::max<std::int64_t>(1, control.progressInterval);
+  for (std::int64_t s = 0; s < steps; ++s) {
+    if (control.cancel && control.cancel->load(std::memory_order_relaxed)) {
+      result.cancelled = true;
+      break;
+    }
+    step();
+    ++result.steps;
+    if (control.progress && (result.steps % every == 0 || result.steps == steps)) control.progress(result.steps, steps);
+  }
+  return result;
+}
+
+void Simulation::snapshotInto(Snapshot& out) const {
+  const ParticleSet& P = particles_;
+  const std::size_t n = P.size();
+  out.step = step_;
+  out.time = time_;
+  out.position.resize(n);
+  out.velocity.resize(n);
+  out.angularVelocity.resize(n);
+  out.radius.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto k = static_cast<std::size_t>(P.id[i]);
+    out.position[k] = P.position[i];
+    out.velocity[k] = P.velocity[i];
+    out.angularVelocity[k] = P.angularVelocity[i];
+    out.radius[k] = P.radius[i];
+  }
+  out.walls = loads_;
+}
+
+Snapshot Simulation::snapshot() const {
+  Snapshot s;
+  snapshotInto(s);
+  return s;
+}
+
+double Simulation::kineticEnergy() const {
+  double e = 0.0;
+  for (std::size_t i = 0; i < particles_.size(); ++i)
+    e += 0.5 * particles_.mass[i] * particles_.velocity[i].squaredNorm();
+  return e;
+}
+
+double Simulation::rotationalEnergy() const {
+  double e = 0.0;
+  for (std::size_t i = 0; i < particles_.size(); ++i)
+    if (particles_.invInertia[i] > 0.0)
+      e += 0.5 * particles_.angularVelocity[i].squaredNorm() / particles_.invInertia[i];
+  return e;
+}
+
+double Simulation::normalElasticEnergy() const {
+  // Hertz: F = 4/3 Y* sqrt(R*) delta^1.5, U = 8/15 Y* sqrt(R*) delta^2.5.
+  const ParticleSet& P = particles_;
+  const auto resolved = materials_.resolve();
+  const auto nm = static_cast<std::size_t>(materials_.size());
+  double e = 0.0;
+  const auto hertz = [](double y, double reff, double delta) {
+    return 8.0 / 15.0 * y * std::sqrt(reff) * std::pow(delta, 2.5);
+  };
+  if (list_.start.size() == P.size() + 1)
+    for (std::size_t i = 0; i < P.size(); ++i)
+      for (std::uint32_t k = list_.start[i]; k < list_.start[i + 1]; ++k) {
+        const std::uint32_t j = list_.neighbour[k];
+        const double rs = P.radius[i] + P.radius[j];
+        const double dist = (P.position[i] - P.position[j]).norm();
+        if (dist < rs)
+          e += hertz(resolved[P.material[i] * nm + P.material[j]].effectiveYoung,
+                     P.radius[i] * P.radius[j] / rs, rs - dist);
+      }
+  for (const auto& w : walls_) {
+    for (std::size_t i = 0; i < P.size(); ++i) {
+      double dist = 1e300;
+      if (const auto* p = std::get_if<PlaneWall>(&w.geometry)) dist = (P.position[i] - p->point).dot(p->normal);
+      else if (const auto* c = std::get_if<CylinderWall>(&w.geometry)) {
+        const Vec3 a = P.position[i] - c->axisPoint;
+        const double rho = (a - a.dot(c->axis) * c->axis).norm();
+        dist = c->inside ? c->radius - rho : rho - c->radius;
+      }
+      if (dist < P.radius[i])
+        e += hertz(resolved[P.material[i] * nm + static_cast<std::size_t>(w.material)].effectiveYoung,
+                   P.radius[i], P.radius[i] - dist);
+    }
+  }
+  return e;
+}
+
+std::size_t Simulation::contactCount() const {
+  const ParticleSet& P = particles_;
+  std::size_t c = 0;
+  if (list_.start.size() != P.size() + 1) return 0;
+  for (std::size_t i = 0; i < P.size(); ++i)
+    for (std::uint32_t k = list_.start[i]; k < list_.start[i + 1]; ++k) {
+      const std::uint32_t j = list_.neighbour[k];
+      const double rs = P.radius[i] + P.radius[j];
+      if ((P.position[i] - P.position[j]).squaredNorm() < rs * rs) ++c;
+    }
+  return c;
+}
+
+std::size_t Simulation::memoryBytes() const {
+  std::size_t b = particles_.memoryBytes() + list_.memoryBytes() + reference_.capacity() * sizeof(Vec3);
+  for (const auto& a : bufForce_) b += a.capacity() * sizeof(Vec3);
+  for (const auto& a : bufTorque_) b += a.capacity() * sizeof(Vec3);
+  for (std::size_t k = 0; k < walls_.size(); ++k)
+    b += wallTangential_[k].capacity() * sizeof(Vec3) + wallState_[k].capacity() + wallRolling_[k].capacity() * sizeof(Vec3);
+  return b;
+}
+
+}  // namespace powdertwin::dem

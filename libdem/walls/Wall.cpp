@@ -1,0 +1,60 @@
+#include "libdem/walls/Wall.h"
+
+#include <cmath>
+
+#include "libdem/core/Errors.h"
+
+namespace powdertwin::dem {
+
+std::vector<Wall> annularTrough(const Vec3& base, const Vec3& axis, double innerRadius,
+                                double outerRadius, double height, int material) {
+  const Vec3 u = axis.normalized();
+  std::vector<Wall> walls(3);
+  walls[0].name = "trough-inner";
+  walls[0].geometry = CylinderWall{base, u, innerRadius, false, 0.0, height};
+  walls[1].name = "trough-outer";
+  walls[1].geometry = CylinderWall{base, u, outerRadius, true, 0.0, height};
+  walls[2].name = "trough-bottom";
+  walls[2].geometry = PlaneWall{base, u};
+  for (auto& w : walls) {
+    w.material = material;
+    w.motion.origin = base;
+  }
+  return walls;
+}
+
+namespace {
+bool parallel(const Vec3& a, const Vec3& b) { return a.cross(b).norm() <= 1e-9 * a.norm() * b.norm(); }
+}  // namespace
+
+void validate(const Wall& w) {
+  const std::string who = "wall '" + w.name + "': ";
+  if (!w.motion.velocity.allFinite() || !w.motion.angularVelocity.allFinite() || !w.motion.origin.allFinite())
+    throw ParameterError(who + "motion is not finite");
+  const Vec3& om = w.motion.angularVelocity;
+  const bool rotates = om.norm() > 0.0;
+  if (const auto* p = std::get_if<PlaneWall>(&w.geometry)) {
+    if (!p->point.allFinite() || std::fabs(p->normal.norm() - 1.0) > 1e-9)
+      throw ParameterError(who + "plane needs a finite point and a unit normal");
+    if (rotates && !parallel(p->normal, om))
+      throw ParameterError(who + "a plane may only rotate about its own normal");
+  } else if (const auto* c = std::get_if<CylinderWall>(&w.geometry)) {
+    if (!c->axisPoint.allFinite() || std::fabs(c->axis.norm() - 1.0) > 1e-9 || !(c->radius > 0.0))
+      throw ParameterError(who + "cylinder needs a finite axis point, a unit axis and a radius > 0");
+    if (rotates) {
+      const Vec3 off = c->axisPoint - w.motion.origin;
+      if (!parallel(c->axis, om) || off.cross(c->axis).norm() > 1e-12)
+        throw ParameterError(who + "a cylinder may only rotate about its own axis");
+    }
+  } else if (const auto* m = std::get_if<TriangleMesh>(&w.geometry)) {
+    if (m->triangles.empty()) throw ParameterError(who + "mesh has no triangles");
+  }
+  if (w.control.enabled) {
+    if (!std::holds_alternative<PlaneWall>(w.geometry))
+      throw ParameterError(who + "force control works on plane walls only");
+    if (!(w.control.targetForce > 0.0) || !(w.control.maxSpeed > 0.0) || !(w.control.gain > 0.0))
+      throw ParameterError(who + "force control needs target force, max speed and gain > 0");
+  }
+}
+
+}  // namespace powdertwin::dem
