@@ -1,10 +1,83 @@
+// powdertwin bench drum: the speed of the embedded DEM core on the reference drum.
+// Builds and settles the drum (not timed), then times N rotating steps.
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "libdem/scenes/DrumScene.h"
+#include "powdertwin/Version.h"
 #include "tools/powdertwin/Commands.h"
 
 namespace powdertwin::cli {
+namespace {
+
+struct BenchDrumOptions {
+  double length = 0.12;
+  long long steps = 5000;
+  int threads = 1;
+  double rpm = 44.0;
+  unsigned long long seed = 32452843ULL;
+  bool json = false;
+};
+
+void runBenchDrum(const BenchDrumOptions& o) {
+  if (o.steps < 1) throw std::invalid_argument("--steps must be at least 1");
+  dem::DrumParameters p;
+  p.length = o.length;
+  p.threads = o.threads;
+  p.seed = o.seed;
+  dem::DrumScene scene = dem::buildDrum(p);
+  if (!o.json) std::fprintf(stderr, "settling %lld particles (not timed)...\n", static_cast<long long>(scene.sim.particleCount()));
+  dem::settleDrum(scene);
+  dem::startRotation(scene, o.rpm);
+  scene.sim.prepare();
+  const std::size_t buildsBefore = scene.sim.neighbourBuilds();
+  const auto t0 = std::chrono::steady_clock::now();
+  scene.sim.run(o.steps);
+  const auto t1 = std::chrono::steady_clock::now();
+  const double seconds = std::chrono::duration<double>(t1 - t0).count();
+  const auto n = static_cast<double>(scene.sim.particleCount());
+  const double rate = n * static_cast<double>(o.steps) / seconds;
+  const double bytesPerParticle = static_cast<double>(scene.sim.memoryBytes()) / n;
+  const auto builds = scene.sim.neighbourBuilds() - buildsBefore;
+  const double ke = scene.sim.kineticEnergy();
+  if (o.json) {
+    std::printf(
+        "{\"particles\": %lld, \"steps\": %lld, \"seconds\": %.6g, \"particle_steps_per_s\": %.6g, "
+        "\"threads\": %d, \"length\": %.6g, \"rpm\": %.6g, \"seed\": %llu, \"bytes_per_particle\": %.1f, "
+        "\"neighbour_builds\": %zu, \"kinetic_energy\": %.8g, \"version\": \"%s\"}\n",
+        static_cast<long long>(n), o.steps, seconds, rate, o.threads, o.length, o.rpm, o.seed, bytesPerParticle,
+        builds, ke, kVersion);
+  } else {
+    std::printf("particles            %lld\n", static_cast<long long>(n));
+    std::printf("steps                %lld\n", o.steps);
+    std::printf("threads              %d\n", o.threads);
+    std::printf("seconds              %.3f\n", seconds);
+    std::printf("particle-steps/s     %.4g\n", rate);
+    std::printf("memory per particle  %.0f bytes\n", bytesPerParticle);
+    std::printf("neighbour builds     %zu\n", builds);
+    std::printf("kinetic energy       %.6g J\n", ke);
+  }
+}
+
+}  // namespace
 
 void addBenchCommands(CLI::App& app) {
-  auto* group = app.add_subcommand("bench", "Bench sub-commands");
+  auto* group = app.add_subcommand("bench", "Speed benchmarks of the embedded DEM core");
   group->require_subcommand(1);
+  auto opts = std::make_shared<BenchDrumOptions>();
+  auto* drum = group->add_subcommand(
+      "drum", "Time the reference rotating drum (R 27 mm, d 2 mm, 50 % fill, 44 rpm, dt 2e-5 s)");
+  drum->add_option("--length", opts->length, "axial length of the drum in m (0.12 gives 19,683 particles)")
+      ->capture_default_str();
+  drum->add_option("--steps", opts->steps, "timed rotating steps")->capture_default_str();
+  drum->add_option("--threads", opts->threads, "OpenMP threads")->capture_default_str();
+  drum->add_option("--rpm", opts->rpm, "drum speed in rev/min")->capture_default_str();
+  drum->add_option("--seed", opts->seed, "seed of the particle placement")->capture_default_str();
+  drum->add_flag("--json", opts->json, "print one JSON object (particles, steps, seconds, particle_steps_per_s, ...)");
+  drum->callback([opts] { runBenchDrum(*opts); });
 }
 
 }  // namespace powdertwin::cli

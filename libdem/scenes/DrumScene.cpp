@@ -1,0 +1,175 @@
+#include "libdem/scenes/DrumScene.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <random>
+#include <string>
+
+#include "libdem/core/Errors.h"
+
+namespace powdertwin::dem {
+
+std::int64_t drumParticleCount(const DrumParameters& p) {
+  const double pi = std::numbers::pi;
+  const double d = p.particleDiameter;
+  return std::llround(p.fill * pi * p.radius * p.radius * p.length * p.packingFraction / (pi / 6.0 * d * d * d));
+}
+
+namespace {
+void need(bool ok, const std::string& what) {
+  if (!ok) throw ParameterError("drum: " + what);
+}
+bool positive(double v) { return std::isfinite(v) && v > 0.0; }
+}  // namespace
+
+void validate(const DrumParameters& p) {
+  need(positive(p.radius), "radius must be a positive length (m)");
+  need(positive(p.length), "length must be a positive length (m)");
+  need(positive(p.particleDiameter), "particle diameter must be positive (m)");
+  need(p.particleDiameter < p.radius && p.particleDiameter < p.length,
+       "particle diameter must be smaller than the drum radius and length");
+  need(std::isfinite(p.diameterSpread) && p.diameterSpread >= 0.0 && p.diameterSpread < 0.5,
+       "diameter spread must lie in [0, 0.5)");
+  need(positive(p.density), "density must be positive (kg/m^3)");
+  need(positive(p.youngsModulus), "Young's modulus must be positive (Pa)");
+  need(std::isfinite(p.poissonRatio) && p.poissonRatio > -1.0 && p.poissonRatio < 0.5,
+       "Poisson ratio must lie in (-1, 0.5)");
+  need(std::isfinite(p.restitution) && p.restitution > 0.0 && p.restitution <= 1.0,
+       "restitution must lie in (0, 1]");
+  need(std::isfinite(p.staticFriction) && p.staticFriction >= 0.0, "static friction must be >= 0");
+  need(std::isfinite(p.dynamicFriction), "dynamic friction must be a number");
+  need(p.dynamicFriction <= p.staticFriction, "dynamic friction must not exceed static friction");
+  need(std::isfinite(p.cylinderFriction) && p.cylinderFriction >= 0.0, "cylinder friction must be >= 0");
+  need(std::isfinite(p.endWallFriction) && p.endWallFriction >= 0.0, "end-wall friction must be >= 0");
+  need(std::isfinite(p.rollingFriction) && p.rollingFriction >= 0.0, "rolling friction must be >= 0");
+  need(std::isfinite(p.cohesionEnergyDensity) && p.cohesionEnergyDensity >= 0.0,
+       "cohesion energy density must be >= 0 (J/m^3)");
+  need(std::isfinite(p.fill) && p.fill > 0.0 && p.fill <= 0.9, "fill must lie in (0, 0.9]");
+  need(std::isfinite(p.packingFraction) && p.packingFraction > 0.0 && p.packingFraction <= 0.74,
+       "packing fraction must lie in (0, 0.74]");
+  need(positive(p.timeStep), "time step must be positive (s)");
+  need(positive(p.skin), "skin must be positive (m)");
+  need(p.threads >= 1 && p.threads <= 256, "threads must lie in 1..256");
+  need(std::isfinite(p.settleTime) && p.settleTime >= 0.0, "settle time must be >= 0 (s)");
+  validate(p.drag);
+  const std::int64_t n = drumParticleCount(p);
+  need(n >= 1, "the fill gives no particle");
+  need(n <= 50'000'000, "the fill gives " + std::to_string(n) + " particles, more than 50 million");
+}
+
+DrumScene buildDrum(const DrumParameters& p) {
+  validate(p);
+  MaterialTable table;
+  const int particle = table.add({"particle", p.youngsModulus, p.poissonRatio, p.density});
+  const int cylinderMat = table.add({"cylinder", p.youngsModulus, p.poissonRatio, p.density});
+  const int endMat = table.add({"end-walls", p.youngsModulus, p.poissonRatio, p.density});
+  const auto pair = [&](double mu, double muD) {
+    PairProperties pp;
+    pp.restitution = p.restitution;
+    pp.staticFriction = mu;
+    pp.dynamicFriction = muD < 0.0 ? mu : muD;
+    pp.rollingFriction = p.rollingFriction;
+    pp.rolling = p.rollingFriction > 0.0 ? p.rollingModel : RollingModel::None;
+    pp.cohesionEnergyDensity = p.cohesionEnergyDensity;
+    return pp;
+  };
+  table.setPair(particle, particle, pair(p.staticFriction, p.dynamicFriction));
+  table.setPair(particle, cylinderMat, pair(p.cylinderFriction, -1.0));
+  table.setPair(particle, endMat, pair(p.endWallFriction, -1.0));
+  table.setDefaultPair(pair(0.3, -1.0));  // wall-wall pairs never meet
+
+  SimulationSettings s;
+  s.timeStep = p.timeStep;
+  s.forceTimeStep = p.forceTimeStep;
+  s.gravity = Vec3(0.0, 0.0, -9.81);
+  s.drag = p.drag;
+  s.skin = p.skin;
+  s.threads = p.threads;
+  DrumScene scene{p, Simulation(std::move(table), s), -1, -1, -1};
+
+  Wall cyl;
+  cyl.name = "cylinder";
+  cyl.geometry = CylinderWall{Vec3::Zero(), Vec3::UnitY(), p.radius, true, -1e300, 1e300};
+  cyl.material = cylinderMat;
+  scene.cylinder = scene.sim.addWall(cyl);
+  Wall front;
+  front.name = "front";
+  front.geometry = PlaneWall{Vec3::Zero(), Vec3::UnitY()};
+  front.material = endMat;
+  scene.frontWall = scene.sim.addWall(front);
+  Wall back;
+  back.name = "back";
+  back.geometry = PlaneWall{Vec3(0.0, p.length, 0.0), -Vec3::UnitY()};
+  back.material = endMat;
+  scene.backWall = scene.sim.addWall(back);
+
+  // Lattice sites in the drum, lowest first; the pitch leaves room for the largest sphere.
+  const double rmax = 0.5 * p.particleDiameter * (1.0 + p.diameterSpread);
+  const double pitch = 2.0 * rmax * 1.04;
+  const double gap = 0.02 * rmax;
+  const double rIn = p.radius - rmax - gap;
+  struct Site {
+    double x, y, z;
+  };
+  std::vector<Site> sites;
+  const int ny = static_cast<int>(std::floor((p.length - 2.0 * (rmax + gap)) / pitch)) + 1;
+  const int nxz = static_cast<int>(std::floor(2.0 * rIn / pitch)) + 1;
+  const double off = -0.5 * (nxz - 1) * pitch;
+  for (int iz = 0; iz < nxz; ++iz)
+    for (int ix = 0; ix < nxz; ++ix) {
+      const double x = off + ix * pitch, z = off + iz * pitch;
+      if (x * x + z * z > rIn * rIn) continue;
+      for (int iy = 0; iy < ny; ++iy) sites.push_back({x, rmax + gap + iy * pitch, z});
+    }
+  const std::int64_t n = drumParticleCount(p);
+  if (static_cast<std::int64_t>(sites.size()) < n)
+    throw ParameterError("drum: " + std::to_string(n) + " particles do not fit in the drum (room for " +
+                         std::to_string(sites.size()) + "); lower the fill");
+  std::stable_sort(sites.begin(), sites.end(), [](const Site& a, const Site& b) { return a.z < b.z; });
+  std::mt19937_64 rng(p.seed);
+  // Draws from the engine's raw output so the stream is the same on every standard library.
+  const auto uniform = [&rng]() { return static_cast<double>(rng() >> 11) * 0x1.0p-53; };
+  const double jitter = 0.5 * (pitch - 2.0 * rmax);
+  for (std::int64_t k = 0; k < n; ++k) {
+    const Site& st = sites[static_cast<std::size_t>(k)];
+    const double r = 0.5 * p.particleDiameter * (1.0 + p.diameterSpread * (2.0 * uniform() - 1.0));
+    const Vec3 x(st.x + jitter * (2.0 * uniform() - 1.0), st.y + jitter * (2.0 * uniform() - 1.0),
+                 st.z + jitter * (2.0 * uniform() - 1.0));
+    scene.sim.addParticle(x, r, particle);
+  }
+  return scene;
+}
+
+std::int64_t settleDrum(DrumScene& scene, const RunControl& control) {
+  Simulation& sim = scene.sim;
+  const std::int64_t total = static_cast<std::int64_t>(std::ceil(scene.params.settleTime / scene.params.timeStep));
+  const std::int64_t chunk = 500;
+  const double threshold = scene.params.settleEnergyPerParticle * static_cast<double>(sim.particleCount());
+  std::int64_t done = 0;
+  RunControl inner;
+  inner.cancel = control.cancel;
+  while (done < total) {
+    const std::int64_t now = std::min(chunk, total - done);
+    const RunResult r = sim.run(now, inner);
+    done += r.steps;
+    if (control.progress) control.progress(done, total);
+    if (r.cancelled) break;
+    // At least 0.05 s of fall before the rest test (the bed starts at rest too).
+    if (done * scene.params.timeStep >= 0.05 && sim.kineticEnergy() + sim.rotationalEnergy() < threshold) break;
+  }
+  return done;
+}
+
+void startRotation(DrumScene& scene, double rpm) {
+  if (!std::isfinite(rpm) || std::fabs(rpm) > 1e4) throw ParameterError("drum: rpm must be a number within +-10000");
+  WallMotion m;
+  m.angularVelocity = Vec3(0.0, rpm * 2.0 * std::numbers::pi / 60.0, 0.0);
+  m.origin = Vec3::Zero();
+  for (int w : {scene.cylinder, scene.frontWall, scene.backWall}) {
+    scene.sim.setWallMotion(w, m);
+    scene.sim.resetWallHistory(w);
+  }
+}
+
+}  // namespace powdertwin::dem

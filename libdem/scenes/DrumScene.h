@@ -1,0 +1,61 @@
+#pragma once
+// The rotating-drum twin: a horizontal cylinder with two flat end walls, axis along y,
+// centre line x = z = 0, from y = 0 to y = L, gravity along -z (the geometry of the lab drum
+// and of the reference decks: R = 27 mm, d = 2 mm NMC-622 coarse-grained particles, 50 % fill).
+// Seen looking along +y the drum turns clockwise for rpm > 0 (omega about +y).
+#include <cstdint>
+
+#include "libdem/sim/Simulation.h"
+
+namespace powdertwin::dem {
+
+struct DrumParameters {
+  double radius = 0.027;            // m, inner radius
+  double length = 0.012;            // m, axial length
+  double particleDiameter = 0.002;  // m, mean
+  double diameterSpread = 0.0;      // relative half-width of a uniform diameter distribution
+  double density = 4700.0;          // kg/m^3
+  double youngsModulus = 5e6;       // Pa (particles and walls)
+  double poissonRatio = 0.3;
+  double restitution = 0.5;
+  double staticFriction = 0.6;      // particle-particle mu_s
+  double dynamicFriction = -1.0;    // particle-particle mu_d; < 0: equal to mu_s (LIGGGHTS)
+  double cylinderFriction = 0.3;
+  double endWallFriction = 0.1;
+  double rollingFriction = 0.0;     // all pairs; 0 = off
+  RollingModel rollingModel = RollingModel::EPSD2;
+  double cohesionEnergyDensity = 0.0;  // J/m^3, all pairs; 0 = off
+  AirDrag drag;                     // acts during rotation and settling
+  double fill = 0.5;                // bulk fill fraction of the drum volume
+  double packingFraction = 0.60;    // assumed bulk packing for the particle count
+  double timeStep = 2e-5;
+  bool forceTimeStep = false;
+  double skin = 1e-3;
+  int threads = 1;
+  std::uint64_t seed = 32452843;
+  double settleTime = 0.25;         // s, at most; settling stops earlier when the bed is at rest
+  double settleEnergyPerParticle = 1e-12;  // J; "at rest" below this mean kinetic energy
+};
+
+// N = round(fill pi R^2 L phi / (pi d^3 / 6)); 19,683 for L = 0.12 m, 1,968 for 0.012 m.
+std::int64_t drumParticleCount(const DrumParameters& p);
+// Checks every parameter; throws ParameterError naming the first bad one.
+void validate(const DrumParameters& p);
+
+struct DrumScene {
+  DrumParameters params;
+  Simulation sim;
+  int cylinder = -1;
+  int frontWall = -1;  // y = 0
+  int backWall = -1;   // y = L
+};
+
+// Builds the drum and places the particles (seeded) on a jittered lattice in its lower part,
+// at rest. Call settleDrum next.
+DrumScene buildDrum(const DrumParameters& p);
+// Lets the bed fall and come to rest with the walls still. Returns the steps run.
+std::int64_t settleDrum(DrumScene& scene, const RunControl& control = {});
+// Sets all three walls turning at rpm about +y and starts their contact springs at zero.
+void startRotation(DrumScene& scene, double rpm);
+
+}  // namespace powdertwin::dem
