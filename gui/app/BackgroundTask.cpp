@@ -36,8 +36,15 @@ BackgroundTask::~BackgroundTask() {
   }
 }
 
-bool BackgroundTask::start(const QString& title, Job job) {
-  if (running_) return false;
+void BackgroundTask::start(const QString& title, Job job) {
+  if (running_) {
+    queue_.emplace_back(title, std::move(job));
+    return;
+  }
+  launch(title, std::move(job));
+}
+
+void BackgroundTask::launch(const QString& title, Job job) {
   running_ = true;
   title_ = title;
   apply_ = nullptr;
@@ -59,14 +66,15 @@ bool BackgroundTask::start(const QString& title, Job job) {
       else error_ = std::current_exception();
     }
   }));
-  return true;
 }
 
 void BackgroundTask::cancel() {
+  queue_.clear();
   if (running_ && cancel_) cancel_->store(true);
 }
 
 void BackgroundTask::waitForFinished() {
+  queue_.clear();
   watcher_.waitForFinished();
   if (running_) onWorkerDone();
 }
@@ -87,15 +95,27 @@ void BackgroundTask::onWorkerDone() {
       } catch (...) {
         emit failed(title, std::current_exception());
         apply_ = nullptr;
-        emit finished();
+        next();
         return;
       }
     }
     emit succeeded(title);
   }
+  next();
+}
+
+void BackgroundTask::next() {
   apply_ = nullptr;
   error_ = nullptr;
   emit finished();
+  if (running_) return;  // a slot of finished() may already have started the next job
+  if (queue_.empty()) {
+    emit idle();
+    return;
+  }
+  auto [title, job] = std::move(queue_.front());
+  queue_.pop_front();
+  launch(title, std::move(job));
 }
 
 }  // namespace powdertwin::gui

@@ -7,10 +7,11 @@
 #include <QFutureWatcher>
 
 #include <atomic>
+#include <deque>
 #include <exception>
 #include <functional>
 #include <memory>
-#include <mutex>
+#include <utility>
 
 namespace powdertwin::gui {
 
@@ -47,13 +48,15 @@ class BackgroundTask : public QObject {
   explicit BackgroundTask(QObject* parent = nullptr);
   ~BackgroundTask() override;
 
-  // Starts job on a worker thread. Returns false (and does nothing) when a task already runs.
-  bool start(const QString& title, Job job);
-  bool isRunning() const { return running_; }
+  // Starts job on a worker thread, or queues it behind the running one (jobs run one at a time,
+  // in the order given, so opening a project with several files just works).
+  void start(const QString& title, Job job);
+  // True while a job runs or waits.
+  bool isRunning() const { return running_ || !queue_.empty(); }
   QString title() const { return title_; }
-  // Asks the job to stop; it does at its next checkCancelled().
+  // Asks the running job to stop (it does at its next checkCancelled()) and drops queued ones.
   void cancel();
-  // Blocks until the current job ended (used when the window closes).
+  // Blocks until the running job ended and drops the queue (used when the window closes).
   void waitForFinished();
 
  signals:
@@ -63,11 +66,15 @@ class BackgroundTask : public QObject {
   void cancelled(const QString& title);
   // The job threw: error is the exception (see ErrorDialog for turning it into text).
   void failed(const QString& title, std::exception_ptr error);
-  // Emitted after succeeded / cancelled / failed.
+  // Emitted after succeeded / cancelled / failed of each job.
   void finished();
+  // Nothing runs and nothing waits any more.
+  void idle();
 
  private:
   void onWorkerDone();
+  void launch(const QString& title, Job job);
+  void next();
 
   QFutureWatcher<void> watcher_;
   std::shared_ptr<std::atomic<bool>> cancel_;
@@ -76,6 +83,7 @@ class BackgroundTask : public QObject {
   std::function<void()> apply_;
   std::exception_ptr error_;
   bool wasCancelled_ = false;
+  std::deque<std::pair<QString, Job>> queue_;
 };
 
 }  // namespace powdertwin::gui

@@ -169,7 +169,7 @@ void MainWindow::buildStatusBar() {
     statusLabel_->setText(tr("%1: failed").arg(title));
     showErrorFor(title, error);
   });
-  connect(task_, &BackgroundTask::finished, this, [this] {
+  connect(task_, &BackgroundTask::idle, this, [this] {
     progress_->setVisible(false);
     cancel_->setVisible(false);
   });

@@ -58,7 +58,7 @@ TEST(Frame, CancelStopsARunningJobAndTheProgressBarShowsIt) {
   std::atomic<bool> stopped{false};
   bool sawCancelled = false;
   QObject::connect(&window->task(), &BackgroundTask::cancelled, [&] { sawCancelled = true; });
-  ASSERT_TRUE(window->task().start("Endless job", [&](TaskContext& context) -> std::function<void()> {
+  window->task().start("Endless job", [&](TaskContext& context) -> std::function<void()> {
     for (;;) {
       context.checkCancelled();
       ++iterations;
@@ -68,9 +68,13 @@ TEST(Frame, CancelStopsARunningJobAndTheProgressBarShowsIt) {
     }
     stopped = true;
     return {};
-  }));
-  // A second job is refused while one runs.
-  EXPECT_FALSE(window->task().start("Second", [](TaskContext&) { return std::function<void()>{}; }));
+  });
+  // A second job waits behind the first; Cancel drops it too.
+  std::atomic<bool> secondRan{false};
+  window->task().start("Second", [&](TaskContext&) {
+    secondRan = true;
+    return std::function<void()>{};
+  });
   auto* progress = window->findChild<QProgressBar*>("taskProgress");
   auto* cancel = window->findChild<QPushButton*>("cancelButton");
   ASSERT_TRUE(progress && cancel);
@@ -83,6 +87,7 @@ TEST(Frame, CancelStopsARunningJobAndTheProgressBarShowsIt) {
   ASSERT_TRUE(waitUntil([&] { return !window->task().isRunning(); }, 5000));
   EXPECT_TRUE(sawCancelled);
   EXPECT_FALSE(stopped);
+  EXPECT_FALSE(secondRan);
   const int after = iterations;
   QThread::msleep(50);
   EXPECT_EQ(iterations, after) << "the job kept running after it was cancelled";
@@ -93,9 +98,9 @@ TEST(Frame, AJobThatThrowsAnInputErrorShowsFileLineAndColumn) {
   app();
   std::unique_ptr<MainWindow> window(createMainWindow());
   window->show();
-  ASSERT_TRUE(window->task().start("Reading", [](TaskContext&) -> std::function<void()> {
+  window->task().start("Reading", [](TaskContext&) -> std::function<void()> {
     throw InputError("/data/broken.csv", 12, 7, "expected a number, found 'abc'");
-  }));
+  });
   ASSERT_TRUE(waitUntil([] { return findErrorDialog() != nullptr; }));
   QMessageBox* box = findErrorDialog();
   EXPECT_TRUE(box->text().contains("broken.csv, line 12, column 7")) << box->text().toStdString();

@@ -1,0 +1,110 @@
+#include "gui/charts/DrumCharts.h"
+
+#include <QChart>
+#include <QLineSeries>
+#include <QPen>
+#include <QValueAxis>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "gui/charts/ChartStyle.h"
+
+namespace powdertwin::charts {
+namespace {
+
+struct TimeAxis {
+  double scale;  // x per frame
+  QString title;
+};
+
+TimeAxis timeAxisOf(const drum::DrumAnalysis& a) {
+  if (a.fps > 0) return {1.0 / a.fps, QStringLiteral("Time [s]")};
+  return {1.0, QStringLiteral("Frame")};
+}
+
+QLineSeries* addLine(QChart& chart, const QString& name, int colour, double width = 1.6) {
+  auto* series = new QLineSeries;
+  series->setName(name);
+  QPen pen(paletteColour(colour));
+  pen.setWidthF(width);
+  series->setPen(pen);
+  chart.addSeries(series);
+  return series;
+}
+
+struct Range {
+  double lo = std::numeric_limits<double>::infinity();
+  double hi = -std::numeric_limits<double>::infinity();
+  void add(double v) {
+    if (!std::isfinite(v)) return;
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+  }
+};
+
+}  // namespace
+
+QChart* drumCentroidChart(const drum::DrumAnalysis& a) {
+  auto* chart = new QChart;
+  styleChart(*chart, QStringLiteral("Bed centroid"));
+  const TimeAxis t = timeAxisOf(a);
+  auto* x = addLine(*chart, QStringLiteral("x (right)"), 0);
+  auto* y = addLine(*chart, QStringLiteral("y (down)"), 1);
+  Range values;
+  for (const auto& f : a.perFrame) {
+    if (!f.moments.valid()) continue;
+    const double tt = static_cast<double>(f.index) * t.scale;
+    x->append(tt, f.moments.centroidR.x);
+    y->append(tt, f.moments.centroidR.y);
+    values.add(f.moments.centroidR.x);
+    values.add(f.moments.centroidR.y);
+  }
+  auto* axisX = addValueAxis(*chart, Qt::AlignBottom, t.title);
+  auto* axisY = addValueAxis(*chart, Qt::AlignLeft, QStringLiteral("Centroid [drum radii]"));
+  for (auto* s : {x, y}) {
+    s->attachAxis(axisX);
+    s->attachAxis(axisY);
+  }
+  setPaddedRange(*axisX, 0, std::max<double>(1.0, static_cast<double>(a.frames - 1)) * t.scale, 0.0);
+  setPaddedRange(*axisY, values.lo, values.hi, 0.15);
+  return chart;
+}
+
+QChart* drumAngleChart(const drum::DrumAnalysis& a) {
+  auto* chart = new QChart;
+  styleChart(*chart, QStringLiteral("Dynamic angle of repose"));
+  const TimeAxis t = timeAxisOf(a);
+  auto* angle = addLine(*chart, QStringLiteral("dynamic angle"), 0);
+  auto* flowing = addLine(*chart, QStringLiteral("flowing angle (D/5)"), 2, 1.2);
+  auto* mean = addLine(*chart, QStringLiteral("time mean"), 6, 1.0);
+  QPen dashed = mean->pen();
+  dashed.setStyle(Qt::DashLine);
+  mean->setPen(dashed);
+  Range values;
+  for (const auto& f : a.perFrame) {
+    if (!f.surface.valid) continue;
+    const double tt = static_cast<double>(f.index) * t.scale;
+    if (std::isfinite(f.surface.angleDeg)) angle->append(tt, f.surface.angleDeg);
+    if (std::isfinite(f.surface.flowingAngleDeg)) flowing->append(tt, f.surface.flowingAngleDeg);
+    values.add(f.surface.angleDeg);
+    values.add(f.surface.flowingAngleDeg);
+  }
+  const double tEnd = std::max<double>(1.0, static_cast<double>(a.frames - 1)) * t.scale;
+  if (std::isfinite(a.angleDeg)) {
+    mean->append(0, a.angleDeg);
+    mean->append(tEnd, a.angleDeg);
+  }
+  auto* axisX = addValueAxis(*chart, Qt::AlignBottom, t.title);
+  auto* axisY = addValueAxis(*chart, Qt::AlignLeft, QStringLiteral("Angle [°]"));
+  for (auto* s : {angle, flowing, mean}) {
+    s->attachAxis(axisX);
+    s->attachAxis(axisY);
+  }
+  setPaddedRange(*axisX, 0, tEnd, 0.0);
+  setPaddedRange(*axisY, values.lo, values.hi, 0.15);
+  return chart;
+}
+
+}  // namespace powdertwin::charts

@@ -1,0 +1,17 @@
+#pragma once
+// Charts of one drum recording (the GUI's Drum view; the CLI may render them offscreen):
+// the bed centroid and the dynamic / flowing angle over time. x is time in s when the frame
+// rate is known, else the frame number.
+#include "libanalysis/drum/DrumAnalysis.h"
+
+class QChart;
+
+namespace powdertwin::charts {
+
+// Centroid relative to the drum centre in drum radii (x right, y down, as the image).
+QChart* drumCentroidChart(const drum::DrumAnalysis& analysis);
+
+// Dynamic angle (angle window) and flowing angle (central chord), degrees, with the time mean.
+QChart* drumAngleChart(const drum::DrumAnalysis& analysis);
+
+}  // namespace powdertwin::charts

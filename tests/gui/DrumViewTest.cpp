@@ -1,0 +1,161 @@
+// The Drum view driven through the real widgets: a drum video opened through the main window
+// shows the numbers `powdertwin drum analyze --json` prints for the same file, the frame with
+// its overlays, the scrubber, the time-averaged image and charts; a file that is not a video
+// gives an error dialog naming it.
+#include <gtest/gtest.h>
+
+#include <QComboBox>
+#include <QDir>
+#include <QDoubleSpinBox>
+#include <QFile>
+#include <QSlider>
+#include <QTabWidget>
+#include <QTemporaryDir>
+
+#include <cmath>
+#include <memory>
+#include <vector>
+
+#include <opencv2/videoio.hpp>
+
+#include "GuiTestSupport.h"
+#include "gui/app/BackgroundTask.h"
+#include "gui/app/ChartPanel.h"
+#include "gui/app/DrumFrameView.h"
+#include "gui/app/DrumView.h"
+#include "gui/app/MainWindow.h"
+#include "gui/app/Quantity.h"
+#include "gui/app/ResultTable.h"
+#include "libanalysis/drum/DrumCamera.h"
+
+namespace powdertwin::gui {
+namespace {
+
+using testing::app;
+using testing::findErrorDialog;
+using testing::runCli;
+using testing::saveScreenshot;
+using testing::waitUntil;
+
+// A bundled drum video when there is one, else a short synthetic one written next to the test.
+QString drumVideo(const QTemporaryDir& dir) {
+  QDir bundled(testing::sourcePath("data/drum"));
+  const QStringList videos = bundled.entryList({"*.mp4", "*.avi", "*.mkv", "*.mov"}, QDir::Files, QDir::Name);
+  if (!videos.isEmpty()) return bundled.filePath(videos.front());
+  // A bed at 30° rising to the left, turning slowly: particles on a hexagonal grid below the line.
+  const QString path = dir.filePath("synthetic_drum.avi");
+  drum::DrumCamera camera;
+  camera.noiseSigma = 3.0;
+  cv::VideoWriter writer(path.toStdString(), cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 10.0, camera.image, false);
+  for (int frame = 0; frame < 12; ++frame) {
+    const double angle = (28.0 + 0.4 * frame) * M_PI / 180.0;
+    std::vector<drum::DrumParticle> particles;
+    const double r = 0.0009, R = camera.drumRadiusM;
+    for (double z = -R; z < R; z += r * std::sqrt(3.0)) {
+      const int rowIndex = static_cast<int>(std::lround((z + R) / (r * std::sqrt(3.0))));
+      for (double x = -R + (rowIndex % 2) * r; x < R; x += 2 * r) {
+        if (x * x + z * z < (R - r) * (R - r) && z < -std::tan(angle) * x) particles.push_back({x, 0.0, z, r});
+      }
+    }
+    writer.write(drum::renderDrumFrame(particles, camera, frame));
+  }
+  writer.release();
+  return path;
+}
+
+nlohmann::json cliAnalysis(const QString& video) {
+  const testing::CliResult cli = runCli({"drum", "analyze", video, "--rpm", "44", "--radius-mm", "27", "--json"});
+  EXPECT_EQ(cli.exitCode, 0) << cli.err;
+  return nlohmann::json::parse(cli.out);
+}
+
+TEST(DrumView, ShowsTheNumbersOfTheCliForTheSameVideo) {
+  app();
+  QTemporaryDir dir;
+  const QString video = drumVideo(dir);
+  std::unique_ptr<MainWindow> window(createMainWindow());
+  window->resize(1400, 860);
+  window->show();
+  auto* view = qobject_cast<DrumView*>(window->view("drum"));
+  ASSERT_NE(view, nullptr);
+  view->findChild<QDoubleSpinBox*>("drumRpm")->setValue(44);
+  view->findChild<QDoubleSpinBox*>("drumRadiusMm")->setValue(27);
+  window->openPaths({video});
+  ASSERT_TRUE(waitUntil([&] { return !window->task().isRunning(); }));
+  ASSERT_EQ(findErrorDialog(), nullptr) << findErrorDialog()->informativeText().toStdString();
+  ASSERT_EQ(view->recordingCount(), 1);
+  EXPECT_EQ(window->findChild<QTabWidget*>("viewTabs")->currentWidget(), view);
+  saveScreenshot(*window, "drum_view_frame");
+
+  const nlohmann::json cli = cliAnalysis(video);
+  auto* results = view->findChild<ResultTable*>("drumResults");
+  ASSERT_NE(results, nullptr);
+  // What the table shows is the CLI's number, rounded and formatted with its unit.
+  EXPECT_EQ(results->text("frames"), formatQuantity(cli["frames"].get<double>(), "", 0));
+  EXPECT_EQ(results->text("skipped_frames"), formatQuantity(cli["skipped_frames"].get<double>(), "", 0));
+  EXPECT_EQ(results->text("drum.cx"), formatQuantity(cli["drum"]["cx"].get<double>(), "px", 1));
+  EXPECT_EQ(results->text("drum.cy"), formatQuantity(cli["drum"]["cy"].get<double>(), "px", 1));
+  EXPECT_EQ(results->text("drum.r"), formatQuantity(cli["drum"]["r"].get<double>(), "px", 1));
+  EXPECT_EQ(results->text("centroid_px.x"), formatQuantity(cli["centroid_px"][0].get<double>(), "px", 2));
+  EXPECT_EQ(results->text("centroid_px.y"), formatQuantity(cli["centroid_px"][1].get<double>(), "px", 2));
+  EXPECT_EQ(results->text("angle_deg"), formatQuantity(cli["angle_deg"].get<double>(), "°", 2));
+  EXPECT_EQ(results->text("flowing_angle_deg"), formatQuantity(cli["flowing_angle_deg"].get<double>(), "°", 2));
+  EXPECT_EQ(results->text("fill_fraction"), formatQuantity(cli["fill_fraction"].get<double>() * 100, "%", 2));
+  EXPECT_EQ(results->text("bed_area_px"), formatQuantity(cli["bed_area_px"].get<double>(), "px²", 0));
+  if (cli.contains("froude")) {
+    EXPECT_NEAR(results->value("froude"), cli["froude"].get<double>(), 1e-12);
+  }
+
+  // The frame view shows the current frame with the detected drum, bed and surface.
+  auto* frame = view->findChild<DrumFrameView*>("drumFrame");
+  ASSERT_FALSE(frame->frame().isNull());
+  EXPECT_TRUE(frame->overlay().hasDrum);
+  EXPECT_NEAR(frame->overlay().drumRadius, cli["drum"]["r"].get<double>(), 1e-9);
+  EXPECT_FALSE(frame->overlay().bedMask.isNull());
+  EXPECT_GT(frame->overlay().surface.size(), 10);
+  EXPECT_TRUE(frame->overlay().centroid.has_value());
+
+  // The scrubber moves through the frames; the last frame is reachable.
+  auto* slider = view->findChild<QSlider*>("drumFrameSlider");
+  ASSERT_GT(slider->maximum(), 0);
+  slider->setValue(slider->maximum());
+  EXPECT_EQ(view->currentFrame(), slider->maximum());
+  EXPECT_TRUE(frame->overlay().caption.contains(QString::number(slider->maximum() + 1)));
+
+  view->setShowAverage(true);
+  EXPECT_FALSE(frame->frame().isNull());
+  EXPECT_TRUE(frame->overlay().caption.startsWith("Time average"));
+  ASSERT_TRUE(frame->overlay().centroid.has_value());
+  EXPECT_NEAR(frame->overlay().centroid->x(), cli["centroid_px"][0].get<double>(), 1e-9);
+  saveScreenshot(*window, "drum_view_average");
+
+  // Every plot exports as PNG and SVG and every table as CSV.
+  QTemporaryDir out;
+  const QStringList written = window->exportCurrentView(out.path());
+  EXPECT_EQ(written.size(), 2 * 2 + 2);
+  for (const QString& f : written) EXPECT_GT(QFileInfo(f).size(), 100) << f.toStdString();
+}
+
+TEST(DrumView, AFileThatIsNotAVideoGivesAnErrorNamingIt) {
+  app();
+  QTemporaryDir dir;
+  const QString path = dir.filePath("not_a_video.mp4");
+  QFile f(path);
+  ASSERT_TRUE(f.open(QIODevice::WriteOnly));
+  f.write("this is a text file, not footage\n");
+  f.close();
+  std::unique_ptr<MainWindow> window(createMainWindow());
+  window->show();
+  window->openPaths({path});
+  ASSERT_TRUE(waitUntil([&] { return !window->task().isRunning(); }));
+  QMessageBox* box = findErrorDialog();
+  ASSERT_NE(box, nullptr);
+  EXPECT_TRUE(box->text().contains("not_a_video.mp4")) << box->text().toStdString();
+  EXPECT_FALSE(box->informativeText().isEmpty());
+  saveScreenshot(*box, "drum_error_dialog");
+  box->close();
+  EXPECT_EQ(qobject_cast<DrumView*>(window->view("drum"))->recordingCount(), 0);
+}
+
+}  // namespace
+}  // namespace powdertwin::gui
