@@ -1,0 +1,203 @@
+#include "libanalysis/drum/BedMask.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <stdexcept>
+
+#include <opencv2/imgproc.hpp>
+
+namespace powdertwin::drum {
+namespace {
+
+// Otsu threshold over the pixels where mask != 0.
+int otsu(const cv::Mat& img, const cv::Mat& mask) {
+  std::array<double, 256> hist{};
+  double n = 0;
+  for (int y = 0; y < img.rows; ++y) {
+    const uchar* p = img.ptr<uchar>(y);
+    const uchar* m = mask.ptr<uchar>(y);
+    for (int x = 0; x < img.cols; ++x)
+      if (m[x]) {
+        hist[p[x]] += 1;
+        n += 1;
+      }
+  }
+  if (n == 0) return 128;
+  double sumAll = 0;
+  for (int i = 0; i < 256; ++i) sumAll += i * hist[static_cast<std::size_t>(i)];
+  double w0 = 0, sum0 = 0, best = -1;
+  int bestT = 128;
+  for (int t = 0; t < 256; ++t) {
+    w0 += hist[static_cast<std::size_t>(t)];
+    sum0 += t * hist[static_cast<std::size_t>(t)];
+    if (w0 == 0 || w0 == n) continue;
+    const double m0 = sum0 / w0, m1 = (sumAll - sum0) / (n - w0);
+    const double between = w0 * (n - w0) * (m0 - m1) * (m0 - m1);
+    if (between > best) {
+      best = between;
+      bestT = t;
+    }
+  }
+  return bestT;
+}
+
+// Least-squares plane a + b u + c v over the pixels of img where mask != 0 (every other pixel).
+cv::Vec3d fitPlane(const cv::Mat& img, const cv::Mat& mask) {
+  cv::Matx33d ata = cv::Matx33d::zeros();
+  cv::Vec3d atb(0, 0, 0);
+  double n = 0, sum = 0;
+  for (int y = 0; y < img.rows; y += 2) {
+    const uchar* p = img.ptr<uchar>(y);
+    const uchar* m = mask.ptr<uchar>(y);
+    for (int x = 0; x < img.cols; x += 2) {
+      if (!m[x]) continue;
+      const cv::Vec3d row(1.0, x, y);
+      ata += row * row.t();
+      atb += row * static_cast<double>(p[x]);
+      n += 1;
+      sum += p[x];
+    }
+  }
+  if (n < 60) return {n > 0 ? sum / n : 0.0, 0.0, 0.0};
+  cv::Vec3d s;
+  if (!cv::solve(ata, atb, s, cv::DECOMP_CHOLESKY)) return {sum / n, 0.0, 0.0};
+  return s;
+}
+
+}  // namespace
+
+BedModel calibrateBed(const cv::Mat& gray, const DrumGeometry& drum, const BedMaskOptions& options) {
+  if (gray.empty() || gray.type() != CV_8UC1) throw std::invalid_argument("calibrateBed: expected an 8-bit gray frame");
+  if (!drum.valid()) throw std::invalid_argument("calibrateBed: drum radius must be positive");
+  BedModel m;
+  m.drum = drum;
+  m.factor = std::max(1, static_cast<int>(std::ceil(2.0 * drum.r / options.maxWorkingDiameter)));
+  cv::Rect roi = drum.bounds(gray.size());
+  // Extend the crop to a multiple of the factor so INTER_AREA reduces by exact blocks.
+  const int k = m.factor;
+  auto grow = [&](int& pos, int& len, int limit) {
+    int want = (len + k - 1) / k * k;
+    int extra = want - len;
+    int before = std::min(pos, extra / 2);
+    pos -= before;
+    extra -= before;
+    int after = std::min(limit - (pos + len + before), extra);
+    len += before + after;
+    extra -= after;
+    if (extra > 0) {  // cannot grow: trim instead
+      len = len / k * k;
+    }
+  };
+  grow(roi.x, roi.width, gray.cols);
+  grow(roi.y, roi.height, gray.rows);
+  if (roi.width < 8 * k || roi.height < 8 * k) throw std::invalid_argument("drum circle lies (almost) outside the frame");
+  m.roi = roi;
+  m.workDrum = {(drum.cx - roi.x + 0.5) / k - 0.5, (drum.cy - roi.y + 0.5) / k - 0.5, drum.r / k};
+
+  const int W = roi.width / k, H = roi.height / k;
+  m.inside = cv::Mat::zeros(H, W, CV_8U);
+  for (int v = 0; v < H; ++v) {
+    uchar* p = m.inside.ptr<uchar>(v);
+    for (int u = 0; u < W; ++u) {
+      const double dx = u - m.workDrum.cx, dy = v - m.workDrum.cy;
+      if (dx * dx + dy * dy <= m.workDrum.r * m.workDrum.r) p[u] = 255;
+    }
+  }
+  m.insidePixels = cv::countNonZero(m.inside);
+  const int rad = std::max(1, static_cast<int>(std::lround(options.cleanRadius * m.workDrum.r)));
+  m.kernel = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * rad + 1, 2 * rad + 1));
+
+  m.threshold = cv::Mat(H, W, CV_8U, cv::Scalar(128));
+  cv::Mat work = workingImage(gray, m);
+
+  // Polarity: the bed lies in the lower part of the drum.
+  if (options.polarity == BedPolarity::Auto) {
+    double lo = 0, nlo = 0, up = 0, nup = 0;
+    for (int v = 0; v < H; ++v) {
+      const double dy = (v - m.workDrum.cy) / m.workDrum.r;
+      if (std::abs(dy) < 0.35) continue;
+      const uchar* p = work.ptr<uchar>(v);
+      const uchar* in = m.inside.ptr<uchar>(v);
+      for (int u = 0; u < W; ++u) {
+        if (!in[u]) continue;
+        if (dy > 0) {
+          lo += p[u];
+          nlo += 1;
+        } else {
+          up += p[u];
+          nup += 1;
+        }
+      }
+    }
+    m.darkBed = !(nlo > 0 && nup > 0) || lo / nlo <= up / nup;
+  } else {
+    m.darkBed = options.polarity == BedPolarity::DarkOnLight;
+  }
+
+  // Initial split, then refit the two brightness planes with the corrected threshold.
+  const int t0 = otsu(work, m.inside);
+  m.threshold.setTo(cv::Scalar(t0));
+  cv::Mat bed;
+  cv::compare(work, cv::Scalar(t0), bed, m.darkBed ? cv::CMP_LT : cv::CMP_GT);
+  cv::Mat core = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * rad + 3, 2 * rad + 3));
+  cv::Mat insideCore;
+  cv::erode(m.inside, insideCore, core);
+  for (int iter = 0; iter < 2; ++iter) {
+    cv::Mat bedCore, emptyCore, notBed;
+    cv::erode(bed, bedCore, core);
+    cv::bitwise_not(bed, notBed);
+    cv::erode(notBed, emptyCore, core);
+    cv::bitwise_and(bedCore, insideCore, bedCore);
+    cv::bitwise_and(emptyCore, insideCore, emptyCore);
+    const long nb = cv::countNonZero(bedCore), ne = cv::countNonZero(emptyCore);
+    if (nb < 60 || ne < 60) break;  // drum (almost) empty or full: keep the global threshold
+    const cv::Vec3d pb = fitPlane(work, bedCore), pe = fitPlane(work, emptyCore);
+    for (int v = 0; v < H; ++v) {
+      uchar* t = m.threshold.ptr<uchar>(v);
+      for (int u = 0; u < W; ++u) {
+        const double mid = 0.5 * (pb[0] + pe[0] + (pb[1] + pe[1]) * u + (pb[2] + pe[2]) * v);
+        t[u] = cv::saturate_cast<uchar>(mid);
+      }
+    }
+    if (std::abs((pb[0] + pb[1] * W / 2.0 + pb[2] * H / 2.0) - (pe[0] + pe[1] * W / 2.0 + pe[2] * H / 2.0)) < 4.0) {
+      m.threshold.setTo(cv::Scalar(t0));  // no contrast between the classes: plane fit meaningless
+      break;
+    }
+    cv::compare(work, m.threshold, bed, m.darkBed ? cv::CMP_LT : cv::CMP_GT);
+  }
+  return m;
+}
+
+cv::Mat workingImage(const cv::Mat& gray, const BedModel& m) {
+  if (gray.cols < m.roi.x + m.roi.width || gray.rows < m.roi.y + m.roi.height)
+    throw std::invalid_argument("frame smaller than the calibrated drum crop");
+  cv::Mat crop = gray(m.roi), work;
+  if (m.factor > 1)
+    cv::resize(crop, work, cv::Size(m.roi.width / m.factor, m.roi.height / m.factor), 0, 0, cv::INTER_AREA);
+  else
+    work = crop.clone();
+  cv::GaussianBlur(work, work, cv::Size(3, 3), 0.8);
+  return work;
+}
+
+cv::Mat segmentBed(const cv::Mat& gray, const BedModel& m) {
+  cv::Mat work = workingImage(gray, m);
+  cv::Mat bed;
+  cv::compare(work, m.threshold, bed, m.darkBed ? cv::CMP_LT : cv::CMP_GT);
+  cv::bitwise_and(bed, m.inside, bed);
+  cv::morphologyEx(bed, bed, cv::MORPH_OPEN, m.kernel);
+  cv::morphologyEx(bed, bed, cv::MORPH_CLOSE, m.kernel);
+  cv::bitwise_and(bed, m.inside, bed);
+  return bed;
+}
+
+cv::Mat maskToImage(const cv::Mat& workMask, const BedModel& m, cv::Size image) {
+  cv::Mat out = cv::Mat::zeros(image, workMask.type());
+  cv::Mat up;
+  cv::resize(workMask, up, m.roi.size(), 0, 0, cv::INTER_NEAREST);
+  up.copyTo(out(m.roi));
+  return out;
+}
+
+}  // namespace powdertwin::drum

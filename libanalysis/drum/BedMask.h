@@ -1,0 +1,56 @@
+#pragma once
+// Segmentation of the powder bed inside the drum.
+//
+// What is fixed for one camera set-up (crop, working scale, polarity, the illumination-corrected
+// threshold map) is estimated once from a reference frame (BedModel); each frame is then only
+// reduced, thresholded against the map and cleaned, which keeps the per-frame cost far below
+// the decoding cost.
+#include <opencv2/core.hpp>
+
+#include "libanalysis/drum/DrumGeometry.h"
+
+namespace powdertwin::drum {
+
+enum class BedPolarity { Auto, DarkOnLight, LightOnDark };
+
+struct BedMaskOptions {
+  BedPolarity polarity = BedPolarity::Auto;
+  // Frames whose drum is wider than this are reduced by an integer factor first (INTER_AREA).
+  int maxWorkingDiameter = 420;
+  // Radius of the morphological opening/closing that removes sensor specks and closes the gaps
+  // between rendered particles, in drum radii.
+  double cleanRadius = 0.012;
+};
+
+struct BedModel {
+  DrumGeometry drum;       // full-image pixels
+  cv::Rect roi;            // crop of the full image that holds the drum
+  int factor = 1;          // working pixel = factor x factor full pixels
+  bool darkBed = true;     // bed darker than the empty drum
+  DrumGeometry workDrum;   // the drum in working-image pixels
+  cv::Mat inside;          // CV_8U 255 inside the drum (working image)
+  cv::Mat threshold;       // CV_8U per-pixel threshold (working image)
+  cv::Mat kernel;          // cleaning structuring element
+  long insidePixels = 0;
+
+  // Working pixel centre -> full-image coordinates (origin at the top-left pixel's centre).
+  cv::Point2d toImage(double u, double v) const {
+    return {roi.x + (u + 0.5) * factor - 0.5, roi.y + (v + 0.5) * factor - 0.5};
+  }
+};
+
+// Estimates the bed model from one frame (8-bit gray): Otsu split inside the drum, then a
+// plane a + b x + c y fitted to the bed and to the empty drum separately, twice, so that a
+// linear illumination gradient does not move the threshold across the bed.
+BedModel calibrateBed(const cv::Mat& gray, const DrumGeometry& drum, const BedMaskOptions& options = {});
+
+// The crop of a frame reduced to the working scale (blurred lightly against sensor noise).
+cv::Mat workingImage(const cv::Mat& gray, const BedModel& model);
+
+// Bed mask of one frame in working-image pixels: CV_8U, 255 = powder.
+cv::Mat segmentBed(const cv::Mat& gray, const BedModel& model);
+
+// The mask in full-image pixels (nearest), for overlays and comparisons.
+cv::Mat maskToImage(const cv::Mat& workMask, const BedModel& model, cv::Size image);
+
+}  // namespace powdertwin::drum

@@ -1,0 +1,206 @@
+#include "libanalysis/drum/DrumAnalysis.h"
+
+#include <cmath>
+
+#include <opencv2/imgproc.hpp>
+
+#include "libanalysis/common/InputError.h"
+#include "libanalysis/drum/FroudeNumber.h"
+#include "powdertwin/Version.h"
+
+namespace powdertwin::drum {
+namespace {
+
+// Streams frames through the analysis; `pull` yields the next gray frame or false.
+DrumAnalysis runAnalysis(const std::function<bool(cv::Mat&)>& pull, long declared, const DrumAnalysisOptions& opt,
+                         const std::string& source) {
+  DrumAnalysis a;
+  a.source = source;
+  a.rpm = opt.rpm;
+  a.radiusM = opt.radiusM;
+  BedModel model;
+  cv::Mat gray, occ;  // occupancy accumulated in working pixels
+  while ((opt.maxFrames < 0 || a.frames < opt.maxFrames) && pull(gray)) {
+    if (a.frames == 0) {
+      a.imageSize = gray.size();
+      a.firstFrame = gray.clone();
+      a.drum = opt.drum ? *opt.drum : findDrum(gray, source);
+      if (!a.drum.valid() || !std::isfinite(a.drum.cx) || !std::isfinite(a.drum.cy) || !std::isfinite(a.drum.r))
+        throw InputError(source, "drum geometry must have finite centre and a radius > 0");
+      if (a.drum.cx + a.drum.r < 0 || a.drum.cy + a.drum.r < 0 || a.drum.cx - a.drum.r > gray.cols ||
+          a.drum.cy - a.drum.r > gray.rows)
+        throw InputError(source, "drum circle lies outside the " + std::to_string(gray.cols) + "x" +
+                                     std::to_string(gray.rows) + " frame");
+      try {
+        model = calibrateBed(gray, a.drum, opt.bed);
+      } catch (const std::invalid_argument& e) {
+        throw InputError(source, e.what());
+      }
+      a.darkBed = model.darkBed;
+      occ = cv::Mat::zeros(model.inside.size(), CV_32F);
+    } else if (gray.size() != a.imageSize) {
+      throw InputError(source, "frame " + std::to_string(a.frames) + " has a different size than frame 0");
+    }
+    const cv::Mat mask = segmentBed(gray, model);
+    cv::accumulate(mask, occ, mask);
+    FrameMeasurement fm;
+    fm.index = a.frames;
+    fm.moments = bedMoments(mask, model);
+    fm.surface = surfaceShape(freeSurfaceProfile(mask, model), a.drum, opt.windows);
+    a.perFrame.push_back(fm);
+    ++a.frames;
+    if (opt.progress && !opt.progress(a.frames, declared)) {
+      a.cancelled = true;
+      break;
+    }
+  }
+  if (a.frames == 0) throw InputError(source, "no frame could be decoded");
+
+  // Time averages.
+  double n = 0, ns = 0;
+  std::vector<double> angles;
+  for (const auto& f : a.perFrame) {
+    angles.push_back(f.surface.valid ? f.surface.angleDeg : std::numeric_limits<double>::quiet_NaN());
+    if (f.moments.valid()) {
+      n += 1;
+      a.centroidPx += f.moments.centroidPx;
+      a.centroidR += f.moments.centroidR;
+      a.bedAreaPx += f.moments.areaPx;
+      a.fillFraction += f.moments.fillFraction;
+    }
+    if (f.surface.valid) {
+      ns += 1;
+      a.angleDeg += f.surface.angleDeg;
+      a.flowingAngleDeg += std::isfinite(f.surface.flowingAngleDeg) ? f.surface.flowingAngleDeg : f.surface.angleDeg;
+      a.curvature += f.surface.curvature;
+      a.sShape += f.surface.sShape;
+      a.maxDeviationR += f.surface.maxDeviationR;
+    }
+  }
+  if (n > 0) {
+    a.centroidPx /= n;
+    a.centroidR /= n;
+    a.bedAreaPx /= n;
+    a.fillFraction /= n;
+  }
+  if (ns > 0) {
+    a.angleDeg /= ns;
+    a.flowingAngleDeg /= ns;
+    a.curvature /= ns;
+    a.sShape /= ns;
+    a.maxDeviationR /= ns;
+    double v = 0;
+    for (const auto& f : a.perFrame)
+      if (f.surface.valid) v += (f.surface.angleDeg - a.angleDeg) * (f.surface.angleDeg - a.angleDeg);
+    a.angleStdDeg = ns > 1 ? std::sqrt(v / (ns - 1)) : 0.0;
+  }
+  a.avalanches = detectAvalanches(angles, a.fps, opt.avalancheThresholdDeg);
+  if (opt.rpm && opt.radiusM) {
+    a.froude = froudeNumber(*opt.rpm, *opt.radiusM);
+    a.regime = flowRegime(*a.froude);
+  }
+  occ /= (255.0 * static_cast<double>(a.frames));
+  a.occupancy = cv::Mat::zeros(a.imageSize, CV_32F);
+  cv::Mat up;
+  cv::resize(occ, up, model.roi.size(), 0, 0, cv::INTER_NEAREST);
+  up.copyTo(a.occupancy(model.roi));
+  return a;
+}
+
+}  // namespace
+
+cv::Mat DrumAnalysis::meanMask() const {
+  cv::Mat m;
+  cv::compare(occupancy, 0.5, m, cv::CMP_GE);
+  return m;
+}
+
+DrumAnalysis analyzeDrum(const std::string& path, const DrumAnalysisOptions& options) {
+  FrameSource src(path);
+  DrumAnalysis a = runAnalysis([&](cv::Mat& g) { return src.next(g); }, src.declaredFrames(), options, path);
+  a.kind = src.kind();
+  a.fps = src.fps();
+  a.skippedFrames = a.cancelled || (options.maxFrames >= 0 && a.frames >= options.maxFrames) ? 0 : src.skippedFrames();
+  // Avalanche frequency needs the frame rate, known only now.
+  a.avalanches = detectAvalanches([&] {
+    std::vector<double> ang;
+    for (const auto& f : a.perFrame) ang.push_back(f.surface.valid ? f.surface.angleDeg : std::nan(""));
+    return ang;
+  }(), a.fps, options.avalancheThresholdDeg);
+  return a;
+}
+
+DrumAnalysis analyzeFrames(const std::vector<cv::Mat>& gray, double fps, const DrumAnalysisOptions& options,
+                           const std::string& source) {
+  std::size_t i = 0;
+  DrumAnalysis a = runAnalysis(
+      [&](cv::Mat& g) {
+        if (i >= gray.size()) return false;
+        g = gray[i].type() == CV_8UC1 ? gray[i] : toGray8(gray[i]);
+        ++i;
+        return true;
+      },
+      static_cast<long>(gray.size()), options, source);
+  a.kind = gray.size() == 1 ? SourceKind::Image : SourceKind::ImageSequence;
+  a.fps = fps;
+  std::vector<double> ang;
+  for (const auto& f : a.perFrame) ang.push_back(f.surface.valid ? f.surface.angleDeg : std::nan(""));
+  a.avalanches = detectAvalanches(ang, fps, options.avalancheThresholdDeg);
+  return a;
+}
+
+double bedExpansion(const DrumAnalysis& run, const DrumAnalysis& reference) {
+  if (!(reference.fillFraction > 0)) throw std::invalid_argument("reference run has no bed (fill fraction 0)");
+  return run.fillFraction / reference.fillFraction - 1.0;
+}
+
+nlohmann::json toJson(const DrumAnalysis& a, bool perFrame) {
+  using nlohmann::json;
+  auto num = [](double v) { return std::isfinite(v) ? json(v) : json(nullptr); };
+  json j;
+  j["source"] = a.source;
+  j["kind"] = a.kind == SourceKind::Video ? "video" : a.kind == SourceKind::ImageSequence ? "image_sequence" : "image";
+  j["version"] = powdertwin::kVersion;
+  j["image"] = {{"width", a.imageSize.width}, {"height", a.imageSize.height}};
+  j["frames"] = a.frames;
+  j["skipped_frames"] = a.skippedFrames;
+  j["fps"] = a.fps;
+  j["drum"] = {{"cx", a.drum.cx}, {"cy", a.drum.cy}, {"r", a.drum.r}};
+  j["bed_polarity"] = a.darkBed ? "dark_on_light" : "light_on_dark";
+  j["centroid_px"] = {a.centroidPx.x, a.centroidPx.y};
+  j["centroid_r"] = {a.centroidR.x, a.centroidR.y};
+  j["bed_area_px"] = a.bedAreaPx;
+  j["fill_fraction"] = a.fillFraction;
+  j["angle_deg"] = num(a.angleDeg);
+  j["angle_std_deg"] = num(a.angleStdDeg);
+  j["flowing_angle_deg"] = num(a.flowingAngleDeg);
+  j["surface"] = {{"curvature", a.curvature}, {"s_shape", a.sShape}, {"max_deviation_r", a.maxDeviationR}};
+  json av = {{"count", a.avalanches.count()},
+             {"frequency_hz", a.avalanches.frequencyHz},
+             {"mean_amplitude_deg", a.avalanches.meanAmplitudeDeg},
+             {"threshold_deg", a.avalanches.thresholdDeg}};
+  j["avalanches"] = av;
+  if (a.rpm) j["rpm"] = *a.rpm;
+  if (a.radiusM) {
+    j["radius_mm"] = *a.radiusM * 1e3;
+    j["centroid_mm"] = {a.centroidR.x * *a.radiusM * 1e3, a.centroidR.y * *a.radiusM * 1e3};
+  }
+  if (a.froude) {
+    j["froude"] = *a.froude;
+    j["regime"] = a.regime;
+  }
+  if (perFrame) {
+    json frames = json::array();
+    for (const auto& f : a.perFrame)
+      frames.push_back({{"index", f.index},
+                        {"centroid_px", {f.moments.centroidPx.x, f.moments.centroidPx.y}},
+                        {"bed_area_px", f.moments.areaPx},
+                        {"fill_fraction", f.moments.fillFraction},
+                        {"angle_deg", f.surface.valid ? num(f.surface.angleDeg) : json(nullptr)},
+                        {"flowing_angle_deg", f.surface.valid ? num(f.surface.flowingAngleDeg) : json(nullptr)}});
+    j["per_frame"] = frames;
+  }
+  return j;
+}
+
+}  // namespace powdertwin::drum

@@ -1,0 +1,52 @@
+#include "libanalysis/drum/DrumComparison.h"
+
+#include <cmath>
+
+#include <opencv2/imgproc.hpp>
+
+namespace powdertwin::drum {
+
+cv::Mat simulationMaskOnExperiment(const DrumAnalysis& e, const DrumAnalysis& s) {
+  const cv::Mat sim = s.meanMask();
+  if (e.imageSize == s.imageSize && std::abs(e.drum.cx - s.drum.cx) < 0.25 && std::abs(e.drum.cy - s.drum.cy) < 0.25 &&
+      std::abs(e.drum.r - s.drum.r) < 0.25)
+    return sim;
+  // Similarity transform taking the simulation's drum circle onto the experiment's.
+  const double k = e.drum.r / s.drum.r;
+  cv::Matx23d A(k, 0, e.drum.cx - k * s.drum.cx, 0, k, e.drum.cy - k * s.drum.cy);
+  cv::Mat out;
+  cv::warpAffine(sim, out, A, e.imageSize, cv::INTER_NEAREST, cv::BORDER_CONSTANT, cv::Scalar(0));
+  return out;
+}
+
+DrumComparison compareDrums(const DrumAnalysis& e, const DrumAnalysis& s) {
+  DrumComparison c;
+  c.experimentPx = e.centroidPx;
+  c.simulationPx = s.centroidPx;
+  auto pct = [](double sim, double exp) { return exp != 0 ? (sim - exp) / exp * 100.0 : std::nan(""); };
+  c.deviationPercent = {pct(s.centroidPx.x, e.centroidPx.x), pct(s.centroidPx.y, e.centroidPx.y)};
+  c.shiftR = s.centroidR - e.centroidR;
+  cv::Mat diff;
+  cv::bitwise_xor(e.meanMask(), simulationMaskOnExperiment(e, s), diff);
+  c.mismatchAreaPx = cv::countNonZero(diff);
+  c.mismatchFraction = c.mismatchAreaPx / (M_PI * e.drum.r * e.drum.r);
+  c.angleDifferenceDeg = s.angleDeg - e.angleDeg;
+  c.flowingAngleDifferenceDeg = s.flowingAngleDeg - e.flowingAngleDeg;
+  c.expansionDifference = e.fillFraction > 0 ? s.fillFraction / e.fillFraction - 1.0 : std::nan("");
+  return c;
+}
+
+nlohmann::json toJson(const DrumComparison& c) {
+  auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
+  return {{"experiment_centroid_px", {c.experimentPx.x, c.experimentPx.y}},
+          {"simulation_centroid_px", {c.simulationPx.x, c.simulationPx.y}},
+          {"centroid_deviation_percent", {num(c.deviationPercent.x), num(c.deviationPercent.y)}},
+          {"centroid_shift_r", {c.shiftR.x, c.shiftR.y}},
+          {"mismatch_area_px", c.mismatchAreaPx},
+          {"mismatch_fraction", c.mismatchFraction},
+          {"angle_difference_deg", num(c.angleDifferenceDeg)},
+          {"flowing_angle_difference_deg", num(c.flowingAngleDifferenceDeg)},
+          {"expansion_difference", num(c.expansionDifference)}};
+}
+
+}  // namespace powdertwin::drum

@@ -1,0 +1,241 @@
+#include "libanalysis/drum/DrumGeometry.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgproc.hpp>
+#include <sstream>
+
+#include "libanalysis/common/InputError.h"
+#include "libdem/io/AtomicFile.h"
+#include "powdertwin/Version.h"
+
+namespace powdertwin::drum {
+
+cv::Rect DrumGeometry::bounds(cv::Size image) const {
+  const int x0 = std::max(0, static_cast<int>(std::floor(cx - r)));
+  const int y0 = std::max(0, static_cast<int>(std::floor(cy - r)));
+  const int x1 = std::min(image.width, static_cast<int>(std::ceil(cx + r)) + 1);
+  const int y1 = std::min(image.height, static_cast<int>(std::ceil(cy + r)) + 1);
+  return {x0, y0, std::max(0, x1 - x0), std::max(0, y1 - y0)};
+}
+
+namespace {
+
+DrumGeometry kasaFit(const std::vector<cv::Point2d>& pts) {
+  // x² + y² + D x + E y + F = 0, linear in D, E, F.
+  cv::Mat A(static_cast<int>(pts.size()), 3, CV_64F), b(static_cast<int>(pts.size()), 1, CV_64F);
+  for (int i = 0; i < A.rows; ++i) {
+    const auto& p = pts[static_cast<std::size_t>(i)];
+    A.at<double>(i, 0) = p.x;
+    A.at<double>(i, 1) = p.y;
+    A.at<double>(i, 2) = 1.0;
+    b.at<double>(i) = -(p.x * p.x + p.y * p.y);
+  }
+  cv::Mat s;
+  if (!cv::solve(A, b, s, cv::DECOMP_SVD)) return {};
+  const double cx = -s.at<double>(0) / 2, cy = -s.at<double>(1) / 2;
+  const double r2 = cx * cx + cy * cy - s.at<double>(2);
+  return r2 > 0 ? DrumGeometry{cx, cy, std::sqrt(r2)} : DrumGeometry{};
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::nth_element(v.begin(), v.begin() + static_cast<long>(v.size() / 2), v.end());
+  return v[v.size() / 2];
+}
+
+double sampleBilinear(const cv::Mat& g, double x, double y) {
+  const int x0 = static_cast<int>(std::floor(x)), y0 = static_cast<int>(std::floor(y));
+  if (x0 < 0 || y0 < 0 || x0 + 1 >= g.cols || y0 + 1 >= g.rows) return -1.0;
+  const double fx = x - x0, fy = y - y0;
+  const float* r0 = g.ptr<float>(y0);
+  const float* r1 = g.ptr<float>(y0 + 1);
+  return (1 - fy) * ((1 - fx) * r0[x0] + fx * r0[x0 + 1]) + fy * ((1 - fx) * r1[x0] + fx * r1[x0 + 1]);
+}
+
+}  // namespace
+
+DrumGeometry fitCircle(const std::vector<cv::Point2d>& points) {
+  std::vector<cv::Point2d> pts = points;
+  DrumGeometry c;
+  for (int iter = 0; iter < 6 && pts.size() >= 3; ++iter) {
+    c = kasaFit(pts);
+    if (!c.valid()) return c;
+    std::vector<double> res;
+    res.reserve(pts.size());
+    for (const auto& p : pts) res.push_back(std::abs(std::hypot(p.x - c.cx, p.y - c.cy) - c.r));
+    const double mad = std::max(median(res), 0.05);
+    std::vector<cv::Point2d> kept;
+    for (std::size_t i = 0; i < pts.size(); ++i)
+      if (res[i] <= 3.0 * 1.4826 * mad) kept.push_back(pts[i]);
+    if (kept.size() == pts.size() || kept.size() < 3) break;
+    pts.swap(kept);
+  }
+  return c;
+}
+
+DrumGeometry findDrum(const cv::Mat& gray, const std::string& source) {
+  if (gray.empty() || gray.type() != CV_8UC1) throw InputError(source, "empty frame, cannot find the drum");
+  // Hough on a copy about 400 px across: enough for a first guess and cheap.
+  const double shrink = std::max(1.0, std::max(gray.cols, gray.rows) / 400.0);
+  cv::Mat small;
+  cv::resize(gray, small, cv::Size(), 1.0 / shrink, 1.0 / shrink, cv::INTER_AREA);
+  cv::GaussianBlur(small, small, cv::Size(5, 5), 1.5);
+  const int minSide = std::min(small.cols, small.rows);
+  std::vector<cv::Vec3f> circles;
+  cv::HoughCircles(small, circles, cv::HOUGH_GRADIENT, 1.0, minSide, 80, 30, minSide / 5,
+                   static_cast<int>(0.6 * std::max(small.cols, small.rows)));
+  if (circles.empty())
+    cv::HoughCircles(small, circles, cv::HOUGH_GRADIENT, 1.0, minSide, 40, 18, minSide / 5,
+                     static_cast<int>(0.6 * std::max(small.cols, small.rows)));
+  if (circles.empty())
+    throw InputError(source, "no drum (circular rim) found in the frame; give --drum cx,cy,r or --calibration");
+  DrumGeometry guess{(circles[0][0] + 0.5) * shrink - 0.5, (circles[0][1] + 0.5) * shrink - 0.5,
+                     circles[0][2] * shrink};
+
+  // Refine on the full image. The rim is taken to be the image's strongest circular edge where
+  // the empty drum meets the wall (true for back-lit and front-lit drums alike); along each ray
+  // the strongest edge of that sign near the guessed radius is located to a sub-sample.
+  cv::Mat f;
+  gray.convertTo(f, CV_32F);
+  cv::GaussianBlur(f, f, cv::Size(0, 0), std::max(1.0, 0.5 * shrink));
+  const int rays = 720;
+  // The Hough circle may be the wall's outer edge: search mostly inward of it.
+  const double band = std::max(4.0, 0.12 * guess.r) + 2.0 * shrink, stepR = 0.5;
+  const double searchCentre = guess.r - 0.5 * band;
+  const int n = static_cast<int>(2 * band / stepR) + 1;
+  struct RayEdge {
+    double pos[2] = {0, 0};  // radius of the strongest falling / rising edge (outward)
+    double strength[2] = {0, 0};
+    double ux = 0, uy = 0;
+  };
+  std::vector<RayEdge> rayEdges;
+  std::vector<double> prof(static_cast<std::size_t>(n));
+  auto edgesOnRay = [&](double r0, double halfBand, double ux, double uy, RayEdge& e) {
+    const int m = static_cast<int>(2 * halfBand / stepR) + 1;
+    if (static_cast<int>(prof.size()) < m) prof.resize(static_cast<std::size_t>(m));
+    for (int i = 0; i < m; ++i) {
+      const double rr = r0 - halfBand + i * stepR;
+      prof[static_cast<std::size_t>(i)] = sampleBilinear(f, guess.cx + rr * ux, guess.cy + rr * uy);
+      if (prof[static_cast<std::size_t>(i)] < 0) return false;
+    }
+    auto d = [&](int i) { return prof[static_cast<std::size_t>(i + 1)] - prof[static_cast<std::size_t>(i - 1)]; };
+    for (int sgn = 0; sgn < 2; ++sgn) {
+      int best = -1;
+      double bestG = 0;
+      for (int i = 1; i + 1 < m; ++i) {
+        const double g = sgn == 0 ? -d(i) : d(i);
+        if (g > bestG) {
+          bestG = g;
+          best = i;
+        }
+      }
+      if (best < 2 || best > m - 3) continue;
+      auto gAt = [&](int i) { return sgn == 0 ? -d(i) : d(i); };
+      const double gm = gAt(best - 1), g0 = gAt(best), gp = gAt(best + 1);
+      const double den = gm - 2 * g0 + gp;
+      const double off = std::abs(den) > 1e-9 ? std::clamp(0.5 * (gm - gp) / den, -0.5, 0.5) : 0.0;
+      e.pos[sgn] = r0 - halfBand + (best + off) * stepR;
+      e.strength[sgn] = bestG;
+    }
+    return true;
+  };
+  for (int k = 0; k < rays; ++k) {
+    const double th = 2 * CV_PI * k / rays;
+    RayEdge e;
+    e.ux = std::cos(th);
+    e.uy = std::sin(th);
+    if (edgesOnRay(searchCentre, band, e.ux, e.uy, e)) rayEdges.push_back(e);
+  }
+  if (rayEdges.size() < 40) return guess;
+  auto percentile = [](std::vector<double> v, double q) {
+    std::sort(v.begin(), v.end());
+    return v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1))];
+  };
+  // The upper part of the drum is empty (the bed lies low): its rays tell the sign and the
+  // strength of the inner rim edge. Elsewhere an edge of that sign and similar strength counts.
+  std::vector<double> s0, s1;
+  for (const auto& e : rayEdges)
+    if (e.uy < -0.6) {
+      s0.push_back(e.strength[0]);
+      s1.push_back(e.strength[1]);
+    }
+  if (s0.size() < 20) return guess;
+  const double p0 = percentile(s0, 0.5), p1 = percentile(s1, 0.5);
+  const int sgn = p0 >= p1 ? 0 : 1;  // 0: interior brighter than the wall
+  const double keep = 0.7 * std::max(p0, p1);
+  std::vector<cv::Point2d> pts;
+  for (const auto& e : rayEdges)
+    if (e.uy < -0.5 && e.strength[sgn] >= keep)  // first fit: the empty upper arc only
+      pts.emplace_back(guess.cx + e.pos[sgn] * e.ux, guess.cy + e.pos[sgn] * e.uy);
+  if (pts.size() < 20) return guess;
+  DrumGeometry fit = fitCircle(pts);
+  if (!fit.valid() || std::hypot(fit.cx - guess.cx, fit.cy - guess.cy) > 0.1 * guess.r ||
+      std::abs(fit.r - guess.r) > 0.2 * guess.r)
+    return guess;
+  // Then all the way round, in a narrow band about the last fit (the wall's outer edge and the
+  // bed surface lie outside it).
+  for (int pass = 0; pass < 2; ++pass) {
+    pts.clear();
+    for (int k = 0; k < rays; ++k) {
+      const double th = 2 * CV_PI * k / rays;
+      RayEdge e;
+      e.ux = std::cos(th);
+      e.uy = std::sin(th);
+      const double ox = fit.cx - guess.cx, oy = fit.cy - guess.cy;
+      // radius along this ray (from the guess centre) at which the fitted circle lies
+      const double b = ox * e.ux + oy * e.uy, c = ox * ox + oy * oy - fit.r * fit.r;
+      const double r0 = b + std::sqrt(std::max(0.0, b * b - c));
+      if (edgesOnRay(r0, 3.0 + shrink, e.ux, e.uy, e) && e.strength[sgn] >= keep)
+        pts.emplace_back(guess.cx + e.pos[sgn] * e.ux, guess.cy + e.pos[sgn] * e.uy);
+    }
+    if (pts.size() >= 20) {
+      const DrumGeometry again = fitCircle(pts);
+      if (again.valid() && std::hypot(again.cx - fit.cx, again.cy - fit.cy) < 0.05 * fit.r) fit = again;
+    }
+  }
+  return fit;
+}
+
+DrumGeometry loadDrumCalibration(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) throw InputError(file.string(), "cannot open drum calibration");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(ss.str());
+  } catch (const nlohmann::json::parse_error& e) {
+    // byte offset -> line/column
+    const std::string text = ss.str();
+    std::size_t line = 1, col = 1;
+    for (std::size_t i = 0; i < std::min<std::size_t>(e.byte ? e.byte - 1 : 0, text.size()); ++i) {
+      if (text[i] == '\n') {
+        ++line;
+        col = 1;
+      } else {
+        ++col;
+      }
+    }
+    throw InputError(file.string(), line, col, "invalid JSON in drum calibration");
+  }
+  DrumGeometry d;
+  for (auto [key, dst] : {std::pair{"cx", &d.cx}, std::pair{"cy", &d.cy}, std::pair{"r", &d.r}}) {
+    if (!j.contains(key) || !j[key].is_number())
+      throw InputError(file.string(), std::string("drum calibration lacks the number \"") + key + "\" (pixels)");
+    *dst = j[key].get<double>();
+  }
+  if (!std::isfinite(d.cx) || !std::isfinite(d.cy) || !(d.r > 0) || !std::isfinite(d.r))
+    throw InputError(file.string(), "drum calibration needs finite cx, cy and r > 0 (pixels)");
+  return d;
+}
+
+void saveDrumCalibration(const std::filesystem::path& file, const DrumGeometry& drum) {
+  nlohmann::json j = {
+      {"cx", drum.cx}, {"cy", drum.cy}, {"r", drum.r}, {"units", "px"}, {"version", powdertwin::kVersion}};
+  writeTextAtomically(file, j.dump(2) + "\n");
+}
+
+}  // namespace powdertwin::drum

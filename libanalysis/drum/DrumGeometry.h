@@ -1,0 +1,34 @@
+#pragma once
+// The drum's inner circle in an image: centre (cx, cy) and radius r in pixels, with the image's
+// origin at the centre of its top-left pixel, x to the right, y down (OpenCV's convention).
+#include <filesystem>
+#include <string>
+
+#include <opencv2/core.hpp>
+
+namespace powdertwin::drum {
+
+struct DrumGeometry {
+  double cx = 0.0;
+  double cy = 0.0;
+  double r = 0.0;
+
+  bool valid() const { return r > 0.0; }
+  // Bounding box of the circle, clipped to an image of the given size.
+  cv::Rect bounds(cv::Size image) const;
+};
+
+// Finds the inner circle of the drum in a gray frame: a Hough search on a reduced copy gives a
+// first guess, then the rim edge is located along 720 rays and a circle fitted to it with
+// outliers (rays where bed and wall have the same brightness) rejected. Throws InputError
+// (naming `source`) when no circle is found.
+DrumGeometry findDrum(const cv::Mat& gray, const std::string& source = "<image>");
+
+// Least-squares circle through points (algebraic fit, then iteratively trimmed at 3 MADs).
+DrumGeometry fitCircle(const std::vector<cv::Point2d>& points);
+
+// Calibration files: {"cx": .., "cy": .., "r": ..} in pixels (other keys ignored).
+DrumGeometry loadDrumCalibration(const std::filesystem::path& file);
+void saveDrumCalibration(const std::filesystem::path& file, const DrumGeometry& drum);
+
+}  // namespace powdertwin::drum

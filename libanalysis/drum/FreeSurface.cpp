@@ -1,0 +1,106 @@
+#include "libanalysis/drum/FreeSurface.h"
+
+#include <cmath>
+#include <limits>
+
+#include <opencv2/imgproc.hpp>
+
+namespace powdertwin::drum {
+
+SurfaceProfile freeSurfaceProfile(const cv::Mat& workMask, const BedModel& model) {
+  SurfaceProfile p;
+  if (workMask.empty()) return p;
+  cv::Mat labels, stats, centroids;
+  const int n = cv::connectedComponentsWithStats(workMask, labels, stats, centroids, 8, CV_32S);
+  if (n < 2) return p;
+  int best = 1;
+  for (int i = 2; i < n; ++i)
+    if (stats.at<int>(i, cv::CC_STAT_AREA) > stats.at<int>(best, cv::CC_STAT_AREA)) best = i;
+  const int W = labels.cols;
+  std::vector<int> top(static_cast<std::size_t>(W), -1);
+  int remaining = W;
+  for (int v = 0; v < labels.rows && remaining > 0; ++v) {
+    const int* row = labels.ptr<int>(v);
+    for (int u = 0; u < W; ++u)
+      if (row[u] == best && top[static_cast<std::size_t>(u)] < 0) {
+        top[static_cast<std::size_t>(u)] = v;
+        --remaining;
+      }
+  }
+  const DrumGeometry& d = model.workDrum;
+  for (int u = 0; u < W; ++u) {
+    const int v = top[static_cast<std::size_t>(u)];
+    if (v < 0) continue;
+    // Top pixel on the rim: the bed does not reach the free surface in this column.
+    if (std::hypot(u - d.cx, v - 0.5 - d.cy) >= d.r - 1.0) continue;
+    const cv::Point2d pt = model.toImage(u, v - 0.5);
+    p.x.push_back(pt.x);
+    p.y.push_back(pt.y);
+  }
+  return p;
+}
+
+double profileAngleDeg(const SurfaceProfile& profile, double cx, double halfWidth) {
+  double n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
+  for (std::size_t i = 0; i < profile.x.size(); ++i) {
+    const double x = profile.x[i] - cx;
+    if (std::abs(x) > halfWidth) continue;
+    n += 1;
+    sx += x;
+    sy += profile.y[i];
+    sxx += x * x;
+    sxy += x * profile.y[i];
+  }
+  const double den = n * sxx - sx * sx;
+  if (n < 3 || den <= 0) return std::numeric_limits<double>::quiet_NaN();
+  const double slope = (n * sxy - sx * sy) / den;  // dy/dx, y down
+  return std::atan(slope) * 180.0 / CV_PI;
+}
+
+SurfaceShape surfaceShape(const SurfaceProfile& profile, const DrumGeometry& drum, const SurfaceWindows& w) {
+  SurfaceShape s;
+  const double angle = profileAngleDeg(profile, drum.cx, w.angleWindow * drum.r);
+  if (!std::isfinite(angle)) return s;
+  s.valid = true;
+  s.angleDeg = angle;
+  s.flowingAngleDeg = profileAngleDeg(profile, drum.cx, w.flowingChord * drum.r);
+  // Line over the angle window for the deviation measure.
+  {
+    double n = 0, sx = 0, sy = 0;
+    for (std::size_t i = 0; i < profile.x.size(); ++i)
+      if (std::abs(profile.x[i] - drum.cx) <= w.angleWindow * drum.r) {
+        n += 1;
+        sx += profile.x[i] - drum.cx;
+        sy += profile.y[i];
+      }
+    s.columns = static_cast<int>(n);
+    const double slope = std::tan(angle * CV_PI / 180.0), icpt = (sy - slope * sx) / n;
+    for (std::size_t i = 0; i < profile.x.size(); ++i) {
+      const double x = profile.x[i] - drum.cx;
+      if (std::abs(x) > w.angleWindow * drum.r) continue;
+      const double dist = std::abs(profile.y[i] - (icpt + slope * x)) / std::sqrt(1 + slope * slope);
+      s.maxDeviationR = std::max(s.maxDeviationR, dist / drum.r);
+    }
+  }
+  // Cubic in drum radii by least squares.
+  cv::Matx44d ata = cv::Matx44d::zeros();
+  cv::Vec4d atb(0, 0, 0, 0);
+  int m = 0;
+  for (std::size_t i = 0; i < profile.x.size(); ++i) {
+    const double u = (profile.x[i] - drum.cx) / drum.r;
+    if (std::abs(u) > w.shapeWindow) continue;
+    const double h = (drum.cy - profile.y[i]) / drum.r;
+    const cv::Vec4d row(1, u, u * u, u * u * u);
+    ata += row * row.t();
+    atb += row * h;
+    ++m;
+  }
+  cv::Vec4d c;
+  if (m >= 8 && cv::solve(ata, atb, c, cv::DECOMP_SVD)) {
+    s.curvature = c[2];
+    s.sShape = c[3];
+  }
+  return s;
+}
+
+}  // namespace powdertwin::drum

@@ -1,0 +1,94 @@
+// Experiment versus simulation deviations and the overlay picture.
+#include <gtest/gtest.h>
+
+#include "libanalysis/drum/DrumComparison.h"
+#include "libanalysis/drum/DrumOverlay.h"
+#include "tests/libanalysis/drum/SyntheticDrum.h"
+
+using namespace powdertwin::drum;
+
+namespace {
+
+DrumAnalysis analyse(const drumtest::Bed& bed, const drumtest::Look& look = {}) {
+  DrumAnalysisOptions opt;
+  opt.drum = DrumGeometry{bed.cx, bed.cy, bed.r};
+  return analyzeFrames({drumtest::drawFrame(bed, look)}, 0.0, opt);
+}
+
+// Pixels (centres) where exactly one of the two analytic beds lies.
+double trueMismatch(const drumtest::Bed& a, const drumtest::Bed& b) {
+  const double ha = drumtest::surfaceOffset(a.r, a.fill), hb = drumtest::surfaceOffset(b.r, b.fill);
+  const cv::Point2d na = drumtest::normal(a.angleDeg), nb = drumtest::normal(b.angleDeg);
+  double n = 0;
+  for (int y = 0; y < 400; ++y)
+    for (int x = 0; x < 400; ++x) {
+      const double px = x - a.cx, py = y - a.cy;
+      if (px * px + py * py > a.r * a.r) continue;
+      n += ((px * na.x + py * na.y >= ha) != (px * nb.x + py * nb.y >= hb)) ? 1 : 0;
+    }
+  return n;
+}
+
+}  // namespace
+
+TEST(DrumComparison, IdenticalBedsDoNotDiffer) {
+  drumtest::Bed bed;
+  const DrumAnalysis e = analyse(bed);
+  const DrumComparison c = compareDrums(e, e);
+  EXPECT_DOUBLE_EQ(c.deviationPercent.x, 0.0);
+  EXPECT_DOUBLE_EQ(c.mismatchAreaPx, 0.0);
+  EXPECT_DOUBLE_EQ(c.angleDifferenceDeg, 0.0);
+  EXPECT_DOUBLE_EQ(c.expansionDifference, 0.0);
+}
+
+TEST(DrumComparison, SteeperAndFullerSimulation) {
+  drumtest::Bed exp, sim;
+  exp.angleDeg = 30;
+  sim.angleDeg = 40;
+  sim.fill = 0.55;
+  drumtest::Look noisy;
+  noisy.noise = 6;
+  noisy.gradient = 0.2;
+  const DrumAnalysis e = analyse(exp, noisy), s = analyse(sim);
+  const DrumComparison c = compareDrums(e, s);
+  const cv::Point2d te = drumtest::trueCentroid(exp), ts = drumtest::trueCentroid(sim);
+  EXPECT_NEAR(c.deviationPercent.x, (ts.x - te.x) / te.x * 100, 0.6);
+  EXPECT_NEAR(c.deviationPercent.y, (ts.y - te.y) / te.y * 100, 0.6);
+  EXPECT_NEAR(c.shiftR.x, (ts.x - te.x) / exp.r, 1.5 / exp.r);
+  EXPECT_NEAR(c.angleDifferenceDeg, 10.0, 1.0);
+  EXPECT_NEAR(c.expansionDifference, 0.55 / 0.5 - 1, 0.02);
+  const double tm = trueMismatch(exp, sim);
+  EXPECT_NEAR(c.mismatchAreaPx, tm, 0.03 * tm + 50);
+}
+
+TEST(DrumComparison, DifferentCamerasAreMappedOntoTheExperimentDrum) {
+  drumtest::Bed exp, sim;
+  exp.angleDeg = 32;
+  sim = exp;
+  sim.cx = 180.0;
+  sim.cy = 210.0;
+  sim.r = 150.0;  // same bed, seen by another camera
+  const DrumComparison c = compareDrums(analyse(exp), analyse(sim));
+  EXPECT_LT(c.mismatchFraction, 0.01);
+  EXPECT_NEAR(c.shiftR.x, 0.0, 0.01);
+  EXPECT_NEAR(c.shiftR.y, 0.0, 0.01);
+  EXPECT_NEAR(c.angleDifferenceDeg, 0.0, 1.0);
+}
+
+TEST(DrumOverlay, ColoursFollowThePaper) {
+  drumtest::Bed exp, sim;
+  exp.angleDeg = 20;
+  sim.angleDeg = 45;
+  const DrumAnalysis e = analyse(exp), s = analyse(sim);
+  const cv::Mat img = overlayBeds(e.meanMask(), s.meanMask(), e.drum);
+  ASSERT_EQ(img.type(), CV_8UC3);
+  // Deep in both beds: black. Upper left inside the steeper simulated bed only: black.
+  // Right of centre just below the experiment's surface but above the simulation's: light gray.
+  EXPECT_EQ(img.at<cv::Vec3b>(330, 200), cv::Vec3b(0, 0, 0));
+  EXPECT_EQ(img.at<cv::Vec3b>(150, 70), cv::Vec3b(0, 0, 0));
+  EXPECT_EQ(img.at<cv::Vec3b>(280, 320), cv::Vec3b(200, 200, 200));
+  EXPECT_EQ(img.at<cv::Vec3b>(60, 200), cv::Vec3b(255, 255, 255));  // empty drum
+  const cv::Mat three = sideBySide(e.firstFrame, e.meanMask(), s.firstFrame, s.meanMask(), e.drum);
+  EXPECT_EQ(three.cols, 3 * img.cols);
+  EXPECT_EQ(three.rows, img.rows);
+}
