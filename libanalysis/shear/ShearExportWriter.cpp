@@ -172,12 +172,15 @@ std::string writeShearPointsTable(const std::vector<ShearPoints>& loci, const Sh
   const bool de = w.german();
   const double sf = stressFactor(s.stressUnit);
   const int sd = s.stressUnit == "Pa" ? 1 : 4;
+  // Latin-1 has no Greek letters: such files spell them out.
+  const bool greek = s.encoding != ExportStyle::Encoding::Latin1;
+  const std::string sg = greek ? "σ" : "sigma", ta = greek ? "τ" : "tau";
   w.cell(de ? "Messung" : "Test");
-  w.cell((de ? "σ_an" : "σ_pre") + w.unit(s.stressUnit));
-  w.cell((de ? "τ_an" : "τ_pre") + w.unit(s.stressUnit));
-  w.cell((de ? "σ_ab" : "σ_sh") + w.unit(s.stressUnit));
-  w.cell((de ? "τ_ab" : "τ_sh") + w.unit(s.stressUnit));
-  w.cell((de ? "τ_ab,st" : "τ_steady") + w.unit(s.stressUnit));
+  w.cell(sg + (de ? "_an" : "_pre") + w.unit(s.stressUnit));
+  w.cell(ta + (de ? "_an" : "_pre") + w.unit(s.stressUnit));
+  w.cell(sg + (de ? "_ab" : "_sh") + w.unit(s.stressUnit));
+  w.cell(ta + (de ? "_ab" : "_sh") + w.unit(s.stressUnit));
+  w.cell(ta + (de ? "_ab,st" : "_steady") + w.unit(s.stressUnit));
   w.endLine();
   for (std::size_t l = 0; l < loci.size(); ++l) {
     for (const auto& p : loci[l].points) {

@@ -17,6 +17,7 @@ struct ShearToFailure {
   double tauSteady = 0.0;  // the steady shear stress after the peak, Pa (0 when unknown)
   bool hasSteady = false;
   double timePeak = 0.0;   // s since the start of the series (0 when unknown)
+  double timeSteady = 0.0; // s, middle of the window the steady value is the mean of
   StressPoint preshear;    // the pre-shear that consolidated the sample for this point
 };
 

@@ -191,6 +191,7 @@ std::vector<ShearPoints> segmentShearSeries(const ShearSeries& s, const Segmenta
         const Steady st = steadyValue(s, peak, e, noise, o.steadyFraction);
         // A steady value equal to the peak means the shear was stopped at the peak.
         f.tauSteady = st.tau;
+        f.timeSteady = st.time;
         f.hasSteady = st.count >= 2;
       }
       if (!(f.sigma < level)) {
