@@ -17,6 +17,13 @@ target_link_libraries(powdertwin_dem
   PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX HDF5::HDF5
   PRIVATE $<BUILD_INTERFACE:powdertwin_warnings>)
 target_compile_options(powdertwin_dem PRIVATE $<$<CONFIG:Release>:-O3>)
+# The contact loop is the speed of every calibration run: let the compiler use the build
+# machine's vector units (and FMA): results stay bit-identical run to run on one machine, but
+# may differ in the last digits between CPUs.
+option(POWDERTWIN_NATIVE_ARCH "Compile libdem for the build machine's CPU (-march=native)" ON)
+if(POWDERTWIN_NATIVE_ARCH AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(powdertwin_dem PRIVATE -march=native)
+endif()
 
 install(TARGETS powdertwin_dem EXPORT PowderTwinTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

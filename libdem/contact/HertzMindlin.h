@@ -28,7 +28,7 @@ inline HertzContact hertzMindlin(const PairCoefficients& c, double overlap, doub
   const double kn = (4.0 / 3.0) * c.effectiveYoung * s;
   const double gammaN = c.dampingFactor * std::sqrt(2.0 * c.effectiveYoung * s * effMass);
   const double kt = 8.0 * c.effectiveShear * s;
-  const double gammaT = c.dampingFactor * std::sqrt(kt * effMass);
+  const double gammaT = gammaN * c.tangentialDampingRatio;  // = dampingFactor sqrt(St m*)
   return {kn * overlap - gammaN * normalVelocity, kn, kt, gammaT};
 }
 

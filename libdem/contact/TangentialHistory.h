@@ -34,7 +34,7 @@ inline Vec3 tangentialForce(Vec3& spring, std::uint8_t& state, const Vec3& n, co
   if (f2 > limit * limit) {
     const double cap = dynamicFriction * normalForceAbs;
     fs *= cap / std::sqrt(f2);
-    xi = fs / (-kt);
+    xi = fs * (-1.0 / kt);
     newState |= kContactSliding;
   } else {
     fs -= gammaT * vt;

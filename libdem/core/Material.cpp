@@ -29,6 +29,7 @@ PairCoefficients resolvePair(const Material& a, const Material& b, const PairPro
   c.effectiveYoung = effectiveYoungModulus(a, b);
   c.effectiveShear = effectiveShearModulus(a, b);
   c.dampingFactor = 2.0 * std::sqrt(5.0 / 6.0) * std::fabs(restitutionBeta(p.restitution));
+  c.tangentialDampingRatio = std::sqrt(4.0 * c.effectiveShear / c.effectiveYoung);
   c.staticFriction = p.staticFriction;
   c.dynamicFriction = p.dynamicFriction;
   c.rollingFriction = p.rollingFriction;

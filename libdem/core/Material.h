@@ -32,6 +32,7 @@ struct PairCoefficients {
   double effectiveYoung = 0.0;  // Y*, eq. 11
   double effectiveShear = 0.0;  // G*, eq. 12
   double dampingFactor = 0.0;   // 2 sqrt(5/6) |beta|, beta from eq. 10
+  double tangentialDampingRatio = 0.0;  // gamma_t / gamma_n = sqrt(St / Sn) = sqrt(4 G* / Y*)
   double staticFriction = 0.0;
   double dynamicFriction = 0.0;
   double rollingFriction = 0.0;

@@ -143,6 +143,17 @@ void Simulation::validateTimeStep() const {
 }
 
 void Simulation::setup() {
+  resolveModel();
+  if (anyEpsd2_ && list_.rolling.size() != list_.neighbour.size()) needRebuild_ = true;
+  if (needRebuild_ || list_.start.size() != particles_.size() + 1) rebuild();
+  needRebuild_ = false;
+  balanceRows();
+  ready_ = true;
+  // Forces of the current state; histories are not advanced by this evaluation.
+  computeForces<false>();
+}
+
+void Simulation::resolveModel() {
   coeff_ = materials_.resolve();
   nMaterials_ = materials_.size();
   anyRolling_ = anyEpsd2_ = anyCohesion_ = false;
@@ -156,13 +167,6 @@ void Simulation::setup() {
   for (double r : particles_.radius) rmax = std::max(rmax, r);
   for (auto& w : walls_)
     if (auto* m = std::get_if<TriangleMesh>(&w.geometry)) prepareMesh(*m, std::max(rmax, 1e-6));
-  if (anyEpsd2_ && list_.rolling.size() != list_.neighbour.size()) needRebuild_ = true;
-  if (needRebuild_ || list_.start.size() != particles_.size() + 1) rebuild();
-  needRebuild_ = false;
-  balanceRows();
-  ready_ = true;
-  // Forces of the current state; histories are not advanced by this evaluation.
-  computeForces<false>();
 }
 
 void Simulation::rebuild() {
@@ -284,7 +288,7 @@ void Simulation::forcesImpl() {
           continue;
         }
         const double dist = std::sqrt(r2);
-        const Vec3 nrm = d / dist;
+        const Vec3 nrm = d * (1.0 / dist);
         const double overlap = rs - dist;
         const double mj = mass[j];
         ContactInput in{nrm,           overlap,          ri * rj / rs,       mi * mj / (mi + mj),
@@ -367,7 +371,7 @@ void Simulation::forcesImpl() {
                 const double rho = radial.norm();
                 const double dist = geo.inside ? geo.radius - rho : rho - geo.radius;
                 if (dist < r && s >= geo.axialMin && s <= geo.axialMax && rho > 0.0) {
-                  const Vec3 nrm = geo.inside ? Vec3(-radial / rho) : Vec3(radial / rho);
+                  const Vec3 nrm = radial * ((geo.inside ? -1.0 : 1.0) / rho);
                   touch(i, dist, nrm, x[i] - dist * nrm);
                 } else {
                   miss(i);
@@ -377,7 +381,7 @@ void Simulation::forcesImpl() {
                 if (nearestMeshPoint(geo, x[i], r, q)) {
                   const Vec3 dv = x[i] - q;
                   const double dist = dv.norm();
-                  if (dist > 0.0) touch(i, dist, dv / dist, q);
+                  if (dist > 0.0) touch(i, dist, dv * (1.0 / dist), q);
                   else miss(i);
                 } else {
                   miss(i);

@@ -149,6 +149,7 @@ class Simulation {
   std::size_t builds_ = 0;
 
   void setup();
+  void resolveModel();
   void validateTimeStep() const;
   void rebuild();
   void balanceRows();

@@ -4,7 +4,6 @@
 
 #include <cmath>
 #include <numbers>
-#include <random>
 
 #include "libdem/core/Errors.h"
 #include "tests/libdem/DemTestSupport.h"
@@ -12,33 +11,6 @@
 using namespace powdertwin::dem;
 using namespace powdertwin::dem::testing;
 
-namespace {
-
-// Particles with random velocities in a closed box of six planes.
-Simulation boxOfParticles(const PairProperties& p, int perSide, SimulationSettings s, unsigned seed) {
-  OneMaterial m = oneMaterial(p);
-  Simulation sim(m.table, s);
-  const double r = 1e-3, pitch = 2.2e-3, side = perSide * pitch;
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> u(-0.3, 0.3);
-  for (int i = 0; i < perSide; ++i)
-    for (int j = 0; j < perSide; ++j)
-      for (int k = 0; k < perSide; ++k)
-        sim.addParticle(Vec3((i + 0.5) * pitch, (j + 0.5) * pitch, (k + 0.5) * pitch), r, m.id,
-                        Vec3(u(rng), u(rng), u(rng)));
-  for (int a = 0; a < 3; ++a) {
-    Wall lo, hi;
-    lo.name = "lo" + std::to_string(a);
-    hi.name = "hi" + std::to_string(a);
-    lo.geometry = PlaneWall{Vec3::Zero(), Vec3::Unit(a)};
-    hi.geometry = PlaneWall{Vec3::Constant(side), -Vec3::Unit(a)};
-    sim.addWall(lo);
-    sim.addWall(hi);
-  }
-  return sim;
-}
-
-}  // namespace
 
 TEST(Integrator, EnergyConservedWithoutDamping) {
   SimulationSettings s = quiet(5e-7);

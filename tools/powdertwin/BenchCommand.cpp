@@ -1,6 +1,7 @@
 // powdertwin bench drum: the speed of the embedded DEM core on the reference drum.
 // Builds and settles the drum (not timed), then times N rotating steps.
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -12,6 +13,13 @@
 
 namespace powdertwin::cli {
 namespace {
+
+// CPU time of the whole process: on a shared machine it shows what the cores really did.
+double processCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
 
 struct BenchDrumOptions {
   double length = 0.12;
@@ -34,9 +42,11 @@ void runBenchDrum(const BenchDrumOptions& o) {
   dem::startRotation(scene, o.rpm);
   scene.sim.prepare();
   const std::size_t buildsBefore = scene.sim.neighbourBuilds();
+  const double c0 = processCpuSeconds();
   const auto t0 = std::chrono::steady_clock::now();
   scene.sim.run(o.steps);
   const auto t1 = std::chrono::steady_clock::now();
+  const double cpuSeconds = processCpuSeconds() - c0;
   const double seconds = std::chrono::duration<double>(t1 - t0).count();
   const auto n = static_cast<double>(scene.sim.particleCount());
   const double rate = n * static_cast<double>(o.steps) / seconds;
@@ -46,9 +56,9 @@ void runBenchDrum(const BenchDrumOptions& o) {
   if (o.json) {
     std::printf(
         "{\"particles\": %lld, \"steps\": %lld, \"seconds\": %.6g, \"particle_steps_per_s\": %.6g, "
-        "\"threads\": %d, \"length\": %.6g, \"rpm\": %.6g, \"seed\": %llu, \"bytes_per_particle\": %.1f, "
+        "\"cpu_seconds\": %.6g, \"threads\": %d, \"length\": %.6g, \"rpm\": %.6g, \"seed\": %llu, \"bytes_per_particle\": %.1f, "
         "\"neighbour_builds\": %zu, \"kinetic_energy\": %.8g, \"version\": \"%s\"}\n",
-        static_cast<long long>(n), o.steps, seconds, rate, o.threads, o.length, o.rpm, o.seed, bytesPerParticle,
+        static_cast<long long>(n), o.steps, seconds, rate, cpuSeconds, o.threads, o.length, o.rpm, o.seed, bytesPerParticle,
         builds, ke, kVersion);
   } else {
     std::printf("particles            %lld\n", static_cast<long long>(n));
@@ -56,6 +66,7 @@ void runBenchDrum(const BenchDrumOptions& o) {
     std::printf("threads              %d\n", o.threads);
     std::printf("seconds              %.3f\n", seconds);
     std::printf("particle-steps/s     %.4g\n", rate);
+    std::printf("cpu seconds          %.3f (all threads)\n", cpuSeconds);
     std::printf("memory per particle  %.0f bytes\n", bytesPerParticle);
     std::printf("neighbour builds     %zu\n", builds);
     std::printf("kinetic energy       %.6g J\n", ke);

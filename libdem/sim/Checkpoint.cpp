@@ -1,0 +1,254 @@
+// Checkpoints of a Simulation: a small binary file (little-endian doubles and integers in a
+// fixed order behind a magic tag) holding the complete dynamic state, written atomically.
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <type_traits>
+#include <variant>
+
+#include "libdem/core/Errors.h"
+#include "libdem/io/AtomicFile.h"
+#include "libdem/sim/Simulation.h"
+
+namespace powdertwin::dem {
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr char kMagic[8] = {'P', 'T', 'D', 'E', 'M', 'C', 'K', '1'};
+
+struct Out {
+  std::string bytes;
+  template <class T>
+  void put(const T& v) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    bytes.append(reinterpret_cast<const char*>(&v), sizeof(T));
+  }
+  template <class T>
+  void array(const std::vector<T>& v) {
+    put(static_cast<std::uint64_t>(v.size()));
+    bytes.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
+  }
+  void vecs(const std::vector<Vec3>& v) {
+    put(static_cast<std::uint64_t>(v.size()));
+    for (const auto& x : v) put3(x);
+  }
+  void put3(const Vec3& x) {
+    put(x.x());
+    put(x.y());
+    put(x.z());
+  }
+  void text(const std::string& s) {
+    put(static_cast<std::uint64_t>(s.size()));
+    bytes += s;
+  }
+};
+
+struct In {
+  fs::path path;
+  std::string bytes;
+  std::size_t pos = 0;
+  [[noreturn]] void fail(const std::string& what) const {
+    throw FileFormatError(path.string() + ": byte " + std::to_string(pos) + ": " + what);
+  }
+  void need(std::size_t n, const char* what) const {
+    if (bytes.size() - pos < n) fail(std::string("checkpoint truncated while reading ") + what);
+  }
+  template <class T>
+  T get(const char* what) {
+    need(sizeof(T), what);
+    T v;
+    std::memcpy(&v, bytes.data() + pos, sizeof(T));
+    pos += sizeof(T);
+    return v;
+  }
+  std::uint64_t count(const char* what, std::uint64_t expected) {
+    const auto n = get<std::uint64_t>(what);
+    if (expected != ~0ULL && n != expected)
+      fail(std::string(what) + ": " + std::to_string(n) + " entries, this simulation has " + std::to_string(expected));
+    return n;
+  }
+  template <class T>
+  void array(std::vector<T>& v, const char* what, std::uint64_t expected = ~0ULL) {
+    const std::uint64_t n = count(what, expected);
+    if (n > bytes.size()) fail(std::string(what) + ": impossible entry count");
+    need(n * sizeof(T), what);
+    v.resize(n);
+    std::memcpy(v.data(), bytes.data() + pos, n * sizeof(T));
+    pos += n * sizeof(T);
+  }
+  Vec3 get3(const char* what) {
+    const double a = get<double>(what), b = get<double>(what), c = get<double>(what);
+    return {a, b, c};
+  }
+  void vecs(std::vector<Vec3>& v, const char* what, std::uint64_t expected = ~0ULL) {
+    const std::uint64_t n = count(what, expected);
+    if (n > bytes.size()) fail(std::string(what) + ": impossible entry count");
+    need(n * 24, what);
+    v.resize(n);
+    for (auto& x : v) x = get3(what);
+  }
+  std::string text(const char* what) {
+    const auto n = get<std::uint64_t>(what);
+    need(n, what);
+    std::string s = bytes.substr(pos, n);
+    pos += n;
+    return s;
+  }
+};
+
+In openCheckpoint(const fs::path& path) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw FileFormatError(path.string() + ": cannot open checkpoint");
+  std::ostringstream s;
+  s << f.rdbuf();
+  In in{path, s.str(), 0};
+  in.need(sizeof kMagic, "the header");
+  if (std::memcmp(in.bytes.data(), kMagic, sizeof kMagic) != 0) in.fail("not a PowderTwin DEM checkpoint (bad magic)");
+  in.pos = sizeof kMagic;
+  return in;
+}
+
+}  // namespace
+
+void Simulation::saveCheckpoint(const fs::path& path, const std::string& metadata) const {
+  Out o;
+  o.bytes.append(kMagic, sizeof kMagic);
+  o.text(metadata);
+  o.put(step_);
+  o.put(time_);
+  const ParticleSet& P = particles_;
+  o.array(P.id);
+  o.array(P.material);
+  o.array(P.radius);
+  o.array(P.mass);
+  o.array(P.invMass);
+  o.array(P.invInertia);
+  o.vecs(P.position);
+  o.vecs(P.velocity);
+  o.vecs(P.angularVelocity);
+  o.vecs(P.force);
+  o.vecs(P.torque);
+  o.put(static_cast<std::uint64_t>(walls_.size()));
+  for (std::size_t w = 0; w < walls_.size(); ++w) {
+    const Wall& wall = walls_[w];
+    std::visit(
+        [&](const auto& g) {
+          using G = std::decay_t<decltype(g)>;
+          if constexpr (std::is_same_v<G, PlaneWall>) o.put3(g.point);
+          else if constexpr (std::is_same_v<G, CylinderWall>) o.put3(g.axisPoint);
+          else o.put3(g.offset);
+        },
+        wall.geometry);
+    o.put3(wall.motion.velocity);
+    o.put3(wall.motion.angularVelocity);
+    o.put3(wall.motion.origin);
+    o.put3(loads_[w].force);
+    o.put3(loads_[w].torque);
+    o.vecs(wallTangential_[w]);
+    o.array(wallState_[w]);
+    o.vecs(wallRolling_[w]);
+  }
+  o.array(list_.start);
+  o.array(list_.neighbour);
+  o.vecs(list_.tangential);
+  o.array(list_.state);
+  o.vecs(list_.rolling);
+  o.vecs(reference_);
+  o.put(static_cast<std::uint64_t>(builds_));
+  o.bytes.append(kMagic, sizeof kMagic);  // trailer: a cut file fails here at the latest
+  writeTextAtomically(path, o.bytes);
+}
+
+std::string Simulation::readCheckpointMetadata(const fs::path& path) {
+  In in = openCheckpoint(path);
+  return in.text("metadata");
+}
+
+void Simulation::loadCheckpoint(const fs::path& path) {
+  In in = openCheckpoint(path);
+  in.text("metadata");
+  const auto step = in.get<std::int64_t>("step");
+  const auto time = in.get<double>("time");
+  const std::uint64_t n = particles_.size();
+  ParticleSet P;
+  in.array(P.id, "particle ids", n);
+  in.array(P.material, "materials", n);
+  in.array(P.radius, "radii", n);
+  in.array(P.mass, "masses", n);
+  in.array(P.invMass, "inverse masses", n);
+  in.array(P.invInertia, "inverse inertias", n);
+  in.vecs(P.position, "positions", n);
+  in.vecs(P.velocity, "velocities", n);
+  in.vecs(P.angularVelocity, "angular velocities", n);
+  in.vecs(P.force, "forces", n);
+  in.vecs(P.torque, "torques", n);
+  std::vector<std::uint8_t> seen(n, 0);
+  for (auto id : P.id) {
+    if (id < 0 || static_cast<std::uint64_t>(id) >= n || seen[static_cast<std::size_t>(id)])
+      in.fail("particle ids are not a permutation of this simulation's particles");
+    seen[static_cast<std::size_t>(id)] = 1;
+  }
+  for (double r : P.radius)
+    if (!(r > 0.0)) in.fail("a radius is not positive");
+  const std::uint64_t nw = in.count("walls", walls_.size());
+  std::vector<Wall> walls = walls_;
+  std::vector<WallLoad> loads(nw);
+  std::vector<std::vector<Vec3>> wt(nw), wr(nw);
+  std::vector<std::vector<std::uint8_t>> ws(nw);
+  for (std::size_t w = 0; w < nw; ++w) {
+    const Vec3 at = in.get3("wall position");
+    std::visit(
+        [&](auto& g) {
+          using G = std::decay_t<decltype(g)>;
+          if constexpr (std::is_same_v<G, PlaneWall>) g.point = at;
+          else if constexpr (std::is_same_v<G, CylinderWall>) g.axisPoint = at;
+          else g.offset = at;
+        },
+        walls[w].geometry);
+    walls[w].motion.velocity = in.get3("wall velocity");
+    walls[w].motion.angularVelocity = in.get3("wall angular velocity");
+    walls[w].motion.origin = in.get3("wall origin");
+    loads[w].force = in.get3("wall force");
+    loads[w].torque = in.get3("wall torque");
+    in.vecs(wt[w], "wall tangential history", n);
+    in.array(ws[w], "wall contact state", n);
+    in.vecs(wr[w], "wall rolling history", n);
+  }
+  NeighbourList list;
+  in.array(list.start, "neighbour rows", n + 1);
+  in.array(list.neighbour, "neighbours");
+  if (list.start.back() != list.neighbour.size()) in.fail("neighbour rows do not match the neighbour count");
+  for (auto j : list.neighbour)
+    if (j >= n) in.fail("neighbour index out of range");
+  in.vecs(list.tangential, "pair tangential history", list.neighbour.size());
+  in.array(list.state, "pair contact state", list.neighbour.size());
+  in.vecs(list.rolling, "pair rolling history");
+  std::vector<Vec3> reference;
+  in.vecs(reference, "reference positions", n);
+  const auto builds = in.get<std::uint64_t>("build count");
+  in.need(sizeof kMagic, "the trailer");
+  if (std::memcmp(in.bytes.data() + in.pos, kMagic, sizeof kMagic) != 0) in.fail("bad trailer (corrupt checkpoint)");
+  in.pos += sizeof kMagic;
+  if (in.pos != in.bytes.size()) in.fail("unexpected data after the trailer");
+
+  particles_ = std::move(P);
+  walls_ = std::move(walls);
+  loads_ = std::move(loads);
+  wallTangential_ = std::move(wt);
+  wallState_ = std::move(ws);
+  wallRolling_ = std::move(wr);
+  list_ = std::move(list);
+  reference_ = std::move(reference);
+  builds_ = builds;
+  step_ = step;
+  time_ = time;
+  resolveModel();
+  if (anyEpsd2_ && list_.rolling.size() != list_.neighbour.size())
+    throw FileFormatError(path.string() + ": checkpoint lacks the rolling springs this model needs");
+  balanceRows();
+  needRebuild_ = false;
+  ready_ = true;
+}
+
+}  // namespace powdertwin::dem
