@@ -35,7 +35,8 @@ void ResultTable::addQuantity(const QString& key, const QString& label, double v
                               int decimals) {
   const int row = rowCount();
   insertRow(row);
-  auto* name = new QTableWidgetItem(label);  // the unit is on the value
+  auto* name = new QTableWidgetItem(label);  // the unit is on the value; the CSV names it here
+  name->setData(Qt::UserRole, unit.isEmpty() ? label : QStringLiteral("%1 [%2]").arg(label, unit));
   name->setData(kKeyRole, key);
   name->setFlags(name->flags() & ~Qt::ItemIsEditable);
   setItem(row, 0, name);

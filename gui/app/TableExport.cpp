@@ -37,7 +37,15 @@ QString tableToCsv(const QAbstractItemModel& model) {
   }
   QStringList header;
   if (hasRowNames) header << QString();
-  for (int c = 0; c < cols; ++c) header << quoted(model.headerData(c, Qt::Horizontal).toString(), separator);
+  for (int c = 0; c < cols; ++c) {
+    const QVariant exportName = model.headerData(c, Qt::Horizontal, Qt::UserRole);
+    if (exportName.typeId() == QMetaType::QStringList) {
+      for (const QString& n : exportName.toStringList()) header << quoted(n, separator);
+    } else {
+      header << quoted(exportName.isValid() ? exportName.toString() : model.headerData(c, Qt::Horizontal).toString(),
+                       separator);
+    }
+  }
   out += header.join(separator) + "\n";
   for (int r = 0; r < rows; ++r) {
     QStringList fields;
@@ -45,6 +53,17 @@ QString tableToCsv(const QAbstractItemModel& model) {
     for (int c = 0; c < cols; ++c) {
       const QModelIndex index = model.index(r, c);
       const QVariant raw = model.data(index, Qt::UserRole);
+      if (raw.typeId() == QMetaType::QVariantList) {
+        for (const QVariant& v : raw.toList()) {
+          const double d = v.toDouble();
+          fields << (std::isfinite(d) ? locale.toString(d, 'g', 12) : QString());
+        }
+        continue;
+      }
+      if (raw.typeId() == QMetaType::QString) {
+        fields << quoted(raw.toString(), separator);
+        continue;
+      }
       bool isNumber = false;
       const double value = raw.toDouble(&isNumber);
       if (raw.isValid() && isNumber) {

@@ -1,7 +1,8 @@
 #pragma once
-// Every table of the application exports as CSV. Cells that hold a number carry it unrounded
-// in Qt::UserRole (in the column's display unit, named in the header), so the CSV keeps full
-// precision while the screen shows rounded, locale-formatted text.
+// Every table of the application exports as CSV. The screen shows rounded, locale-formatted
+// text with units; Qt::UserRole holds the export form: a cell's unrounded number (in the unit
+// its header names), or a list of numbers (e.g. mean and std) that becomes several fields; a
+// header's Qt::UserRole may give its export name(s) with the unit ("σ1 [kPa]", or a list).
 #include <QString>
 
 class QAbstractItemModel;
