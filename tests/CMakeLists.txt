@@ -1,9 +1,11 @@
 # One GoogleTest program per folder: every *.cpp in it joins that folder's suite.
 include(GoogleTest)
 
-# powdertwin_test_suite(<name> <folder> [LIBS libs...] [ENV vars...])
+# powdertwin_test_suite(<name> <folder> [ONE_PROCESS] [LIBS libs...] [ENV vars...])
+# ONE_PROCESS: the suite runs as a single ctest test (for suites whose tests share an expensive
+# set-up, such as a reference-engine run), instead of one ctest test per GoogleTest test.
 function(powdertwin_test_suite name folder)
-  cmake_parse_arguments(ARG "" "" "LIBS;ENV" ${ARGN})
+  cmake_parse_arguments(ARG "ONE_PROCESS" "" "LIBS;ENV" ${ARGN})
   file(GLOB _sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
   if(NOT _sources)
     return()
@@ -14,9 +16,14 @@ function(powdertwin_test_suite name folder)
     POWDERTWIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     POWDERTWIN_BINARY_DIR="${PROJECT_BINARY_DIR}"
     POWDERTWIN_CLI="$<TARGET_FILE:powdertwin>")
-  gtest_discover_tests(test_${name}
-    DISCOVERY_TIMEOUT 120
-    PROPERTIES ENVIRONMENT "${ARG_ENV}" LABELS ${name})
+  if(ARG_ONE_PROCESS)
+    add_test(NAME ${name} COMMAND test_${name})
+    set_tests_properties(${name} PROPERTIES ENVIRONMENT "${ARG_ENV}" LABELS ${name} TIMEOUT 1200)
+  else()
+    gtest_discover_tests(test_${name}
+      DISCOVERY_TIMEOUT 120
+      PROPERTIES ENVIRONMENT "${ARG_ENV}" LABELS ${name})
+  endif()
 endfunction()
 
 powdertwin_test_suite(dem libdem LIBS powdertwin_dem)
@@ -26,6 +33,8 @@ powdertwin_test_suite(drum libanalysis/drum LIBS powdertwin_analysis)
 powdertwin_test_suite(cli tools LIBS powdertwin_analysis)
 powdertwin_test_suite(gui gui LIBS powdertwin_gui_app Qt6::Test
                       ENV "QT_QPA_PLATFORM=offscreen;POWDERTWIN_SCREENSHOTS=${PROJECT_BINARY_DIR}/screenshots")
+# Cross-checks against the reference engines (LIGGGHTS, LAMMPS) run inside the tests.
+powdertwin_test_suite(reference reference ONE_PROCESS LIBS powdertwin_analysis)
 if(TARGET test_cli)
   add_dependencies(test_cli powdertwin)
 endif()

@@ -1,0 +1,133 @@
+#include "tests/reference/LiggghtsRun.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <numbers>
+#include <sstream>
+#include <stdexcept>
+
+namespace powdertwin::reference {
+namespace fs = std::filesystem;
+
+fs::path liggghtsExecutable() {
+  for (const char* candidate : {"/usr/bin/liggghts", "/usr/local/bin/liggghts"}) {
+    if (fs::exists(candidate)) return candidate;
+  }
+  return {};
+}
+
+namespace {
+struct P3 {
+  double x, y, z;
+};
+
+void facet(std::ostream& out, P3 a, P3 b, P3 c) {
+  const P3 u{b.x - a.x, b.y - a.y, b.z - a.z};
+  const P3 v{c.x - a.x, c.y - a.y, c.z - a.z};
+  P3 n{u.y * v.z - u.z * v.y, u.z * v.x - u.x * v.z, u.x * v.y - u.y * v.x};
+  const double len = std::sqrt(n.x * n.x + n.y * n.y + n.z * n.z);
+  n = {n.x / len, n.y / len, n.z / len};
+  char line[256];
+  std::snprintf(line, sizeof line, "facet normal %.9e %.9e %.9e\n outer loop\n", n.x, n.y, n.z);
+  out << line;
+  for (const P3& p : {a, b, c}) {
+    std::snprintf(line, sizeof line, "  vertex %.12e %.12e %.12e\n", p.x, p.y, p.z);
+    out << line;
+  }
+  out << " endloop\nendfacet\n";
+}
+}  // namespace
+
+void writeDrumMeshes(const fs::path& folder, double radius, double length, int facets) {
+  // Axial segments of about 6 mm keep the triangles well shaped.
+  const int axial = std::max(1, static_cast<int>(std::lround(length / 0.006)));
+  {
+    std::ofstream out(folder / "cyl.stl");
+    out << "solid cylinder\n";
+    for (int k = 0; k < axial; ++k) {
+      const double y0 = length * k / axial, y1 = length * (k + 1) / axial;
+      for (int j = 0; j < facets; ++j) {
+        const double t0 = 2 * std::numbers::pi * j / facets, t1 = 2 * std::numbers::pi * (j + 1) / facets;
+        const P3 a{radius * std::cos(t0), y0, radius * std::sin(t0)};
+        const P3 b{radius * std::cos(t1), y0, radius * std::sin(t1)};
+        const P3 c{radius * std::cos(t1), y1, radius * std::sin(t1)};
+        const P3 d{radius * std::cos(t0), y1, radius * std::sin(t0)};
+        facet(out, a, b, c);  // this winding points the normal at the axis
+        facet(out, a, c, d);
+      }
+    }
+    out << "endsolid cylinder\n";
+  }
+  std::ofstream out(folder / "plate.stl");
+  const double h = radius + 0.0012;
+  out << "solid plate\n";
+  facet(out, {-h, 0, -h}, {h, 0, h}, {h, 0, -h});  // normal +y
+  facet(out, {-h, 0, -h}, {-h, 0, h}, {h, 0, h});
+  out << "endsolid plate\n";
+}
+
+void runLiggghts(const fs::path& folder, const fs::path& deck, const std::map<std::string, std::string>& vars) {
+  const fs::path exe = liggghtsExecutable();
+  if (exe.empty()) throw std::runtime_error("liggghts is not installed");
+  std::string cmd = "cd '" + folder.string() + "' && OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 '" +
+                    exe.string() + "' -in '" + deck.string() + "' -log log.reference > screen.reference 2>&1";
+  for (const auto& [name, value] : vars) cmd += " -var " + name + " " + value;
+  if (std::system(cmd.c_str()) != 0) {
+    std::ifstream log(folder / "log.reference");
+    std::stringstream all;
+    all << log.rdbuf();
+    const std::string text = all.str();
+    throw std::runtime_error("liggghts failed in " + folder.string() + ":\n" +
+                             text.substr(text.size() > 2000 ? text.size() - 2000 : 0));
+  }
+}
+
+std::vector<DumpFrame> readDump(const fs::path& file) {
+  std::ifstream in(file);
+  if (!in) throw std::runtime_error("cannot open dump " + file.string());
+  std::vector<DumpFrame> frames;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("ITEM: TIMESTEP", 0) != 0) continue;
+    DumpFrame frame;
+    in >> frame.step;
+    std::size_t count = 0;
+    while (std::getline(in, line) && line.rfind("ITEM: NUMBER OF ATOMS", 0) != 0) {
+    }
+    in >> count;
+    while (std::getline(in, line) && line.rfind("ITEM: ATOMS", 0) != 0) {
+    }
+    std::vector<std::string> columns;
+    std::istringstream header(line.substr(std::string("ITEM: ATOMS").size()));
+    for (std::string name; header >> name;) columns.push_back(name);
+    frame.atoms.resize(count);
+    for (DumpAtom& a : frame.atoms) {
+      for (const std::string& c : columns) {
+        double v = 0;
+        in >> v;
+        if (c == "id") a.id = static_cast<long>(v);
+        else if (c == "type") a.type = static_cast<int>(v);
+        else if (c == "x") a.x = v;
+        else if (c == "y") a.y = v;
+        else if (c == "z") a.z = v;
+        else if (c == "vx") a.vx = v;
+        else if (c == "vy") a.vy = v;
+        else if (c == "vz") a.vz = v;
+        else if (c == "omegax") a.wx = v;
+        else if (c == "omegay") a.wy = v;
+        else if (c == "omegaz") a.wz = v;
+        else if (c == "radius") a.radius = v;
+      }
+    }
+    if (!in) throw std::runtime_error("truncated dump " + file.string());
+    std::sort(frame.atoms.begin(), frame.atoms.end(),
+              [](const DumpAtom& l, const DumpAtom& r) { return l.id < r.id; });
+    frames.push_back(std::move(frame));
+  }
+  return frames;
+}
+
+}  // namespace powdertwin::reference

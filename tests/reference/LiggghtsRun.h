@@ -1,0 +1,41 @@
+#pragma once
+// Runs the reference engine LIGGGHTS (Debian package `liggghts`) on a deck of ours inside a
+// test, and reads its dump files back, so the DEM core can be compared on the same problem.
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace powdertwin::reference {
+
+struct DumpAtom {
+  long id = 0;
+  int type = 0;
+  double x = 0, y = 0, z = 0;
+  double vx = 0, vy = 0, vz = 0;
+  double wx = 0, wy = 0, wz = 0;  // angular velocity (omegax ...), 0 when not dumped
+  double radius = 0;
+};
+
+struct DumpFrame {
+  long step = 0;
+  std::vector<DumpAtom> atoms;  // sorted by id
+};
+
+// The path of the liggghts executable, or empty when it is not installed.
+std::filesystem::path liggghtsExecutable();
+
+// Writes cyl.stl (inner cylinder, axis along y from 0 to length, `facets` around, inward normals)
+// and plate.stl (a square in the plane y = 0 reaching just past the radius) into folder.
+void writeDrumMeshes(const std::filesystem::path& folder, double radius, double length, int facets);
+
+// Runs `liggghts -in deck` in folder with the given -var values; throws std::runtime_error with
+// the tail of the log when it fails.
+void runLiggghts(const std::filesystem::path& folder, const std::filesystem::path& deck,
+                 const std::map<std::string, std::string>& vars);
+
+// Reads every frame of a LIGGGHTS/LAMMPS custom dump; the columns are found by name (id type x y z
+// vx vy vz radius, optionally omegax omegay omegaz), in any order.
+std::vector<DumpFrame> readDump(const std::filesystem::path& file);
+
+}  // namespace powdertwin::reference
