@@ -72,9 +72,18 @@ std::vector<fs::path> expandInputs(const std::vector<std::string>& inputs) {
       std::sort(found.begin(), found.end());
       files.insert(files.end(), found.begin(), found.end());
     } else {
+      // A shell glob over a data folder brings its README and truth files along: those are
+      // never exports, so say so and pass over them.
+      std::string ext = p.extension().string();
+      std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+      if (ext == ".md" || ext == ".json" || ext == ".png" || ext == ".svg") {
+        std::cerr << "powdertwin: note: skipping " << in << " (" << ext << " is documentation, not a shear export)\n";
+        continue;
+      }
       files.push_back(p);
     }
   }
+  if (files.empty()) throw std::invalid_argument("no shear exports among the given files");
   return files;
 }
 

@@ -1,0 +1,104 @@
+// powdertwin shear analyze / plot as a lab would run them: exit codes, JSON keys, files.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct CliRun {
+  int code = -1;
+  std::string out;
+};
+
+// Runs the CLI with stdout captured (stderr to a file beside it).
+CliRun runCli(const std::string& args) {
+  const fs::path err = fs::temp_directory_path() / "powdertwin_shear_cli_stderr.txt";
+  const std::string cmd = std::string("QT_QPA_PLATFORM=offscreen '") + POWDERTWIN_CLI + "' " + args + " 2>'" + err.string() + "'";
+  CliRun r;
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return r;
+  std::array<char, 4096> buf{};
+  std::size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
+  const int status = pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+std::string data(const std::string& name) { return std::string("'") + POWDERTWIN_SOURCE_DIR + "/data/shear/" + name + "'"; }
+
+fs::path scratch(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / "powdertwin_shear_cli";
+  fs::create_directories(d);
+  return d / name;
+}
+
+}  // namespace
+
+TEST(ShearCommand, AnalyzeJsonHasTheDocumentedKeys) {
+  const CliRun r = runCli("shear analyze --json " + data("nmc622-old_04kPa_r1.txt") + " " + data("nmc622-new_flowfunction.txt"));
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j.at("program"), "powdertwin");
+  EXPECT_TRUE(j.contains("version"));
+  ASSERT_EQ(j.at("loci").size(), 5u);
+  for (const auto& l : j.at("loci")) {
+    for (const char* key : {"file", "sigma_pre", "tau_pre", "points", "sigma1", "sigma2", "sigma_c", "ffc", "ffc_class",
+                            "phi_e_deg", "phi_lin_deg", "tau_c", "friction"})
+      EXPECT_TRUE(l.contains(key)) << key;
+    EXPECT_EQ(l.at("points").size(), 4u);
+    EXPECT_EQ(l.at("points")[0].size(), 2u);
+    EXPECT_EQ(l.at("ffc_class"), "easy-flowing");
+    EXPECT_GT(l.at("sigma1").get<double>(), l.at("sigma_pre").get<double>());  // stresses in Pa
+  }
+  EXPECT_GE(j.at("repeats").size(), 4u);
+  EXPECT_FALSE(j.at("flow_function").empty());
+}
+
+TEST(ShearCommand, AnalyzeAFolderAsTableAndCsv) {
+  const CliRun table = runCli("shear analyze " + std::string("'") + POWDERTWIN_SOURCE_DIR + "/data/shear'");
+  ASSERT_EQ(table.code, 0);
+  EXPECT_NE(table.out.find("Repeats: mean ± standard deviation"), std::string::npos);
+  EXPECT_NE(table.out.find("easy-flowing"), std::string::npos);
+  const CliRun csv = runCli("shear analyze --csv " + data("nmc622-old_03kPa_r3.csv"));
+  ASSERT_EQ(csv.code, 0);
+  EXPECT_NE(csv.out.find("file,sample,locus,sigma_pre"), std::string::npos);
+}
+
+TEST(ShearCommand, BadInputExitsTwoAndPrintsNoNumbers) {
+  const fs::path bad = scratch("truncated.txt");
+  {
+    std::ofstream f(bad);
+    f << "Time [s];Normal stress [Pa];Shear stress [Pa]\n0;4000;10\n1;4000\n";
+  }
+  const CliRun r = runCli("shear analyze --json " + data("nmc622-old_04kPa_r1.txt") + " '" + bad.string() + "'");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  EXPECT_EQ(runCli("shear analyze '" + scratch("missing.txt").string() + "'").code, 2);
+  EXPECT_EQ(runCli("shear analyze --json --csv " + data("nmc622-old_04kPa_r1.txt")).code, 2);
+  EXPECT_EQ(runCli("shear analyze --columns 'speed=3' " + data("nmc622-old_04kPa_r1.txt")).code, 2);
+  const CliRun keep = runCli("shear analyze --keep-going --csv " + data("nmc622-old_04kPa_r1.txt") + " '" + bad.string() + "'");
+  EXPECT_EQ(keep.code, 2);
+  EXPECT_NE(keep.out.find("nmc622-old_04kPa_r1.txt"), std::string::npos);
+  EXPECT_EQ(keep.out.find("truncated.txt"), std::string::npos);
+}
+
+TEST(ShearCommand, PlotWritesPngAndSvg) {
+  for (const char* ext : {"png", "svg"}) {
+    const fs::path out = scratch(std::string("plot.") + ext);
+    fs::remove(out);
+    const CliRun r = runCli("shear plot " + data("nmc622-new_flowfunction.txt") + " --locus 2 -o '" + out.string() + "'");
+    ASSERT_EQ(r.code, 0) << ext;
+    ASSERT_TRUE(fs::exists(out));
+    EXPECT_GT(fs::file_size(out), 5000u);
+  }
+  EXPECT_EQ(runCli("shear plot " + data("nmc622-new_flowfunction.txt") + " --locus 9 -o '" + scratch("x.png").string() + "'").code, 2);
+  EXPECT_EQ(runCli("shear plot " + data("nmc622-new_flowfunction.txt") + " -o '" + scratch("x.pdf").string() + "'").code, 2);
+}
