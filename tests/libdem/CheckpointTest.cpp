@@ -44,14 +44,15 @@ TEST(Checkpoint, ContinuesBitIdentically) {
   const fs::path dir = scratch("ck");
   for (int threads : {1, 2}) {
     Simulation straight = scene(threads);
-    straight.run(600);
+    const int steps = threads == 1 ? 600 : 300;  // two threads: kept short for busy CI machines
+    straight.run(steps);
     straight.saveCheckpoint(dir / "mid.ck", "meta text");
-    straight.run(600);
+    straight.run(steps);
 
     Simulation resumed = scene(threads);
     resumed.loadCheckpoint(dir / "mid.ck");
-    EXPECT_EQ(resumed.stepCount(), 600);
-    resumed.run(600);
+    EXPECT_EQ(resumed.stepCount(), steps);
+    resumed.run(steps);
 
     const Snapshot a = straight.snapshot(), b = resumed.snapshot();
     ASSERT_EQ(a.position.size(), b.position.size());

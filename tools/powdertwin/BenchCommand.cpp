@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 
+#include "libdem/io/AtomicFile.h"
 #include "libdem/scenes/DrumScene.h"
 #include "powdertwin/Version.h"
 #include "tools/powdertwin/Commands.h"
@@ -28,7 +29,38 @@ struct BenchDrumOptions {
   double rpm = 44.0;
   unsigned long long seed = 32452843ULL;
   bool json = false;
+  std::string writeData;  // settled bed as a LAMMPS/LIGGGHTS data file
 };
+
+// The settled bed in the data-file format LAMMPS (atom_style sphere) and LIGGGHTS (atom_style
+// granular) both read, so the reference engines start from exactly our state. Types: 1 particle;
+// 2 and 3 are the wall types of the reference decks.
+std::string settledDataFile(const dem::DrumScene& scene) {
+  const dem::Snapshot s = scene.sim.snapshot();
+  const auto& p = scene.params;
+  const double pad = 0.0015;
+  std::string out;
+  char line[512];
+  std::snprintf(line, sizeof line,
+                "PowderTwin %s settled drum bed, R %.6g m, L %.6g m, seed %llu\n\n%zu atoms\n3 atom types\n\n"
+                "%.6g %.6g xlo xhi\n%.6g %.6g ylo yhi\n%.6g %.6g zlo zhi\n\nAtoms\n\n",
+                kVersion, p.radius, p.length, static_cast<unsigned long long>(p.seed), s.position.size(),
+                -(p.radius + pad), p.radius + pad, -pad, p.length + pad, -(p.radius + pad), p.radius + pad);
+  out += line;
+  for (std::size_t i = 0; i < s.position.size(); ++i) {
+    std::snprintf(line, sizeof line, "%zu 1 %.17g %.17g %.17g %.17g %.17g\n", i + 1, 2.0 * s.radius[i], p.density,
+                  s.position[i].x(), s.position[i].y(), s.position[i].z());
+    out += line;
+  }
+  out += "\nVelocities\n\n";
+  for (std::size_t i = 0; i < s.position.size(); ++i) {
+    std::snprintf(line, sizeof line, "%zu %.17g %.17g %.17g %.17g %.17g %.17g\n", i + 1, s.velocity[i].x(),
+                  s.velocity[i].y(), s.velocity[i].z(), s.angularVelocity[i].x(), s.angularVelocity[i].y(),
+                  s.angularVelocity[i].z());
+    out += line;
+  }
+  return out;
+}
 
 void runBenchDrum(const BenchDrumOptions& o) {
   if (o.steps < 1) throw std::invalid_argument("--steps must be at least 1");
@@ -39,6 +71,7 @@ void runBenchDrum(const BenchDrumOptions& o) {
   dem::DrumScene scene = dem::buildDrum(p);
   if (!o.json) std::fprintf(stderr, "settling %lld particles (not timed)...\n", static_cast<long long>(scene.sim.particleCount()));
   dem::settleDrum(scene);
+  if (!o.writeData.empty()) writeTextAtomically(o.writeData, settledDataFile(scene));
   dem::startRotation(scene, o.rpm);
   scene.sim.prepare();
   const std::size_t buildsBefore = scene.sim.neighbourBuilds();
@@ -87,6 +120,8 @@ void addBenchCommands(CLI::App& app) {
   drum->add_option("--threads", opts->threads, "OpenMP threads")->capture_default_str();
   drum->add_option("--rpm", opts->rpm, "drum speed in rev/min")->capture_default_str();
   drum->add_option("--seed", opts->seed, "seed of the particle placement")->capture_default_str();
+  drum->add_option("--write-data", opts->writeData,
+                   "also write the settled bed as a LAMMPS/LIGGGHTS data file (for the reference decks)");
   drum->add_flag("--json", opts->json, "print one JSON object (particles, steps, seconds, particle_steps_per_s, ...)");
   drum->callback([opts] { runBenchDrum(*opts); });
 }
