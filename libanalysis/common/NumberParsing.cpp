@@ -48,13 +48,20 @@ char detectDecimalSeparator(const std::vector<std::vector<Field>>& rows, char de
 double parseNumberField(const Field& f, char decimalSeparator, const std::string& file, std::size_t line,
                         const std::string& what) {
   if (auto v = parseNumber(f.text, decimalSeparator)) return *v;
-  std::string found = f.text.empty() ? std::string("an empty cell") : "'" + f.text.substr(0, 40) + "'";
-  std::string hint;
+  // Built with append: GCC 12 warns falsely (-Wrestrict) on chained string operator+ here.
+  std::string message = "expected a number for ";
+  message.append(what).append(", found ");
+  if (f.text.empty()) {
+    message.append("an empty cell");
+  } else {
+    message.append("'").append(f.text.substr(0, 40)).append("'");
+  }
   const char other = decimalSeparator == '.' ? ',' : '.';
   if (!f.text.empty() && parseNumber(f.text, other))
-    hint = std::string(" (the file uses the decimal ") + (decimalSeparator == '.' ? "point" : "comma") +
-           "; this cell uses the other one)";
-  throw InputError(file, line, f.column, "expected a number for " + what + ", found " + found + hint);
+    message.append(" (the file uses the decimal ")
+        .append(decimalSeparator == '.' ? "point" : "comma")
+        .append("; this cell uses the other one)");
+  throw InputError(file, line, f.column, message);
 }
 
 }  // namespace powdertwin::text
