@@ -212,8 +212,8 @@ void Simulation::balanceRows() {
   bufTorque_.resize(static_cast<std::size_t>(t));
   bufLoads_.resize(static_cast<std::size_t>(t));
   for (int k = 0; k < t; ++k) {
-    bufForce_[static_cast<std::size_t>(k)].resize(n);
-    bufTorque_[static_cast<std::size_t>(k)].resize(n);
+    bufForce_[static_cast<std::size_t>(k)].resize(n, Vec3::Zero());
+    bufTorque_[static_cast<std::size_t>(k)].resize(n, Vec3::Zero());
     bufLoads_[static_cast<std::size_t>(k)].resize(walls_.size());
   }
 }
@@ -262,8 +262,7 @@ void Simulation::forcesImpl() {
     Vec3* F = bufForce_[tu].data();
     Vec3* M = bufTorque_[tu].data();
     const std::uint32_t r0 = rowChunk_[tu], r1 = rowChunk_[tu + 1];
-    std::fill(F + r0, F + n, Vec3::Zero());
-    std::fill(M + r0, M + n, Vec3::Zero());
+    // The buffers are all zero here: the per-particle pass below clears what it reads.
 
     // --- particle pairs (half list, this thread's rows) ---
     for (std::uint32_t i = r0; i < r1; ++i) {
@@ -306,109 +305,108 @@ void Simulation::forcesImpl() {
     }
 #pragma omp barrier
 
-    // --- per particle: sum the buffers in thread order, body forces, walls, final kick ---
+    // --- one pass per particle: sum (and clear) the pair buffers in thread order, body
+    // forces, every wall, final kick ---
     const std::size_t p0 = n * tu / static_cast<std::size_t>(nt);
     const std::size_t p1 = n * (tu + 1) / static_cast<std::size_t>(nt);
+    std::vector<WallLoad>& L = bufLoads_[tu];
+    for (auto& l : L) l = WallLoad{};
+    const std::size_t nw = walls_.size();
+    const double* invM = P.invMass.data();
+    const double* invI = P.invInertia.data();
+    Vec3* vv = P.velocity.data();
+    Vec3* ww = P.angularVelocity.data();
+    std::int64_t firstBad = -1;
     for (std::size_t i = p0; i < p1; ++i) {
       Vec3 f = Vec3::Zero(), m = Vec3::Zero();
       for (int s = 0; s < nt; ++s) {
         const auto su = static_cast<std::size_t>(s);
         if (rowChunk_[su] <= i) {
-          f += bufForce_[su][i];
-          m += bufTorque_[su][i];
+          Vec3& bf = bufForce_[su][i];
+          Vec3& bm = bufTorque_[su][i];
+          f += bf;
+          m += bm;
+          bf.setZero();  // ready for the next step
+          bm.setZero();
         }
       }
       f += mass[i] * g;
       if (withDrag) f += airDragForce(drag, v[i], 2.0 * rad[i]);
-      P.force[i] = f;
-      P.torque[i] = m;
-    }
-
-    std::vector<WallLoad>& L = bufLoads_[tu];
-    for (std::size_t wi = 0; wi < walls_.size(); ++wi) {
-      const Wall& wall = walls_[wi];
-      L[wi] = WallLoad{};
-      Vec3* wt = wallTangential_[wi].data();
-      std::uint8_t* ws = wallState_[wi].data();
-      Vec3* wr = wallRolling_[wi].data();
-      const WallMotion motion = wall.motion;
-      const auto wallMat = static_cast<std::size_t>(wall.material);
-      Vec3 loadF = Vec3::Zero(), loadT = Vec3::Zero();
-      const auto touch = [&](std::size_t i, double dist, const Vec3& nrm, const Vec3& c) {
-        const double r = rad[i];
-        const Vec3 vw = motion.velocity + motion.angularVelocity.cross(c - motion.origin);
-        ContactInput in{nrm, r - dist, r, mass[i], dist, 0.0, v[i] - vw, w[i], Vec3::Zero(), 0.0};
-        if constexpr (Cohesion) in.cohesionArea = wallContactArea(r, dist);
-        const ContactOutput out = evaluateContact<Rolling, Cohesion, Update>(
-            coeff[mat[i] * nm + wallMat], in, ContactHistoryRef{wt[i], ws[i], wr + i}, dt);
-        P.force[i] += out.force;
-        P.torque[i] += out.torqueI;
-        loadF -= out.force;
-        loadT += (c - motion.origin).cross(-out.force) + out.torqueJ;
-      };
-      const auto miss = [&](std::size_t i) {
-        if constexpr (Update) {
-          if (ws[i] != 0) {
-            ws[i] = 0;
-            wt[i].setZero();
-            wr[i].setZero();
+      const double r = rad[i];
+      for (std::size_t wi = 0; wi < nw; ++wi) {
+        const Wall& wall = walls_[wi];
+        double dist = 0.0;
+        Vec3 nrm, c;
+        bool hit = false;
+        if (const auto* pl = std::get_if<PlaneWall>(&wall.geometry)) {
+          dist = (x[i] - pl->point).dot(pl->normal);
+          if (dist < r && dist > -r) {
+            hit = true;
+            nrm = pl->normal;
+            c = x[i] - dist * nrm;
+          }
+        } else if (const auto* cy = std::get_if<CylinderWall>(&wall.geometry)) {
+          const Vec3 a = x[i] - cy->axisPoint;
+          const double sa = a.dot(cy->axis);
+          const Vec3 radial = a - sa * cy->axis;
+          const double rho2 = radial.squaredNorm();
+          // Cheap reject before the square root: far from the mantle.
+          const double lo = cy->inside ? cy->radius - r : 0.0;
+          if ((!cy->inside || lo <= 0.0 || rho2 > lo * lo) && sa >= cy->axialMin && sa <= cy->axialMax && rho2 > 0.0) {
+            const double rho = std::sqrt(rho2);
+            dist = cy->inside ? cy->radius - rho : rho - cy->radius;
+            if (dist < r) {
+              hit = true;
+              nrm = radial * ((cy->inside ? -1.0 : 1.0) / rho);
+              c = x[i] - dist * nrm;
+            }
+          }
+        } else {
+          const auto& mesh = std::get<TriangleMesh>(wall.geometry);
+          Vec3 q;
+          if (nearestMeshPoint(mesh, x[i], r, q)) {
+            const Vec3 dv = x[i] - q;
+            dist = dv.norm();
+            if (dist > 0.0) {
+              hit = true;
+              nrm = dv * (1.0 / dist);
+              c = q;
+            }
           }
         }
-      };
-      std::visit(
-          [&](const auto& geo) {
-            using G = std::decay_t<decltype(geo)>;
-            for (std::size_t i = p0; i < p1; ++i) {
-              const double r = rad[i];
-              if constexpr (std::is_same_v<G, PlaneWall>) {
-                const double dist = (x[i] - geo.point).dot(geo.normal);
-                if (dist < r && dist > -r) touch(i, dist, geo.normal, x[i] - dist * geo.normal);
-                else miss(i);
-              } else if constexpr (std::is_same_v<G, CylinderWall>) {
-                const Vec3 a = x[i] - geo.axisPoint;
-                const double s = a.dot(geo.axis);
-                const Vec3 radial = a - s * geo.axis;
-                const double rho = radial.norm();
-                const double dist = geo.inside ? geo.radius - rho : rho - geo.radius;
-                if (dist < r && s >= geo.axialMin && s <= geo.axialMax && rho > 0.0) {
-                  const Vec3 nrm = radial * ((geo.inside ? -1.0 : 1.0) / rho);
-                  touch(i, dist, nrm, x[i] - dist * nrm);
-                } else {
-                  miss(i);
-                }
-              } else {
-                Vec3 q;
-                if (nearestMeshPoint(geo, x[i], r, q)) {
-                  const Vec3 dv = x[i] - q;
-                  const double dist = dv.norm();
-                  if (dist > 0.0) touch(i, dist, dv * (1.0 / dist), q);
-                  else miss(i);
-                } else {
-                  miss(i);
-                }
-              }
-            }
-          },
-          wall.geometry);
-      L[wi].force = loadF;
-      L[wi].torque = loadT;
-    }
-
-    if constexpr (Update) {
-      const double* invM = P.invMass.data();
-      const double* invI = P.invInertia.data();
-      Vec3* vv = P.velocity.data();
-      Vec3* ww = P.angularVelocity.data();
-      std::int64_t firstBad = -1;
-      for (std::size_t i = p0; i < p1; ++i) {
-        vv[i] += (half * invM[i]) * P.force[i];
-        ww[i] += (half * invI[i]) * P.torque[i];
+        Vec3& wt = wallTangential_[wi][i];
+        std::uint8_t& ws = wallState_[wi][i];
+        Vec3& wr = wallRolling_[wi][i];
+        if (hit) {
+          const WallMotion& motion = wall.motion;
+          const Vec3 vw = motion.velocity + motion.angularVelocity.cross(c - motion.origin);
+          ContactInput in{nrm, r - dist, r, mass[i], dist, 0.0, v[i] - vw, w[i], Vec3::Zero(), 0.0};
+          if constexpr (Cohesion) in.cohesionArea = wallContactArea(r, dist);
+          const ContactOutput out = evaluateContact<Rolling, Cohesion, Update>(
+              coeff[mat[i] * nm + static_cast<std::size_t>(wall.material)], in, ContactHistoryRef{wt, ws, &wr}, dt);
+          f += out.force;
+          m += out.torqueI;
+          L[wi].force -= out.force;
+          L[wi].torque += (c - motion.origin).cross(-out.force) + out.torqueJ;
+        } else if constexpr (Update) {
+          if (ws != 0) {
+            ws = 0;
+            wt.setZero();
+            wr.setZero();
+          }
+        }
+      }
+      P.force[i] = f;
+      P.torque[i] = m;
+      if constexpr (Update) {
+        vv[i] += (half * invM[i]) * f;
+        ww[i] += (half * invI[i]) * m;
         if (!(vv[i].squaredNorm() <= vmax2) || !ww[i].allFinite()) {
           if (firstBad < 0) firstBad = static_cast<std::int64_t>(i);
         }
       }
-      bad[tu] = firstBad;
     }
+    bad[tu] = firstBad;
   }
 
   for (std::size_t k = 0; k < walls_.size(); ++k) {
