@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
-#include <set>
 
 #include "libanalysis/common/InputError.h"
 
@@ -82,9 +81,8 @@ std::vector<FlowFunction> flowFunctions(const std::vector<EvaluatedLocus>& loci)
   std::vector<FlowFunction> out;
   for (auto& [name, f] : bySample) {
     std::sort(f.points.begin(), f.points.end(), [](auto& a, auto& b) { return a.sigma1 < b.sigma1; });
-    std::set<long> levels;
-    for (const auto& p : f.points) levels.insert(std::lround(p.sigma1 / 50.0));
-    if (levels.size() >= 2) {
+    // A line needs consolidations that differ (repeats at one stress only scatter around a point).
+    if (f.points.size() >= 2 && f.points.back().sigma1 > 1.2 * f.points.front().sigma1) {
       std::vector<double> x, y;
       for (const auto& p : f.points) {
         x.push_back(p.sigma1);

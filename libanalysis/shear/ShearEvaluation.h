@@ -41,7 +41,7 @@ struct FlowFunctionPoint {
 struct FlowFunction {
   std::string sample;
   std::vector<FlowFunctionPoint> points;  // ordered by σ1
-  // Least-squares line σc = a + b σ1 through the points (NaN with fewer than two levels).
+  // Least-squares line σc = a + b σ1 through the points (NaN unless σ1 spans more than 20 %).
   double intercept = NAN, slope = NAN;
 };
 

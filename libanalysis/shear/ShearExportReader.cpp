@@ -440,6 +440,7 @@ ShearExport parseShearExport(std::string_view bytes, const std::string& file, co
                          "the shear point's normal stress must be below its pre-shear normal stress");
     }
     previousLine = lineNo;
+    ++out.dialect.rows;
   }
   if (out.kind == ShearExport::Kind::EvaluatedPoints) {
     for (auto& l : out.loci) {

@@ -30,6 +30,7 @@ struct ExportDialect {
   char decimalSeparator = '.';
   std::size_t headerLine = 0;  // 0: no header (column mapping by number)
   std::vector<std::string> columns;  // recognised columns, "shear stress [kPa]"
+  std::size_t rows = 0;              // data rows read
 };
 
 struct ShearExport {

@@ -96,11 +96,14 @@ struct Analysis {
   std::vector<EvaluatedLocus> loci;
 };
 
-json toJson(const Analysis& a, const std::vector<RepeatSummary>& repeats, const std::vector<FlowFunction>& flow) {
+json toJson(const Analysis& a, const std::vector<RepeatSummary>& repeats, const std::vector<FlowFunction>& flow,
+            const ReadFlags& read) {
   json out;
   out["program"] = "powdertwin";
   out["version"] = kVersion;
   out["command"] = "shear analyze";
+  out["options"] = {{"columns", read.columns.empty() ? json(nullptr) : json(read.columns)},
+                    {"shear_area_cm2", read.shearAreaCm2 > 0 ? json(read.shearAreaCm2) : json(nullptr)}};
   out["units"] = {{"stress", "Pa"}, {"angle", "deg"}, {"time", "s"}};
   out["phi_sf_definition"] = "arctan(tau_pre / sigma_pre): the steady-state flow point (Schulze, Powders and Bulk Solids, ch. 3)";
   json files = json::array();
@@ -114,7 +117,7 @@ json toJson(const Analysis& a, const std::vector<RepeatSummary>& repeats, const 
                      {"delimiter", e.dialect.delimiter},
                      {"decimal_separator", std::string(1, e.dialect.decimalSeparator)},
                      {"columns", e.dialect.columns},
-                     {"rows", e.kind == ShearExport::Kind::TimeSeries ? e.series.size() : 0}});
+                     {"rows", e.dialect.rows}});
   }
   out["files"] = files;
   json loci = json::array();
@@ -337,7 +340,7 @@ void runAnalyze(const AnalyzeFlags& f) {
   for (const auto& e : errors) std::cerr << "powdertwin: error: " << e.what() << "\n";
   const auto repeats = summarizeRepeats(a.loci);
   const auto flow = flowFunctions(a.loci);
-  std::string text = f.json ? toJson(a, repeats, flow).dump(2) + "\n" : f.csv ? toCsv(a) : toTable(a, repeats, flow);
+  std::string text = f.json ? toJson(a, repeats, flow, f.read).dump(2) + "\n" : f.csv ? toCsv(a) : toTable(a, repeats, flow);
   if (f.output.empty()) std::cout << text;
   else writeTextAtomically(f.output, text);
   for (const auto& l : a.loci)
