@@ -204,3 +204,54 @@ TEST(ShearSegmentation, FindsSeveralLociInOneSeriesWithoutLabels) {
     EXPECT_NEAR(e.ffc, loci[i].ffc, 0.1 * loci[i].ffc);
   }
 }
+
+TEST(ShearExportReader, TypedPointsTablesRoundTripInBothDialects) {
+  std::vector<ShearPoints> loci(2);
+  for (std::size_t l = 0; l < 2; ++l) {
+    const LocusTruth t = locusFromFlowability(4000 + 1000.0 * static_cast<double>(l), 31, 6.5, 0.9);
+    loci[l].preshear = {t.sigmaPre, t.tauPre};
+    for (double f : t.shearFractions) {
+      ShearToFailure p;
+      p.sigma = f * t.sigmaPre;
+      p.tauPeak = t.tauPeakAt(p.sigma);
+      p.tauSteady = 0.9 * p.tauPeak;
+      p.hasSteady = true;
+      p.preshear = loci[l].preshear;
+      loci[l].points.push_back(p);
+    }
+  }
+  ShearMetadata md;
+  md.sample = "Schüttgut α";
+  for (ExportStyle style : {germanSemicolonStyle(), commaKpaMinutesStyle()}) {
+    SCOPED_TRACE(style.name);
+    const ShearExport back = parseShearExport(writeShearPointsTable(loci, md, style), "points.txt");
+    ASSERT_EQ(back.kind, ShearExport::Kind::EvaluatedPoints);
+    ASSERT_EQ(back.loci.size(), 2u);
+    // Latin-1 cannot hold α: the writer puts '?' there, everything else survives.
+    EXPECT_EQ(back.metadata.sample, style.encoding == ExportStyle::Encoding::Latin1 ? "Schüttgut ?" : "Schüttgut α");
+    for (std::size_t l = 0; l < 2; ++l) {
+      ASSERT_EQ(back.loci[l].points.size(), 4u);
+      EXPECT_NEAR(back.loci[l].preshear.tau, loci[l].preshear.tau, 0.06);
+      for (std::size_t k = 0; k < 4; ++k) {
+        EXPECT_NEAR(back.loci[l].points[k].sigma, loci[l].points[k].sigma, 0.06);
+        EXPECT_NEAR(back.loci[l].points[k].tauPeak, loci[l].points[k].tauPeak, 0.06);
+        EXPECT_NEAR(back.loci[l].points[k].tauSteady, loci[l].points[k].tauSteady, 0.06);
+      }
+    }
+  }
+}
+
+TEST(ShearExportReader, MapsColumnsByHeaderTextAndReadsAUnitsRow) {
+  const std::string text =
+      "Messwert A\tMesswert B\tMesswert C\n"
+      "[s]\t[kPa]\t[kPa]\n"
+      "0\t4,0\t0,1\n1\t4,0\t0,5\n2\t4,0\t0,9\n";
+  ReadOptions o;
+  o.columns = parseColumnMapping("time=Messwert A,normal=Messwert B,shear=Messwert C");
+  const ShearExport e = parseShearExport(text, "named.txt", o);
+  ASSERT_EQ(e.series.size(), 3u);
+  EXPECT_DOUBLE_EQ(e.series.shearStress[2], 900.0);
+  EXPECT_DOUBLE_EQ(e.series.time[1], 1.0);
+  o.columns = parseColumnMapping("time=Messwert A,normal=Messwert B,shear=Messwert Z");
+  EXPECT_THROW(parseShearExport(text, "named.txt", o), InputError);
+}
