@@ -24,6 +24,8 @@ class BackgroundTask;
 class TaskContext {
  public:
   bool cancelRequested() const noexcept { return cancel_->load(); }
+  // The flag itself, for engines that poll one (libdem's RunControl::cancel).
+  const std::atomic<bool>* cancelFlag() const noexcept { return cancel_.get(); }
   // Throws TaskCancelled when the user pressed Cancel.
   void checkCancelled() const;
   // fraction in [0, 1], or < 0 for "busy, unknown share". Thread-safe; cheap to call often.

@@ -1,7 +1,541 @@
 #include "gui/app/SimulationView.h"
 
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDir>
+#include <QDoubleSpinBox>
+#include <QFile>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QJsonDocument>
+#include <QLabel>
+#include <QPushButton>
+#include <QScrollArea>
+#include <QSpinBox>
+#include <QSplitter>
+#include <QThread>
+#include <QVBoxLayout>
+
+#include <chrono>
+#include <limits>
+#include <cmath>
+#include <filesystem>
+
+#include "gui/app/BackgroundTask.h"
+#include "gui/app/ErrorDialog.h"
+#include "gui/app/ParticleEndView.h"
+#include "gui/app/Quantity.h"
+#include "libdem/core/Errors.h"
+#include "libdem/core/RayleighTimeStep.h"
+#include "libdem/io/AtomicFile.h"
+#include "libdem/io/Trajectory.h"
+#include "powdertwin/Version.h"
+
 namespace powdertwin::gui {
 
-SimulationView::SimulationView(BackgroundTask& task, QWidget* parent) : View(task, parent) {}
+// A finished run: its trajectory in the scratch folder, waiting to be saved.
+struct SimulationView::Result {
+  QString trajectory;
+  std::vector<double> frameTimes;
+  std::size_t particles = 0;
+  long long steps = 0;
+  double time = 0.0;
+  double particleStepsPerSecond = 0.0;
+  nlohmann::json parameters;
+};
+
+// One numeric parameter: shown in a display unit, stored in SI.
+struct SimulationView::Field {
+  const char* key;  // the key of `powdertwin sim drum --params`
+  QDoubleSpinBox* box;
+  double toSI;
+  std::function<double&(DrumRunSettings&)> ref;
+};
+
+namespace {
+
+constexpr double kRayleighLimit = 0.2;  // LIGGGHTS practice, and libdem's default refusal
+
+double rimSpeed(const DrumRunSettings& s) { return s.rpm * 2.0 * M_PI / 60.0 * s.params.radius; }
+
+}  // namespace
+
+nlohmann::json drumRunToJson(const DrumRunSettings& s) {
+  const auto& p = s.params;
+  return {{"radius", p.radius},
+          {"length", p.length},
+          {"particle_diameter", p.particleDiameter},
+          {"diameter_spread", p.diameterSpread},
+          {"density", p.density},
+          {"youngs_modulus", p.youngsModulus},
+          {"poisson_ratio", p.poissonRatio},
+          {"restitution", p.restitution},
+          {"static_friction", p.staticFriction},
+          {"dynamic_friction", p.dynamicFriction},
+          {"cylinder_friction", p.cylinderFriction},
+          {"end_wall_friction", p.endWallFriction},
+          {"rolling_friction", p.rollingFriction},
+          {"rolling_model", p.rollingModel == dem::RollingModel::CDT ? "cdt" : "epsd2"},
+          {"cohesion_energy_density", p.cohesionEnergyDensity},
+          {"drag_alpha", p.drag.alphaCG},
+          {"air_density", p.drag.airDensity},
+          {"air_viscosity", p.drag.airViscosity},
+          {"fill", p.fill},
+          {"packing_fraction", p.packingFraction},
+          {"time_step", p.timeStep},
+          {"skin", p.skin},
+          {"settle_time", p.settleTime},
+          {"rpm", s.rpm},
+          {"seconds", s.seconds},
+          {"frame_interval", s.frameInterval},
+          {"seed", p.seed},
+          {"threads", p.threads},
+          {"program", kProgramName},
+          {"powdertwin_version", kVersion}};
+}
+
+SimulationView::SimulationView(BackgroundTask& task, QWidget* parent) : View(task, parent) {
+  auto* geometry = new QFormLayout;
+  auto* particles = new QFormLayout;
+  auto* contact = new QFormLayout;
+  auto* drag = new QFormLayout;
+  auto* runForm = new QFormLayout;
+  buildEditor(geometry, particles, contact, drag, runForm);
+
+  auto* editor = new QWidget;
+  auto* editorLayout = new QVBoxLayout(editor);
+  const auto group = [&](const QString& title, QFormLayout* form) {
+    auto* box = new QGroupBox(title);
+    box->setLayout(form);
+    editorLayout->addWidget(box);
+  };
+  group(tr("Drum"), geometry);
+  group(tr("Particles (NMC-622, coarse-grained)"), particles);
+  group(tr("Contact laws"), contact);
+  group(tr("Air drag (eq. 21–22)"), drag);
+  group(tr("Run"), runForm);
+  editorLayout->addStretch();
+  auto* scroll = new QScrollArea;
+  scroll->setWidget(editor);
+  scroll->setWidgetResizable(true);
+  scroll->setMinimumWidth(450);
+  scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+
+  derived_ = new QLabel;
+  derived_->setObjectName("simDerived");
+  derived_->setWordWrap(true);
+  validationLabel_ = new QLabel;
+  validationLabel_->setObjectName("simValidation");
+  validationLabel_->setWordWrap(true);
+  validationLabel_->setStyleSheet("color: #b03a10; font-weight: bold;");
+  run_ = new QPushButton(tr("Run"));
+  run_->setObjectName("simRun");
+  run_->setDefault(true);
+  save_ = new QPushButton(tr("Save run (HDF5 + XDMF)…"));
+  save_->setObjectName("simSave");
+  save_->setEnabled(false);
+  saveParams_ = new QPushButton(tr("Save parameters…"));
+  saveParams_->setToolTip(tr("JSON for `powdertwin sim drum --params`"));
+  auto* buttons = new QHBoxLayout;
+  buttons->addWidget(run_);
+  buttons->addWidget(save_);
+  buttons->addWidget(saveParams_);
+  auto* left = new QWidget;
+  auto* leftLayout = new QVBoxLayout(left);
+  leftLayout->setContentsMargins(0, 0, 0, 0);
+  leftLayout->addWidget(scroll, 1);
+  leftLayout->addWidget(derived_);
+  leftLayout->addWidget(validationLabel_);
+  leftLayout->addLayout(buttons);
+
+  endView_ = new ParticleEndView;
+  endView_->setObjectName("simEndView");
+  stats_ = new QLabel(tr("Not run yet"));
+  stats_->setObjectName("simStats");
+  QFont mono = stats_->font();
+  mono.setPointSizeF(mono.pointSizeF() * 1.1);
+  stats_->setFont(mono);
+  auto* right = new QWidget;
+  auto* rightLayout = new QVBoxLayout(right);
+  rightLayout->setContentsMargins(0, 0, 0, 0);
+  rightLayout->addWidget(endView_, 1);
+  rightLayout->addWidget(stats_);
+
+  auto* splitter = new QSplitter(Qt::Horizontal);
+  splitter->addWidget(left);
+  splitter->addWidget(right);
+  splitter->setStretchFactor(1, 1);
+  splitter->setSizes({470, 800});
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(6, 6, 6, 6);
+  layout->addWidget(splitter);
+
+  connect(run_, &QPushButton::clicked, this, &SimulationView::run);
+  connect(save_, &QPushButton::clicked, this, [this] {
+    const QString path = QFileDialog::getSaveFileName(this, tr("Save run"), "drum_run.h5", tr("HDF5 trajectory (*.h5)"));
+    if (path.isEmpty()) return;
+    try {
+      saveRun(path);
+    } catch (...) {
+      showError(this, describeError(std::current_exception(), tr("Saving the run")));
+    }
+  });
+  connect(saveParams_, &QPushButton::clicked, this, [this] {
+    const QString path =
+        QFileDialog::getSaveFileName(this, tr("Save parameters"), "drum_params.json", tr("JSON (*.json)"));
+    if (path.isEmpty()) return;
+    try {
+      writeTextAtomically(path.toStdString(), drumRunToJson(settings()).dump(2) + "\n");
+    } catch (...) {
+      showError(this, describeError(std::current_exception(), tr("Saving the parameters")));
+    }
+  });
+  validate();
+}
+
+SimulationView::~SimulationView() = default;
+
+void SimulationView::buildEditor(QFormLayout* geometry, QFormLayout* particles, QFormLayout* contact,
+                                 QFormLayout* drag, QFormLayout* runForm) {
+  const DrumRunSettings defaults;
+  const auto add = [&](QFormLayout* form, const char* key, const QString& label, const QString& unit, double toSI,
+                       double lo, double hi, int decimals, std::function<double&(DrumRunSettings&)> ref,
+                       const QString& tip = {}) {
+    auto* box = new QDoubleSpinBox;
+    box->setObjectName(QStringLiteral("sim_") + key);
+    box->setRange(lo, hi);
+    box->setDecimals(decimals);
+    if (!unit.isEmpty()) box->setSuffix(QStringLiteral(" ") + unit);
+    box->setToolTip(tip);
+    box->setKeyboardTracking(false);
+    DrumRunSettings copy = defaults;
+    box->setValue(ref(copy) / toSI);
+    form->addRow(label, box);
+    fields_.push_back(std::make_unique<Field>(Field{key, box, toSI, std::move(ref)}));
+    connect(box, &QDoubleSpinBox::valueChanged, this, &SimulationView::validate);
+    return box;
+  };
+  using S = DrumRunSettings;
+  add(geometry, "radius", tr("Inner radius"), "mm", 1e-3, 1, 1000, 2, [](S& s) -> double& { return s.params.radius; });
+  add(geometry, "length", tr("Axial length"), "mm", 1e-3, 1, 2000, 2, [](S& s) -> double& { return s.params.length; },
+      tr("12 mm gives about 2,000 particles; 120 mm the anchor's 19,683"));
+  add(geometry, "fill", tr("Fill (bulk)"), "%", 1e-2, 1, 90, 1, [](S& s) -> double& { return s.params.fill; });
+  add(geometry, "rpm", tr("Speed"), "rpm", 1, 0, 500, 1, [](S& s) -> double& { return s.rpm; });
+
+  add(particles, "particle_diameter", tr("Diameter"), "mm", 1e-3, 0.01, 100, 3,
+      [](S& s) -> double& { return s.params.particleDiameter; });
+  add(particles, "diameter_spread", tr("Diameter spread (±)"), "%", 1e-2, 0, 49, 1,
+      [](S& s) -> double& { return s.params.diameterSpread; });
+  add(particles, "density", tr("Density"), "kg/m³", 1, 1, 30000, 0, [](S& s) -> double& { return s.params.density; });
+  add(particles, "packing_fraction", tr("Assumed packing"), "", 1, 0.05, 0.74, 3,
+      [](S& s) -> double& { return s.params.packingFraction; }, tr("Sets the particle count from the fill"));
+
+  add(contact, "youngs_modulus", tr("Young's modulus"), "MPa", 1e6, 0.001, 1e6, 3,
+      [](S& s) -> double& { return s.params.youngsModulus; });
+  add(contact, "poisson_ratio", tr("Poisson ratio"), "", 1, -0.99, 0.49, 3,
+      [](S& s) -> double& { return s.params.poissonRatio; });
+  add(contact, "restitution", tr("Restitution"), "", 1, 0.01, 1, 3, [](S& s) -> double& { return s.params.restitution; });
+  add(contact, "static_friction", tr("Sliding friction μs (stick)"), "", 1, 0, 5, 3,
+      [](S& s) -> double& { return s.params.staticFriction; });
+  QDoubleSpinBox* dyn = add(contact, "dynamic_friction", tr("Sliding friction μd (slide)"), "", 1, -1, 5, 3,
+                            [](S& s) -> double& { return s.params.dynamicFriction; },
+                            tr("At the lowest value: equal to μs, as LIGGGHTS"));
+  dyn->setSpecialValueText(tr("= μs (LIGGGHTS)"));
+  add(contact, "cylinder_friction", tr("Friction at the cylinder"), "", 1, 0, 5, 3,
+      [](S& s) -> double& { return s.params.cylinderFriction; });
+  add(contact, "end_wall_friction", tr("Friction at the end walls"), "", 1, 0, 5, 3,
+      [](S& s) -> double& { return s.params.endWallFriction; });
+  add(contact, "rolling_friction", tr("Rolling friction"), "", 1, 0, 5, 3,
+      [](S& s) -> double& { return s.params.rollingFriction; }, tr("0 switches rolling resistance off"));
+  rollingModel_ = new QComboBox;
+  rollingModel_->setObjectName("sim_rolling_model");
+  rollingModel_->addItem(tr("EPSD2 (elastic–plastic spring–dashpot)"), int(dem::RollingModel::EPSD2));
+  rollingModel_->addItem(tr("CDT (constant directional torque)"), int(dem::RollingModel::CDT));
+  contact->addRow(tr("Rolling model"), rollingModel_);
+  connect(rollingModel_, &QComboBox::currentIndexChanged, this, &SimulationView::validate);
+  add(contact, "cohesion_energy_density", tr("Cohesion energy density (SJKR)"), "kJ/m³", 1e3, 0, 1e6, 2,
+      [](S& s) -> double& { return s.params.cohesionEnergyDensity; });
+
+  add(drag, "drag_alpha", tr("Coarse-graining factor α_CG"), "", 1, 0, 1000, 1,
+      [](S& s) -> double& { return s.params.drag.alphaCG; }, tr("0 switches air drag off; the paper uses 75–100"));
+  add(drag, "air_density", tr("Air density"), "kg/m³", 1, 0.01, 100, 3,
+      [](S& s) -> double& { return s.params.drag.airDensity; });
+  add(drag, "air_viscosity", tr("Air viscosity"), "µPa·s", 1e-6, 0.1, 1000, 2,
+      [](S& s) -> double& { return s.params.drag.airViscosity; });
+
+  add(runForm, "seconds", tr("Simulated rotation"), "s", 1, 0.001, 1000, 3, [](S& s) -> double& { return s.seconds; });
+  add(runForm, "time_step", tr("Time step"), "µs", 1e-6, 0.01, 10000, 2, [](S& s) -> double& { return s.params.timeStep; });
+  add(runForm, "frame_interval", tr("Trajectory frame every"), "ms", 1e-3, 0.01, 10000, 2,
+      [](S& s) -> double& { return s.frameInterval; });
+  add(runForm, "settle_time", tr("Settling at most"), "s", 1, 0, 100, 3,
+      [](S& s) -> double& { return s.params.settleTime; });
+  add(runForm, "skin", tr("Neighbour skin"), "mm", 1e-3, 0.001, 100, 3, [](S& s) -> double& { return s.params.skin; });
+  seed_ = new QSpinBox;
+  seed_->setObjectName("sim_seed");
+  seed_->setRange(0, std::numeric_limits<int>::max());
+  seed_->setValue(static_cast<int>(defaults.params.seed % std::numeric_limits<int>::max()));
+  runForm->addRow(tr("Seed (particle placement)"), seed_);
+  threads_ = new QSpinBox;
+  threads_->setObjectName("sim_threads");
+  threads_->setRange(1, std::max(1, QThread::idealThreadCount()));
+  threads_->setValue(std::min(2, std::max(1, QThread::idealThreadCount())));
+  runForm->addRow(tr("Threads"), threads_);
+  forceDt_ = new QCheckBox(tr("accept a time step above 20 % of the Rayleigh time"));
+  forceDt_->setObjectName("sim_force_dt");
+  runForm->addRow(forceDt_);
+  connect(seed_, &QSpinBox::valueChanged, this, &SimulationView::validate);
+  connect(threads_, &QSpinBox::valueChanged, this, &SimulationView::validate);
+  connect(forceDt_, &QCheckBox::toggled, this, &SimulationView::validate);
+}
+
+DrumRunSettings SimulationView::settings() const {
+  DrumRunSettings s;
+  for (const auto& f : fields_) {
+    // Dividing by an exact power of ten (20 µs -> 20 / 1e6) gives the double nearest to the SI
+    // value; multiplying by 1e-6 would not, and the step count of a run would shift by one.
+    const double inverse = std::round(1.0 / f->toSI);
+    f->ref(s) = inverse > 1.0 ? f->box->value() / inverse : f->box->value() * f->toSI;
+  }
+  if (s.params.dynamicFriction < 0) s.params.dynamicFriction = -1.0;  // the special value: μd = μs
+  s.params.rollingModel = static_cast<dem::RollingModel>(rollingModel_->currentData().toInt());
+  s.params.seed = static_cast<std::uint64_t>(seed_->value());
+  s.params.threads = threads_->value();
+  s.params.forceTimeStep = forceDt_->isChecked();
+  return s;
+}
+
+void SimulationView::setSettings(const DrumRunSettings& s) {
+  DrumRunSettings copy = s;
+  for (const auto& f : fields_) {
+    const QSignalBlocker block(f->box);
+    f->box->setValue(f->ref(copy) / f->toSI);
+  }
+  {
+    const QSignalBlocker b1(rollingModel_), b2(seed_), b3(threads_), b4(forceDt_);
+    rollingModel_->setCurrentIndex(s.params.rollingModel == dem::RollingModel::CDT ? 1 : 0);
+    seed_->setValue(static_cast<int>(s.params.seed % std::numeric_limits<int>::max()));
+    threads_->setValue(std::clamp(s.params.threads, threads_->minimum(), threads_->maximum()));
+    forceDt_->setChecked(s.params.forceTimeStep);
+  }
+  validate();
+}
+
+void SimulationView::validate() {
+  const DrumRunSettings s = settings();
+  QString problem;
+  try {
+    dem::validate(s.params);
+  } catch (const std::exception& e) {
+    problem = QString::fromStdString(e.what());
+  }
+  // The time step against the Rayleigh time of the smallest particle (eq. 17).
+  const double rMin = 0.5 * s.params.particleDiameter * (1.0 - s.params.diameterSpread);
+  const double tR = dem::rayleighTimeStep(rMin, s.params.density, s.params.youngsModulus, s.params.poissonRatio);
+  const double fraction = s.params.timeStep / tR;
+  if (problem.isEmpty() && !(fraction <= kRayleighLimit) && !s.params.forceTimeStep) {
+    problem = tr("time step %1 is %2 % of the Rayleigh time %3; at most 20 % is stable — lower it or tick "
+                 "“accept a time step above 20 %”")
+                  .arg(formatQuantity(s.params.timeStep * 1e6, "µs", 2), formatNumber(fraction * 100, 0),
+                       formatQuantity(tR * 1e6, "µs", 1));
+  }
+  if (problem.isEmpty() && s.frameInterval < s.params.timeStep)
+    problem = tr("the trajectory frame interval is shorter than the time step");
+  validation_ = problem;
+  validationLabel_->setText(problem.isEmpty() ? QString() : tr("Cannot run: %1").arg(problem));
+  validationLabel_->setVisible(!problem.isEmpty());
+
+  QString derived;
+  if (problem.isEmpty() || std::isfinite(tR)) {
+    const long long n = problem.isEmpty() ? static_cast<long long>(dem::drumParticleCount(s.params)) : -1;
+    const double omega = s.rpm * 2.0 * M_PI / 60.0;
+    const double froude = omega * omega * s.params.radius / 9.81;
+    derived = tr("Particles: %1 · Froude number ω²R/g: %2 · rim speed %3\nRayleigh time %4 · time step = %5 % of it · "
+                 "%6 steps per simulated second")
+                  .arg(n >= 0 ? QString::number(n) : QStringLiteral("–"), formatNumber(froude, 3),
+                       formatQuantity(rimSpeed(s), "m/s", 3), formatQuantity(tR * 1e6, "µs", 1),
+                       formatNumber(fraction * 100, 1), formatNumber(1.0 / s.params.timeStep, 0));
+  }
+  derived_->setText(derived);
+  run_->setEnabled(problem.isEmpty() && !running_);
+  endView_->setDrum(s.params.radius, std::max(2.0 * rimSpeed(s), 0.05));
+}
+
+void SimulationView::showLive(const std::vector<EndViewParticle>& particles, double time, long long steps,
+                              double pps, const QString& phase) {
+  liveTime_ = time;
+  liveSteps_ = steps;
+  const QString line = tr("%1 · simulated time %2 · %3 steps · %4 particle-steps/s")
+                           .arg(phase, formatQuantity(time, "s", 4), QString::number(steps),
+                                pps > 0 ? QLocale().toString(pps, 'g', 3) : QStringLiteral("–"));
+  stats_->setText(line);
+  endView_->setParticles(particles, tr("%1\nt = %2").arg(phase, formatQuantity(time, "s", 3)));
+}
+
+namespace {
+
+std::vector<EndViewParticle> endViewOf(const dem::Snapshot& s) {
+  std::vector<EndViewParticle> out(s.position.size());
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    out[i] = {static_cast<float>(s.position[i].x()), static_cast<float>(s.position[i].z()),
+              static_cast<float>(s.position[i].y()), static_cast<float>(s.radius[i]),
+              static_cast<float>(s.velocity[i].norm())};
+  }
+  return out;
+}
+
+}  // namespace
+
+void SimulationView::run() {
+  validate();
+  if (!validation_.isEmpty() || running_) return;
+  const DrumRunSettings s = settings();
+  const QString trajectory = QDir(scratch_.path()).filePath(QStringLiteral("run_%1.h5").arg(++runCounter_));
+  running_ = true;
+  run_->setEnabled(false);
+  liveTime_ = 0;
+  liveSteps_ = 0;
+  stats_->setText(tr("Building the drum…"));
+  emit contentChanged();
+
+  connect(&task(), &BackgroundTask::finished, this, [this] {
+    if (!running_) return;
+    running_ = false;
+    validate();
+    emit runFinished(result_ != nullptr && result_->steps == liveSteps_);
+  }, Qt::SingleShotConnection);
+
+  task().start(tr("Simulating the drum"), [this, s, trajectory](TaskContext& context) -> std::function<void()> {
+    using Clock = std::chrono::steady_clock;
+    dem::DrumScene scene = dem::buildDrum(s.params);
+    context.checkCancelled();
+    const double n = static_cast<double>(scene.sim.particleCount());
+    auto lastShown = Clock::now() - std::chrono::seconds(1);
+    dem::Snapshot live;
+    // At most ~20 pictures a second reach the window, whatever the step rate.
+    const auto publish = [&](const QString& phase, double pps, bool force) {
+      const auto now = Clock::now();
+      if (!force && now - lastShown < std::chrono::milliseconds(50)) return;
+      lastShown = now;
+      scene.sim.snapshotInto(live);
+      auto particles = endViewOf(live);
+      const double t = live.time;
+      const long long steps = live.step;
+      context.postToUi([this, particles = std::move(particles), t, steps, pps, phase] {
+        showLive(particles, t, steps, pps, phase);
+      });
+    };
+
+    dem::RunControl control;
+    control.cancel = context.cancelFlag();
+    control.progressInterval = 50;
+    publish(QObject::tr("Settling"), 0, true);
+    control.progress = [&](std::int64_t done, std::int64_t total) {
+      context.reportProgress(0.15 * double(done) / double(std::max<std::int64_t>(total, 1)),
+                             QObject::tr("Settling the bed"));
+      publish(QObject::tr("Settling"), 0, false);
+    };
+    dem::settleDrum(scene, control);
+    context.checkCancelled();
+    dem::startRotation(scene, s.rpm);
+    scene.sim.prepare();
+
+    const auto totalSteps = static_cast<std::int64_t>(std::llround(s.seconds / s.params.timeStep));
+    const auto frameSteps = std::max<std::int64_t>(1, std::llround(s.frameInterval / s.params.timeStep));
+    dem::TrajectoryInfo info;
+    const nlohmann::json parameters = drumRunToJson(s);
+    info.parameters = parameters.dump();
+    info.seed = s.params.seed;
+    info.timeStep = s.params.timeStep;
+    for (int w = 0; w < scene.sim.wallCount(); ++w) info.wallNames.push_back(scene.sim.wall(w).name);
+
+    auto result = std::make_shared<Result>();
+    result->trajectory = trajectory;
+    result->particles = scene.sim.particleCount();
+    result->parameters = parameters;
+    dem::Snapshot frame = scene.sim.snapshot();
+    dem::TrajectoryWriter writer(trajectory.toStdString(), info, frame);
+    writer.writeFrame(frame);
+    std::int64_t stepsRun = 0;
+    const auto start = Clock::now();
+    double pps = 0;
+    while (stepsRun < totalSteps) {
+      const std::int64_t now = std::min(frameSteps, totalSteps - stepsRun);
+      const std::int64_t base = stepsRun;
+      control.progress = [&](std::int64_t done, std::int64_t) {
+        const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
+        pps = seconds > 0 ? n * double(base + done) / seconds : 0.0;
+        context.reportProgress(0.15 + 0.85 * double(base + done) / double(totalSteps), QObject::tr("Rotating"));
+        publish(QObject::tr("Rotating at %1 rpm").arg(formatNumber(s.rpm, 1)), pps, false);
+      };
+      const dem::RunResult r = scene.sim.run(now, control);
+      stepsRun += r.steps;
+      if (r.cancelled) throw TaskCancelled{};
+      scene.sim.snapshotInto(frame);
+      writer.writeFrame(frame);
+    }
+    writer.close();
+    const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
+    result->frameTimes = writer.frameTimes();
+    result->steps = scene.sim.stepCount();
+    result->time = scene.sim.time();
+    result->particleStepsPerSecond = seconds > 0 ? n * double(stepsRun) / seconds : 0.0;
+    publish(QObject::tr("Finished"), result->particleStepsPerSecond, true);
+    std::shared_ptr<const Result> done = result;
+    return [this, done] {
+      result_ = done;
+      liveSteps_ = done->steps;
+      liveTime_ = done->time;
+      save_->setEnabled(true);
+      stats_->setText(tr("Finished · %1 particles · simulated time %2 · %3 steps · %4 particle-steps/s · %5 frames")
+                          .arg(done->particles)
+                          .arg(formatQuantity(done->time, "s", 4))
+                          .arg(done->steps)
+                          .arg(QLocale().toString(done->particleStepsPerSecond, 'g', 3))
+                          .arg(done->frameTimes.size()));
+    };
+  });
+}
+
+QString SimulationView::saveRun(const QString& path) const {
+  if (!result_) throw std::invalid_argument("there is no completed run to save");
+  std::filesystem::path target = path.toStdString();
+  if (target.extension() != ".h5") target += ".h5";
+  writeAtomically(target, [&](const std::filesystem::path& tmp) {
+    std::filesystem::copy_file(result_->trajectory.toStdString(), tmp, std::filesystem::copy_options::overwrite_existing);
+  });
+  std::filesystem::path xdmf = target;
+  xdmf.replace_extension(".xdmf");
+  writeTextAtomically(xdmf, dem::trajectoryXdmf(target.filename().string(), result_->particles, result_->frameTimes));
+  return QString::fromStdString(xdmf.string());
+}
+
+QJsonObject SimulationView::saveState() const {
+  QJsonObject state;
+  state["parameters"] = QJsonDocument::fromJson(QByteArray::fromStdString(drumRunToJson(settings()).dump())).object();
+  state["force_time_step"] = forceDt_->isChecked();
+  if (result_) {
+    state["last_run"] = QJsonObject{{"particles", static_cast<qint64>(result_->particles)},
+                                    {"steps", static_cast<qint64>(result_->steps)},
+                                    {"time", result_->time},
+                                    {"frames", static_cast<qint64>(result_->frameTimes.size())},
+                                    {"particle_steps_per_s", result_->particleStepsPerSecond}};
+  }
+  return state;
+}
+
+void SimulationView::restoreState(const QJsonObject& state) {
+  const QJsonObject p = state.value("parameters").toObject();
+  DrumRunSettings s = settings();
+  for (const auto& f : fields_)
+    if (p.contains(f->key)) f->ref(s) = p.value(f->key).toDouble(f->ref(s));
+  if (p.contains("rolling_model"))
+    s.params.rollingModel = p.value("rolling_model").toString() == "cdt" ? dem::RollingModel::CDT : dem::RollingModel::EPSD2;
+  if (p.contains("seed")) s.params.seed = static_cast<std::uint64_t>(p.value("seed").toDouble());
+  if (p.contains("threads")) s.params.threads = p.value("threads").toInt();
+  s.params.forceTimeStep = state.value("force_time_step").toBool();
+  setSettings(s);
+}
 
 }  // namespace powdertwin::gui

@@ -1,17 +1,103 @@
 #pragma once
-// Simulation view: the embedded DEM drum.
+// Simulation view: the embedded DEM drum of libdem (buildDrum, settleDrum, startRotation,
+// Simulation::run — the calls of `powdertwin sim drum`). A parameter editor with validation,
+// a live end view of the particles coloured by speed, the simulated time and particle-steps
+// per second while it runs, Cancel, and saving the run as HDF5 + XDMF.
+#include <QElapsedTimer>
+#include <QTemporaryDir>
+
+#include <functional>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <vector>
+
 #include "gui/app/View.h"
+#include "libdem/scenes/DrumScene.h"
+
+class QCheckBox;
+class QComboBox;
+class QDoubleSpinBox;
+class QFormLayout;
+class QLabel;
+class QPushButton;
+class QSpinBox;
 
 namespace powdertwin::gui {
+
+class ParticleEndView;
+struct EndViewParticle;
+
+// What one drum run needs beyond the scene's parameters.
+struct DrumRunSettings {
+  dem::DrumParameters params;
+  double rpm = 44.0;
+  double seconds = 1.0;         // simulated rotation time, s
+  double frameInterval = 0.01;  // s between trajectory frames
+};
+
+// The parameters as `powdertwin sim drum --params FILE` reads them (SI units, same keys).
+nlohmann::json drumRunToJson(const DrumRunSettings& s);
 
 class SimulationView : public View {
   Q_OBJECT
  public:
   explicit SimulationView(BackgroundTask& task, QWidget* parent = nullptr);
+  ~SimulationView() override;
+
   QString title() const override { return tr("Simulation"); }
   QString key() const override { return QStringLiteral("simulation"); }
-  QJsonObject saveState() const override { return {}; }
-  void restoreState(const QJsonObject&) override {}
+  QJsonObject saveState() const override;
+  void restoreState(const QJsonObject& state) override;
+
+  // The editor's current settings; setSettings fills the editor.
+  DrumRunSettings settings() const;
+  void setSettings(const DrumRunSettings& s);
+  // Empty when the settings can run; else what is wrong (also shown under the editor).
+  QString validationMessage() const { return validation_; }
+
+  void run();
+  bool isRunning() const { return running_; }
+  bool hasResult() const { return result_ != nullptr; }
+  // Simulated time and steps of the run in progress or the last one.
+  double simulatedTime() const { return liveTime_; }
+  long long stepsDone() const { return liveSteps_; }
+  // Writes the last completed run to path (.h5) and the XDMF file beside it, atomically.
+  // Throws on failure. Returns the XDMF path.
+  QString saveRun(const QString& path) const;
+
+ signals:
+  void runFinished(bool completed);
+
+ private:
+  struct Result;
+  struct Field;
+
+  void buildEditor(QFormLayout* geometry, QFormLayout* particles, QFormLayout* contact, QFormLayout* drag,
+                   QFormLayout* runForm);
+  void validate();
+  void showLive(const std::vector<EndViewParticle>& particles, double time, long long steps, double pps,
+                const QString& phase);
+
+  std::vector<std::unique_ptr<Field>> fields_;
+  QComboBox* rollingModel_;
+  QSpinBox* seed_;
+  QSpinBox* threads_;
+  QCheckBox* forceDt_;
+  QLabel* derived_;
+  QLabel* validationLabel_;
+  QLabel* stats_;
+  QPushButton* run_;
+  QPushButton* save_;
+  QPushButton* saveParams_;
+  ParticleEndView* endView_;
+
+  QString validation_;
+  bool running_ = false;
+  double liveTime_ = 0.0;
+  long long liveSteps_ = 0;
+  std::shared_ptr<const Result> result_;
+  QTemporaryDir scratch_;  // trajectories of runs not saved yet
+  int runCounter_ = 0;
 };
 
 }  // namespace powdertwin::gui
