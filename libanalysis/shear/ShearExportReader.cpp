@@ -392,6 +392,15 @@ ShearExport parseShearExport(std::string_view bytes, const std::string& file, co
   for (std::size_t i = firstData; i < split.size(); ++i) {
     const auto& row = split[i];
     const std::size_t lineNo = nonEmpty[i].number;
+    // Instrument software may append a block of results after a blank line ("Ergebnisse",
+    // "Results ..."): the series ends there, and the block is kept as metadata text.
+    if (out.kind == ShearExport::Kind::TimeSeries && previousLine && blankBetween(previousLine, lineNo) &&
+        !isDataRow(row) && !row.empty() && !text::looksNumeric(row.front().text)) {
+      std::string trailer;
+      for (std::size_t k = i; k < split.size(); ++k) trailer += std::string(nonEmpty[k].text) + "\n";
+      out.metadata.other["trailer (line " + std::to_string(lineNo) + ")"] = trailer;
+      break;
+    }
     if (row.size() < required) {
       const std::size_t endColumn = text::characterColumn(nonEmpty[i].text, nonEmpty[i].text.size());
       throw InputError(file, lineNo, endColumn,

@@ -255,3 +255,14 @@ TEST(ShearExportReader, MapsColumnsByHeaderTextAndReadsAUnitsRow) {
   o.columns = parseColumnMapping("time=Messwert A,normal=Messwert B,shear=Messwert Z");
   EXPECT_THROW(parseShearExport(text, "named.txt", o), InputError);
 }
+
+TEST(ShearExportReader, AResultsBlockAfterABlankLineEndsTheSeries) {
+  const std::string text = std::string(kGood) + "\nErgebnisse\nffc;6,5\n";
+  const ShearExport e = parseShearExport(text, "trailer.txt");
+  EXPECT_EQ(e.series.size(), 3u);
+  ASSERT_EQ(e.metadata.other.size(), 1u);
+  EXPECT_NE(e.metadata.other.begin()->second.find("ffc;6,5"), std::string::npos);
+  // Without the blank line it is text in the data: an error, not a silent stop.
+  const Failure f = failureOf(std::string(kGood) + "Ergebnisse\n");
+  EXPECT_EQ(f.line, 6u);
+}
