@@ -113,6 +113,7 @@ QChart* shearSeriesChart(const shear::ShearSeries& series, const std::vector<she
                          const QString& title) {
   QChart* chart = newChart(title);
   QValueAxis* x = axis(chart, Qt::AlignBottom, QStringLiteral("Time t [s]"));
+  x->setLabelFormat("%.0f");
   QValueAxis* y = axis(chart, Qt::AlignLeft, QStringLiteral("Stress [kPa]"));
   auto* normal = line(chart, QStringLiteral("Normal stress σ"), kGrey, 1.4, Qt::SolidLine, x, y);
   auto* shearLine = line(chart, QStringLiteral("Shear stress τ"), kBlue, 1.6, Qt::SolidLine, x, y);
