@@ -19,7 +19,7 @@ DrumAnalysis runAnalysis(const std::function<bool(cv::Mat&)>& pull, long declare
   a.rpm = opt.rpm;
   a.radiusM = opt.radiusM;
   BedModel model;
-  cv::Mat gray, occ;  // occupancy accumulated in working pixels
+  cv::Mat gray, occ, mask;  // occupancy accumulated in working pixels
   while ((opt.maxFrames < 0 || a.frames < opt.maxFrames) && pull(gray)) {
     if (a.frames == 0) {
       a.imageSize = gray.size();
@@ -41,7 +41,7 @@ DrumAnalysis runAnalysis(const std::function<bool(cv::Mat&)>& pull, long declare
     } else if (gray.size() != a.imageSize) {
       throw InputError(source, "frame " + std::to_string(a.frames) + " has a different size than frame 0");
     }
-    const cv::Mat mask = segmentBed(gray, model);
+    mask = segmentBed(gray, model);
     cv::accumulate(mask, occ, mask);
     FrameMeasurement fm;
     fm.index = a.frames;
@@ -99,6 +99,8 @@ DrumAnalysis runAnalysis(const std::function<bool(cv::Mat&)>& pull, long declare
     a.froude = froudeNumber(*opt.rpm, *opt.radiusM);
     a.regime = flowRegime(*a.froude);
   }
+  a.lastFrame = gray.clone();
+  a.lastMask = maskToImage(mask, model, a.imageSize);
   occ /= (255.0 * static_cast<double>(a.frames));
   a.occupancy = cv::Mat::zeros(a.imageSize, CV_32F);
   cv::Mat up;

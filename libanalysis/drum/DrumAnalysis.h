@@ -63,6 +63,8 @@ struct DrumAnalysis {
   std::optional<double> rpm, radiusM;
 
   cv::Mat firstFrame;                // 8-bit gray, full size
+  cv::Mat lastFrame;                 // the last analysed frame, and its bed mask (CV_8U, full size)
+  cv::Mat lastMask;
   cv::Mat occupancy;                 // CV_32F full size: fraction of frames each pixel was bed
   // The time-averaged bed: pixels that were bed in at least half of the frames.
   cv::Mat meanMask() const;
