@@ -3,6 +3,7 @@
 #include <QChart>
 #include <QContextMenuEvent>
 #include <QFileDialog>
+#include <QGraphicsLayout>
 #include <QMenu>
 
 #include <memory>
@@ -19,6 +20,23 @@ ChartPanel::ChartPanel(const QString& name, QWidget* parent) : QChartView(parent
   empty->setTitle(tr("No data yet"));
   empty->legend()->hide();
   setChart(empty);
+  refit_.setSingleShot(true);
+  refit_.setInterval(60);
+  connect(&refit_, &QTimer::timeout, this, &ChartPanel::rebuild);
+}
+
+void ChartPanel::resizeEvent(QResizeEvent* event) {
+  QChartView::resizeEvent(event);
+  if (chart() && chart()->property("equalAspect").toBool()) refit_.start();
+}
+
+void ChartPanel::fitEqualAspect() {
+  // The ranges are widened from the chart's own, so start from a fresh chart each time.
+  QChart* c = chart();
+  if (!c || !c->property("equalAspect").toBool()) return;
+  c->resize(viewport()->size());
+  c->layout()->activate();
+  charts::applyEqualAspect(*c);
 }
 
 void ChartPanel::setFactory(Factory factory) {
@@ -36,6 +54,7 @@ void ChartPanel::rebuild() {
   }
   setChart(fresh);  // the view owns the new chart; the old one is ours to delete
   delete old;
+  fitEqualAspect();
 }
 
 void ChartPanel::exportTo(const QString& path, QSize size) const {

@@ -4,6 +4,7 @@
 // very code that draws the screen, and exporting never disturbs the chart on screen.
 #include <QChartView>
 #include <QString>
+#include <QTimer>
 
 #include <functional>
 
@@ -27,10 +28,14 @@ class ChartPanel : public QChartView {
 
  protected:
   void contextMenuEvent(QContextMenuEvent* event) override;
+  void resizeEvent(QResizeEvent* event) override;
 
  private:
+  void fitEqualAspect();
+
   QString name_;
   Factory factory_;
+  QTimer refit_;  // charts with equal axis scales (Mohr circles) are re-fitted after a resize
 };
 
 }  // namespace powdertwin::gui

@@ -102,6 +102,7 @@ ShearView::ShearView(BackgroundTask& task, QWidget* parent) : View(task, parent)
   fileTree_->setHeaderLabels({tr("Test"), tr("σpre")});
   fileTree_->header()->setSectionResizeMode(0, QHeaderView::Stretch);
   fileTree_->header()->setSectionResizeMode(1, QHeaderView::ResizeToContents);
+  fileTree_->header()->setStretchLastSection(false);
   fileTree_->setRootIsDecorated(true);
   auto* remove = new QPushButton(tr("Remove"));
   auto* clearAll = new QPushButton(tr("Clear all"));

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <QFile>
+#include <QJsonDocument>
 #include <QJsonArray>
 #include <QLocale>
 #include <QProgressBar>
@@ -203,6 +204,70 @@ TEST(Frame, NumbersFollowTheLocaleAndCarryUnits) {
   EXPECT_EQ(formatStress(4520.0), QStringLiteral("4.52\u00A0kPa"));
   EXPECT_EQ(tableToCsv(model), QStringLiteral("σ1 [kPa],class\n4.52,easy-flowing\n"));
   QLocale::setDefault(saved);
+}
+
+}  // namespace
+}  // namespace powdertwin::gui
+
+// Opening files by drag and drop, saving the project and reopening it in a new window brings
+// back the same files, settings and results.
+#include <QDropEvent>
+#include <QMimeData>
+#include <QTableWidget>
+#include <QUrl>
+
+#include "gui/app/ShearView.h"
+
+namespace powdertwin::gui {
+namespace {
+
+TEST(Frame, DroppedFilesOpenAndAProjectBringsThemBack) {
+  app();
+  QTemporaryDir dir;
+  const QStringList files = {testing::sourcePath("data/shear/nmc622-new_05kPa_r1.txt"),
+                             testing::sourcePath("data/shear/nmc622-new_05kPa_r2.txt")};
+  std::unique_ptr<MainWindow> window(createMainWindow());
+  window->show();
+  QMimeData mime;
+  QList<QUrl> urls;
+  for (const QString& f : files) urls << QUrl::fromLocalFile(f);
+  mime.setUrls(urls);
+  QDragEnterEvent enter(QPoint(50, 50), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+  QCoreApplication::sendEvent(window.get(), &enter);
+  EXPECT_TRUE(enter.isAccepted());
+  QDropEvent drop(QPointF(50, 50), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+  QCoreApplication::sendEvent(window.get(), &drop);
+  ASSERT_TRUE(waitUntil([&] { return !window->task().isRunning(); }));
+  ASSERT_EQ(findErrorDialog(), nullptr);
+  auto* shear = qobject_cast<ShearView*>(window->view("shear"));
+  ASSERT_EQ(shear->openFilesList(), files);
+  // Both files are on the recent-files list, newest first.
+  EXPECT_EQ(RecentFiles().list().mid(0, 2), (QStringList{files[1], files[0]}));
+
+  const QString project = dir.filePath("study.ptproj");
+  ASSERT_TRUE(window->saveProjectAs(project));
+  QFile saved(project);
+  ASSERT_TRUE(saved.open(QIODevice::ReadOnly));
+  const QJsonObject root = QJsonDocument::fromJson(saved.readAll()).object();
+  EXPECT_EQ(root.value("format").toString(), "powdertwin-project");
+  EXPECT_FALSE(root.value("version").toString().isEmpty());
+  const QJsonObject state = root.value("views").toObject().value("shear").toObject();
+  ASSERT_EQ(state.value("files").toArray().size(), 2);
+  EXPECT_FALSE(QFileInfo(state.value("files").toArray().at(0).toString()).isAbsolute());  // relative to the project
+  ASSERT_EQ(state.value("results").toArray().size(), 2);
+  const double sigma1 = state.value("results").toArray().at(0).toObject().value("sigma1").toDouble();
+  EXPECT_GT(sigma1, 0.0);
+
+  std::unique_ptr<MainWindow> reopened(createMainWindow());
+  reopened->show();
+  reopened->openProject(project);
+  ASSERT_TRUE(waitUntil([&] { return !reopened->task().isRunning(); }));
+  ASSERT_EQ(findErrorDialog(), nullptr);
+  auto* again = qobject_cast<ShearView*>(reopened->view("shear"));
+  EXPECT_EQ(again->openFilesList(), files);
+  ASSERT_EQ(again->loci().size(), 2u);
+  EXPECT_DOUBLE_EQ(again->loci().front().result.sigma1, sigma1);
+  EXPECT_EQ(reopened->projectPath(), QFileInfo(project).absoluteFilePath());
 }
 
 }  // namespace
