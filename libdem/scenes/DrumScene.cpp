@@ -104,24 +104,29 @@ DrumScene buildDrum(const DrumParameters& p) {
   back.material = endMat;
   scene.backWall = scene.sim.addWall(back);
 
-  // Lattice sites in the drum, lowest first; the pitch leaves room for the largest sphere.
+  // Body-centred cubic lattice sites in the drum, lowest first; the nearest-neighbour distance
+  // leaves room for the largest sphere.
   const double rmax = 0.5 * p.particleDiameter * (1.0 + p.diameterSpread);
-  const double pitch = 2.0 * rmax * 1.04;
+  const double spacing = 2.0 * rmax * 1.04;         // nearest neighbours on the lattice
+  const double pitch = spacing * 2.0 / std::sqrt(3.0);  // cube edge
   const double gap = 0.02 * rmax;
   const double rIn = p.radius - rmax - gap;
+  const double yLo = rmax + gap, yHi = p.length - rmax - gap;
   struct Site {
     double x, y, z;
   };
   std::vector<Site> sites;
-  const int ny = static_cast<int>(std::floor((p.length - 2.0 * (rmax + gap)) / pitch)) + 1;
-  const int nxz = static_cast<int>(std::floor(2.0 * rIn / pitch)) + 1;
+  const int nxz = static_cast<int>(std::floor(2.0 * rIn / pitch)) + 2;
   const double off = -0.5 * (nxz - 1) * pitch;
-  for (int iz = 0; iz < nxz; ++iz)
-    for (int ix = 0; ix < nxz; ++ix) {
-      const double x = off + ix * pitch, z = off + iz * pitch;
-      if (x * x + z * z > rIn * rIn) continue;
-      for (int iy = 0; iy < ny; ++iy) sites.push_back({x, rmax + gap + iy * pitch, z});
-    }
+  for (int sub = 0; sub < 2; ++sub) {
+    const double shift = 0.5 * pitch * sub;
+    for (int iz = 0; iz < nxz; ++iz)
+      for (int ix = 0; ix < nxz; ++ix) {
+        const double x = off + ix * pitch + shift, z = off + iz * pitch + shift;
+        if (x * x + z * z > rIn * rIn) continue;
+        for (double y = yLo + shift; y <= yHi + 1e-12 * p.length; y += pitch) sites.push_back({x, y, z});
+      }
+  }
   const std::int64_t n = drumParticleCount(p);
   if (static_cast<std::int64_t>(sites.size()) < n)
     throw ParameterError("drum: " + std::to_string(n) + " particles do not fit in the drum (room for " +
@@ -130,7 +135,7 @@ DrumScene buildDrum(const DrumParameters& p) {
   std::mt19937_64 rng(p.seed);
   // Draws from the engine's raw output so the stream is the same on every standard library.
   const auto uniform = [&rng]() { return static_cast<double>(rng() >> 11) * 0x1.0p-53; };
-  const double jitter = 0.5 * (pitch - 2.0 * rmax);
+  const double jitter = 0.25 * (spacing - 2.0 * rmax);
   for (std::int64_t k = 0; k < n; ++k) {
     const Site& st = sites[static_cast<std::size_t>(k)];
     const double r = 0.5 * p.particleDiameter * (1.0 + p.diameterSpread * (2.0 * uniform() - 1.0));
