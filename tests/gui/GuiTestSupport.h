@@ -43,10 +43,11 @@ inline bool waitUntil(const std::function<bool()>& done, int timeoutMs = 20000) 
   return done();
 }
 
-// Saves the widget as <name>.png for review; returns the path (empty when no folder is set).
+// Saves the widget as <name>.png for review into $POWDERTWIN_SCREENSHOTS, or into the build
+// folder's screenshots/ when the variable is not set (ctest may not pass it on); returns the path.
 inline QString saveScreenshot(QWidget& widget, const QString& name) {
-  const QString folder = qEnvironmentVariable("POWDERTWIN_SCREENSHOTS");
-  if (folder.isEmpty()) return {};
+  QString folder = qEnvironmentVariable("POWDERTWIN_SCREENSHOTS");
+  if (folder.isEmpty()) folder = QDir(QStringLiteral(POWDERTWIN_BINARY_DIR)).filePath("screenshots");
   QDir().mkpath(folder);
   const QString path = QDir(folder).filePath(name + ".png");
   widget.grab().save(path);
