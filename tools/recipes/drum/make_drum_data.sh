@@ -34,11 +34,7 @@ for rpm in 44 98 132; do
 done
 
 mkdir -p "$repo/data/drum"
-seed=1
-for rpm in 44 98 132; do
-  "$bin/make_drum_videos" --dump "exp_${rpm}rpm.dump" --out "$repo/data/drum/exp_${rpm}rpm.mp4" \
-    --lab --seed "$seed"
-  "$bin/make_drum_videos" --dump "sim_${rpm}rpm.dump" --out "$repo/data/drum/sim_${rpm}rpm.mp4" \
-    --seed "$seed"
-  seed=$((seed + 1))
+for rpm in 44 98 132; do  # camera noise seed = rpm
+  "$bin/make_drum_videos" --dump "exp_${rpm}rpm.dump" --out "$repo/data/drum/exp_${rpm}rpm.mp4" --lab --seed "$rpm"
+  "$bin/make_drum_videos" --dump "sim_${rpm}rpm.dump" --out "$repo/data/drum/sim_${rpm}rpm.mp4" --seed "$rpm"
 done
