@@ -1,0 +1,129 @@
+// Drum video analysis speed: frames per second analysed (decode + drum + bed + measurements)
+// next to the pure decode rate of the same H.264 file, for a 400x400 and a 1920x1080 video made
+// in a temporary folder by the virtual camera. Target: analysis adds at most 25 % to decoding.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <unistd.h>
+#include <vector>
+
+#include <opencv2/videoio.hpp>
+
+#include "libanalysis/drum/DrumAnalysis.h"
+#include "libanalysis/drum/DrumCamera.h"
+
+namespace fs = std::filesystem;
+using namespace powdertwin::drum;
+
+namespace {
+
+constexpr int kFrames = 100;
+std::map<std::string, double> gDecodeFps, gAnalyseFps;
+
+// A bed of 2 mm spheres below an inclined surface, turned a little each frame.
+std::vector<DrumParticle> bed(double surfaceDeg) {
+  std::vector<DrumParticle> p;
+  const double R = 0.027, d = 0.002, t = surfaceDeg * M_PI / 180;
+  for (double y = 0.001; y < 0.012; y += d)
+    for (double z = -R; z <= R; z += d * 0.87)
+      for (double x = -R; x <= R; x += d) {
+        const double xs = x + (std::lround(z / (d * 0.87)) % 2 ? d / 2 : 0);
+        if (std::hypot(xs, z) > R - d / 2) continue;
+        if (-xs * std::sin(t) - z * std::cos(t) < 0) continue;  // above the surface
+        p.push_back({xs, y, z, d / 2});
+      }
+  return p;
+}
+
+fs::path makeVideo(const fs::path& dir, cv::Size size) {
+  const fs::path path = dir / ("drum_" + std::to_string(size.width) + "x" + std::to_string(size.height) + ".mp4");
+  DrumCamera cam;
+  cam.image = size;
+  cam.centrePx = {(size.width - 1) / 2.0, (size.height - 1) / 2.0};
+  cam.drumRadiusPx = 0.42 * std::min(size.width, size.height);
+  cam.rimWidthPx = 0.03 * std::min(size.width, size.height);
+  cam.gradient = 0.3;
+  cam.noiseSigma = 4;
+  cam.blurSigmaPx = 0.8;
+  cam.colour = true;
+  cv::VideoWriter w(path.string(), cv::CAP_FFMPEG, cv::VideoWriter::fourcc('a', 'v', 'c', '1'), 25.0, size, true);
+  if (!w.isOpened()) throw std::runtime_error("cannot write H.264 " + path.string());
+  for (int i = 0; i < kFrames; ++i) w.write(renderDrumFrame(bed(32 + 3 * std::sin(i * 0.7)), cam, i));
+  w.release();
+  return path;
+}
+
+void decodeOnly(benchmark::State& state, const std::string& path, const std::string& label) {
+  long frames = 0;
+  for (auto _ : state) {
+    cv::VideoCapture cap(path, cv::CAP_FFMPEG);
+    cv::Mat f;
+    while (cap.read(f)) {
+      benchmark::DoNotOptimize(f.data);
+      ++frames;
+    }
+  }
+  state.SetItemsProcessed(frames);
+  state.counters["fps"] = benchmark::Counter(static_cast<double>(frames), benchmark::Counter::kIsRate);
+  gDecodeFps[label] = 0;  // filled in by the reporter
+}
+
+void analyse(benchmark::State& state, const std::string& path, const std::string& label) {
+  long frames = 0;
+  for (auto _ : state) {
+    const DrumAnalysis a = analyzeDrum(path);
+    benchmark::DoNotOptimize(a.centroidPx);
+    frames += a.frames;
+  }
+  state.SetItemsProcessed(frames);
+  state.counters["fps"] = benchmark::Counter(static_cast<double>(frames), benchmark::Counter::kIsRate);
+  gAnalyseFps[label] = 0;
+}
+
+// Collects the fps counters to print the overhead at the end.
+class Collect : public benchmark::ConsoleReporter {
+ public:
+  void ReportRuns(const std::vector<Run>& runs) override {
+    ConsoleReporter::ReportRuns(runs);
+    for (const auto& r : runs) {
+      const std::string name = r.benchmark_name();
+      const auto it = r.counters.find("fps");
+      if (it == r.counters.end()) continue;
+      const double fps = it->second.value;  // already a rate after finalisation
+      // "decode/400x400/real_time" -> "400x400"
+      const std::size_t a = name.find('/') + 1, b = name.find('/', a);
+      const std::string label = name.substr(a, b == std::string::npos ? std::string::npos : b - a);
+      (name.rfind("decode", 0) == 0 ? gDecodeFps : gAnalyseFps)[label] = fps;
+    }
+  }
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const fs::path dir = fs::temp_directory_path() / ("powdertwin_bench_drum_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::vector<std::pair<std::string, std::string>> videos;
+  for (const cv::Size s : {cv::Size(400, 400), cv::Size(1920, 1080)})
+    videos.emplace_back(std::to_string(s.width) + "x" + std::to_string(s.height), makeVideo(dir, s).string());
+  for (const auto& [label, path] : videos) {
+    benchmark::RegisterBenchmark(("decode/" + label).c_str(), decodeOnly, path, label)->Unit(benchmark::kMillisecond)->UseRealTime();
+    benchmark::RegisterBenchmark(("analyse/" + label).c_str(), analyse, path, label)->Unit(benchmark::kMillisecond)->UseRealTime();
+  }
+  benchmark::Initialize(&argc, argv);
+  Collect reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  std::printf("\n%-10s %12s %12s %16s\n", "video", "decode fps", "analyse fps", "analysis adds");
+  for (const auto& [label, path] : videos) {
+    const double d = gDecodeFps[label], a = gAnalyseFps[label];
+    if (d > 0 && a > 0)
+      std::printf("%-10s %12.1f %12.1f %15.1f%%   (target <= 25 %%)\n", label.c_str(), d, a, (d / a - 1.0) * 100.0);
+  }
+  benchmark::Shutdown();
+  fs::remove_all(dir);
+  return 0;
+}
