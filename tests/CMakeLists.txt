@@ -16,13 +16,16 @@ function(powdertwin_test_suite name folder)
     POWDERTWIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     POWDERTWIN_BINARY_DIR="${PROJECT_BINARY_DIR}"
     POWDERTWIN_CLI="$<TARGET_FILE:powdertwin>")
+  # An empty ENVIRONMENT value would shift the property list, so it is only set when given.
+  set(_properties LABELS ${name})
+  if(ARG_ENV)
+    list(APPEND _properties ENVIRONMENT "${ARG_ENV}")
+  endif()
   if(ARG_ONE_PROCESS)
     add_test(NAME ${name} COMMAND test_${name})
-    set_tests_properties(${name} PROPERTIES ENVIRONMENT "${ARG_ENV}" LABELS ${name} TIMEOUT 1200)
+    set_tests_properties(${name} PROPERTIES ${_properties} TIMEOUT 1200)
   else()
-    gtest_discover_tests(test_${name}
-      DISCOVERY_TIMEOUT 120
-      PROPERTIES ENVIRONMENT "${ARG_ENV}" LABELS ${name})
+    gtest_discover_tests(test_${name} DISCOVERY_TIMEOUT 120 PROPERTIES ${_properties})
   endif()
 endfunction()
 

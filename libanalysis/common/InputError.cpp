@@ -7,10 +7,11 @@ std::string locate(const std::string& file, std::size_t line, std::size_t column
                    const std::string& problem) {
   std::string where = file.empty() ? std::string("<input>") : file;
   if (line > 0) {
-    where += ":" + std::to_string(line);
-    if (column > 0) where += ":" + std::to_string(column);
+    where.append(":").append(std::to_string(line));
+    if (column > 0) where.append(":").append(std::to_string(column));
   }
-  return where + ": " + problem;
+  where.append(": ").append(problem);
+  return where;
 }
 }  // namespace
 
