@@ -163,3 +163,33 @@ TEST(ShearView, ABrokenExportNamesFileLineAndColumn) {
 
 }  // namespace
 }  // namespace powdertwin::gui
+
+namespace powdertwin::gui {
+namespace {
+
+TEST(ShearView, ShowsDecimalCommasWhereTheLocaleUsesThem) {
+  app();
+  const QLocale saved;
+  QLocale::setDefault(QLocale(QLocale::German, QLocale::Germany));
+  {
+    std::unique_ptr<MainWindow> window(createMainWindow());
+    window->show();
+    window->openPaths({sourcePath("data/shear/nmc622-old_05kPa_r1.txt")});
+    ASSERT_TRUE(waitUntil([&] { return !window->task().isRunning(); }));
+    auto* table = window->view("shear")->findChild<QTableWidget*>("shearResults");
+    ASSERT_EQ(table->rowCount(), 1);
+    const QString sigma1 = table->item(0, column(*table, "σ1"))->text();
+    EXPECT_TRUE(sigma1.contains(',') && !sigma1.contains('.')) << sigma1.toStdString();
+    EXPECT_TRUE(sigma1.endsWith("kPa"));
+    EXPECT_TRUE(table->item(0, column(*table, "φe"))->text().contains(','));
+    // The CSV uses ';' between fields and keeps the decimal comma.
+    const QString csv = tableToCsv(*table->model());
+    EXPECT_TRUE(csv.section('\n', 0, 0).contains("σ1 [kPa]"));
+    EXPECT_TRUE(csv.section('\n', 1, 1).contains(';'));
+    saveScreenshot(*window, "shear_view_german_locale");
+  }
+  QLocale::setDefault(saved);
+}
+
+}  // namespace
+}  // namespace powdertwin::gui
