@@ -453,14 +453,7 @@ ShearExport parseShearExport(std::string_view bytes, const std::string& file, co
   }
   if (out.kind == ShearExport::Kind::EvaluatedPoints) {
     for (auto& l : out.loci) {
-      StressPoint m;
-      for (const auto& p : l.preshears) {
-        m.sigma += p.sigma;
-        m.tau += p.tau;
-      }
-      m.sigma /= static_cast<double>(l.preshears.size());
-      m.tau /= static_cast<double>(l.preshears.size());
-      l.preshear = m;
+      l.preshear = meanOf(l.preshears);
     }
   } else {
     const auto& s = out.series;

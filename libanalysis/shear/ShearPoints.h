@@ -11,6 +11,19 @@ struct StressPoint {
   double tau = 0.0;    // shear stress, Pa
 };
 
+// The mean of several points (the pre-shears of one locus give its consolidation); zero for none.
+inline StressPoint meanOf(const std::vector<StressPoint>& points) {
+  StressPoint m;
+  if (points.empty()) return m;
+  for (const StressPoint& p : points) {
+    m.sigma += p.sigma;
+    m.tau += p.tau;
+  }
+  m.sigma /= static_cast<double>(points.size());
+  m.tau /= static_cast<double>(points.size());
+  return m;
+}
+
 struct ShearToFailure {
   double sigma = 0.0;      // normal stress during the shear, Pa
   double tauPeak = 0.0;    // incipient flow: the peak shear stress, Pa

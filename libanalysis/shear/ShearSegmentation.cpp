@@ -206,17 +206,10 @@ std::vector<ShearPoints> segmentShearSeries(const ShearSeries& s, const Segmenta
                                 "stress reaches a steady value");
   std::vector<ShearPoints> out;
   for (auto& l : loci) {
-    StressPoint m;
-    for (const auto& p : l.preshears) {
-      m.sigma += p.sigma;
-      m.tau += p.tau;
-    }
-    m.sigma /= static_cast<double>(l.preshears.size());
-    m.tau /= static_cast<double>(l.preshears.size());
-    l.preshear = m;
+    l.preshear = meanOf(l.preshears);
     if (l.points.empty()) continue;  // a trailing pre-shear only, e.g. an aborted locus
     if (l.points.size() < 2)
-      throw std::invalid_argument("the locus pre-sheared at " + kPa(m.sigma) +
+      throw std::invalid_argument("the locus pre-sheared at " + kPa(l.preshear.sigma) +
                                   " has only one shear to failure: a yield locus needs at least two");
     out.push_back(std::move(l));
   }
