@@ -10,12 +10,18 @@ namespace powdertwin::drum {
 SurfaceProfile freeSurfaceProfile(const cv::Mat& workMask, const BedModel& model) {
   SurfaceProfile p;
   if (workMask.empty()) return p;
-  cv::Mat labels, stats, centroids;
-  const int n = cv::connectedComponentsWithStats(workMask, labels, stats, centroids, 8, CV_32S);
+  // Plain labelling plus our own area count: several times cheaper than the WithStats variant.
+  cv::Mat labels;
+  const int n = cv::connectedComponents(workMask, labels, 8, CV_32S, cv::CCL_SAUF);
   if (n < 2) return p;
+  std::vector<long> area(static_cast<std::size_t>(n), 0);
+  for (int v = 0; v < labels.rows; ++v) {
+    const int* row = labels.ptr<int>(v);
+    for (int u = 0; u < labels.cols; ++u) ++area[static_cast<std::size_t>(row[u])];
+  }
   int best = 1;
   for (int i = 2; i < n; ++i)
-    if (stats.at<int>(i, cv::CC_STAT_AREA) > stats.at<int>(best, cv::CC_STAT_AREA)) best = i;
+    if (area[static_cast<std::size_t>(i)] > area[static_cast<std::size_t>(best)]) best = i;
   const int W = labels.cols;
   std::vector<int> top(static_cast<std::size_t>(W), -1);
   int remaining = W;
