@@ -83,6 +83,12 @@ View* MainWindow::view(const QString& key) const {
   return nullptr;
 }
 
+bool MainWindow::showView(const QString& key) {
+  View* v = view(key);
+  if (v) tabs_->setCurrentWidget(v);
+  return v != nullptr;
+}
+
 void MainWindow::buildMenus() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
   QAction* open = file->addAction(QIcon::fromTheme("document-open"), tr("&Open…"), this, &MainWindow::onOpen);

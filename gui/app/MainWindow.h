@@ -30,6 +30,8 @@ class MainWindow : public QMainWindow {
   void addView(View* view);
   QList<View*> views() const { return views_; }
   View* view(const QString& key) const;
+  // Brings the view with this key to the front; false when there is none.
+  bool showView(const QString& key);
   BackgroundTask& task() { return *task_; }
 
   // Routes each path to the view that opens it; project files load the project.

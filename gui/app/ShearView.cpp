@@ -144,7 +144,7 @@ ShearView::ShearView(BackgroundTask& task, QWidget* parent) : View(task, parent)
   auto* chartsRow = new QSplitter(Qt::Horizontal);
   chartsRow->addWidget(seriesChart_);
   chartsRow->addWidget(locusChart_);
-  chartsRow->setSizes({560, 440});
+  chartsRow->setSizes({500, 500});
   auto* single = new QSplitter(Qt::Vertical);
   single->addWidget(chartsRow);
   single->addWidget(results_);

@@ -5,6 +5,11 @@
 #include <QLocale>
 #include <QTimer>
 
+#include <QMessageBox>
+
+#include <cstdio>
+
+#include "gui/app/BackgroundTask.h"
 #include "gui/app/MainWindow.h"
 #include "powdertwin/Version.h"
 
@@ -20,6 +25,12 @@ int main(int argc, char** argv) {
   parser.setApplicationDescription("PowderTwin: shear tests, drum videos and the DEM drum twin.");
   parser.addHelpOption();
   parser.addVersionOption();
+  const QCommandLineOption screenshot(
+      "screenshot", "Open the files, wait until they are evaluated, save the window as PNG and quit "
+                    "(exit 2 when a file could not be opened).", "PNG");
+  const QCommandLineOption tab("tab", "Show this view first: shear, drum or simulation.", "VIEW");
+  parser.addOption(screenshot);
+  parser.addOption(tab);
   parser.addPositionalArgument("files", "Shear-test exports, drum videos/images or a .ptproj project to open.",
                                "[files...]");
   parser.process(app);
@@ -28,6 +39,25 @@ int main(int argc, char** argv) {
   window->setAttribute(Qt::WA_DeleteOnClose);
   window->show();
   const QStringList files = parser.positionalArguments();
-  if (!files.isEmpty()) QTimer::singleShot(0, window, [window, files] { window->openPaths(files); });
+  const QString view = parser.value(tab);
+  const QString shot = parser.value(screenshot);
+  QTimer::singleShot(0, window, [window, files, view, shot] {
+    if (!files.isEmpty()) window->openPaths(files);
+    if (!view.isEmpty()) window->showView(view);
+    if (shot.isEmpty()) return;
+    // Batch mode (demos, reports): grab once every job is done, then leave.
+    auto finish = [window, shot, view] {
+      if (!view.isEmpty()) window->showView(view);
+      const bool failed = window->findChild<QMessageBox*>("errorDialog") != nullptr;
+      const bool saved = window->grab().save(shot);
+      std::fprintf(stderr, "%s %s\n", saved ? "wrote" : "cannot write", qPrintable(shot));
+      QApplication::exit(failed ? 2 : saved ? 0 : 1);
+    };
+    if (window->task().isRunning()) {
+      QObject::connect(&window->task(), &powdertwin::gui::BackgroundTask::idle, window, finish);
+    } else {
+      finish();
+    }
+  });
   return QApplication::exec();
 }
