@@ -41,6 +41,8 @@ using testing::waitUntil;
 QString drumVideo(const QTemporaryDir& dir) {
   QDir bundled(testing::sourcePath("data/drum"));
   const QStringList videos = bundled.entryList({"*.mp4", "*.avi", "*.mkv", "*.mov"}, QDir::Files, QDir::Name);
+  // The 44 rpm recording matches the speed the test sets; any other bundled one will do.
+  if (videos.contains("exp_44rpm.mp4")) return bundled.filePath("exp_44rpm.mp4");
   if (!videos.isEmpty()) return bundled.filePath(videos.front());
   // A bed at 30° rising to the left, turning slowly: particles on a hexagonal grid below the line.
   const QString path = dir.filePath("synthetic_drum.avi");
