@@ -209,7 +209,26 @@ void MainWindow::showErrorFor(const QString& action, std::exception_ptr error) {
   showError(this, describeError(error, action));
 }
 
-void MainWindow::openPaths(const QStringList& paths) {
+void MainWindow::openPaths(const QStringList& given) {
+  // A folder stands for the files in it that a view opens, in name order (as on the CLI).
+  QStringList paths;
+  for (const QString& path : given) {
+    const QFileInfo info(path);
+    if (!info.isDir()) {
+      paths << path;
+      continue;
+    }
+    const QFileInfoList entries = QDir(path).entryInfoList(QDir::Files, QDir::Name);
+    QStringList found;
+    for (const QFileInfo& entry : entries)
+      if (std::any_of(views_.begin(), views_.end(), [&](View* v) { return v->accepts(entry); }))
+        found << entry.absoluteFilePath();
+    if (found.isEmpty()) {
+      showErrorFor(tr("Opening a folder"),
+                   std::make_exception_ptr(InputError(path.toStdString(), "the folder holds no file a view opens")));
+    }
+    paths << found;
+  }
   // Group files by view so several shear exports open side by side in one go.
   QList<QPair<View*, QStringList>> groups;
   for (const QString& path : paths) {
