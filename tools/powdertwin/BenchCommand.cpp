@@ -11,6 +11,7 @@
 #include "libdem/scenes/DrumScene.h"
 #include "powdertwin/Version.h"
 #include "tools/powdertwin/Commands.h"
+#include "tools/powdertwin/OpenMpWaitPolicy.h"
 
 namespace powdertwin::cli {
 namespace {
@@ -63,6 +64,7 @@ std::string settledDataFile(const dem::DrumScene& scene) {
 }
 
 void runBenchDrum(const BenchDrumOptions& o) {
+  if (o.threads > 1) preferPassiveOpenMpWait();
   if (o.steps < 1) throw std::invalid_argument("--steps must be at least 1");
   dem::DrumParameters p;
   p.length = o.length;

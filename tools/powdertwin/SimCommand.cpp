@@ -24,6 +24,7 @@
 #include "libdem/scenes/DrumScene.h"
 #include "powdertwin/Version.h"
 #include "tools/powdertwin/Commands.h"
+#include "tools/powdertwin/OpenMpWaitPolicy.h"
 
 namespace powdertwin::cli {
 namespace {
@@ -171,6 +172,7 @@ std::atomic<bool> gInterrupted{false};
 extern "C" void onInterrupt(int) { gInterrupted.store(true); }
 
 void runSimDrum(SimDrumOptions o, const CLI::App& cmd) {
+  if (o.p.threads > 1) preferPassiveOpenMpWait();
   // Parameters: file first, then the flags given on the command line override it; a resumed
   // run takes everything from its checkpoint.
   if (!o.resume.empty()) {
