@@ -169,26 +169,52 @@ BedModel calibrateBed(const cv::Mat& gray, const DrumGeometry& drum, const BedMa
   return m;
 }
 
-cv::Mat workingImage(const cv::Mat& gray, const BedModel& m) {
+namespace {
+
+// The working image into work (buffer reused across frames).
+void workingImageInto(const cv::Mat& gray, const BedModel& m, cv::Mat& work) {
   if (gray.cols < m.roi.x + m.roi.width || gray.rows < m.roi.y + m.roi.height)
     throw std::invalid_argument("frame smaller than the calibrated drum crop");
-  cv::Mat crop = gray(m.roi), work;
+  const cv::Mat crop = gray(m.roi);
   if (m.factor > 1)
     cv::resize(crop, work, cv::Size(m.roi.width / m.factor, m.roi.height / m.factor), 0, 0, cv::INTER_AREA);
   else
-    work = crop.clone();
+    crop.copyTo(work);  // a copy, so the blur sees the crop's own border, not its neighbours
   cv::GaussianBlur(work, work, cv::Size(3, 3), 0.8);
+}
+
+}  // namespace
+
+cv::Mat workingImage(const cv::Mat& gray, const BedModel& m) {
+  cv::Mat work;
+  workingImageInto(gray, m, work);
   return work;
 }
 
+void segmentBed(const cv::Mat& gray, const BedModel& m, BedWorkspace& ws, cv::Mat& bed) {
+  workingImageInto(gray, m, ws.work);
+  bed.create(ws.work.size(), CV_8U);
+  // Threshold against the map and keep the drum's inside in one pass.
+  const bool dark = m.darkBed;
+  for (int v = 0; v < ws.work.rows; ++v) {
+    const uchar* p = ws.work.ptr<uchar>(v);
+    const uchar* t = m.threshold.ptr<uchar>(v);
+    const uchar* in = m.inside.ptr<uchar>(v);
+    uchar* b = bed.ptr<uchar>(v);
+    if (dark)
+      for (int u = 0; u < ws.work.cols; ++u) b[u] = (p[u] < t[u] ? 255 : 0) & in[u];
+    else
+      for (int u = 0; u < ws.work.cols; ++u) b[u] = (p[u] > t[u] ? 255 : 0) & in[u];
+  }
+  cv::morphologyEx(bed, ws.tmp, cv::MORPH_OPEN, m.kernel);
+  cv::morphologyEx(ws.tmp, bed, cv::MORPH_CLOSE, m.kernel);
+  cv::bitwise_and(bed, m.inside, bed);
+}
+
 cv::Mat segmentBed(const cv::Mat& gray, const BedModel& m) {
-  cv::Mat work = workingImage(gray, m);
+  BedWorkspace ws;
   cv::Mat bed;
-  cv::compare(work, m.threshold, bed, m.darkBed ? cv::CMP_LT : cv::CMP_GT);
-  cv::bitwise_and(bed, m.inside, bed);
-  cv::morphologyEx(bed, bed, cv::MORPH_OPEN, m.kernel);
-  cv::morphologyEx(bed, bed, cv::MORPH_CLOSE, m.kernel);
-  cv::bitwise_and(bed, m.inside, bed);
+  segmentBed(gray, m, ws, bed);
   return bed;
 }
 

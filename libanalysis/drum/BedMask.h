@@ -50,6 +50,14 @@ cv::Mat workingImage(const cv::Mat& gray, const BedModel& model);
 // Bed mask of one frame in working-image pixels: CV_8U, 255 = powder.
 cv::Mat segmentBed(const cv::Mat& gray, const BedModel& model);
 
+// Buffers kept from frame to frame so that segmenting a stream does not allocate per frame.
+struct BedWorkspace {
+  cv::Mat work;  // working image
+  cv::Mat tmp;   // morphology intermediate
+};
+// Same result as segmentBed, written into bed (reused when it already has the working size).
+void segmentBed(const cv::Mat& gray, const BedModel& model, BedWorkspace& ws, cv::Mat& bed);
+
 // The mask in full-image pixels (nearest), for overlays and comparisons.
 cv::Mat maskToImage(const cv::Mat& workMask, const BedModel& model, cv::Size image);
 

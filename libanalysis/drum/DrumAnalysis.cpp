@@ -1,6 +1,13 @@
 #include "libanalysis/drum/DrumAnalysis.h"
 
+#include <algorithm>
 #include <cmath>
+#include <condition_variable>
+#include <deque>
+#include <exception>
+#include <mutex>
+#include <thread>
+#include <utility>
 
 #include <opencv2/imgproc.hpp>
 
@@ -11,6 +18,82 @@
 namespace powdertwin::drum {
 namespace {
 
+// Decodes on a second thread while the caller analyses, so frame k+1 is decoded while frame k is
+// measured. Frames travel by swapping cv::Mat buffers, so neither side allocates per frame; a
+// decoding error reaches the caller after the frames decoded before it, as without the thread.
+class PrefetchedFrames {
+ public:
+  explicit PrefetchedFrames(FrameSource& source) : source_(source), worker_([this] { run(); }) {}
+  PrefetchedFrames(const PrefetchedFrames&) = delete;
+  PrefetchedFrames& operator=(const PrefetchedFrames&) = delete;
+  ~PrefetchedFrames() {
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      stop_ = true;
+    }
+    changed_.notify_all();
+    worker_.join();
+  }
+
+  bool next(cv::Mat& gray) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    changed_.wait(lock, [&] { return !ready_.empty() || done_; });
+    if (ready_.empty()) {
+      if (error_) std::rethrow_exception(error_);
+      return false;
+    }
+    std::swap(gray, ready_.front());  // the caller's previous frame becomes a free buffer
+    free_.push_back(std::move(ready_.front()));
+    ready_.pop_front();
+    lock.unlock();
+    changed_.notify_all();
+    return true;
+  }
+
+ private:
+  static constexpr std::size_t kDepth = 2;  // frames decoded ahead
+
+  void run() {
+    try {
+      for (;;) {
+        cv::Mat buffer;
+        {
+          std::unique_lock<std::mutex> lock(mutex_);
+          changed_.wait(lock, [&] { return stop_ || ready_.size() < kDepth; });
+          if (stop_) break;
+          if (!free_.empty()) {
+            buffer = std::move(free_.back());
+            free_.pop_back();
+          }
+        }
+        const bool ok = source_.next(buffer);
+        {
+          const std::lock_guard<std::mutex> lock(mutex_);
+          if (!ok) {
+            done_ = true;
+            break;
+          }
+          ready_.push_back(std::move(buffer));
+        }
+        changed_.notify_all();
+      }
+    } catch (...) {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      error_ = std::current_exception();
+      done_ = true;
+    }
+    changed_.notify_all();
+  }
+
+  FrameSource& source_;
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::deque<cv::Mat> ready_, free_;
+  bool stop_ = false, done_ = false;
+  std::exception_ptr error_;
+  std::thread worker_;  // last: starts once everything above exists
+};
+
 // Streams frames through the analysis; `pull` yields the next gray frame or false.
 DrumAnalysis runAnalysis(const std::function<bool(cv::Mat&)>& pull, long declared, const DrumAnalysisOptions& opt,
                          const std::string& source) {
@@ -19,7 +102,12 @@ DrumAnalysis runAnalysis(const std::function<bool(cv::Mat&)>& pull, long declare
   a.rpm = opt.rpm;
   a.radiusM = opt.radiusM;
   BedModel model;
+  BedWorkspace ws;          // kept across frames: the per-frame path does not allocate
   cv::Mat gray, occ, mask;  // occupancy accumulated in working pixels
+  // Reserve what the container declares (capped: a corrupt header may declare anything).
+  long expect = std::min(declared, 1L << 16);
+  if (opt.maxFrames >= 0) expect = std::min(expect, opt.maxFrames);
+  if (expect > 0) a.perFrame.reserve(static_cast<std::size_t>(expect));
   while ((opt.maxFrames < 0 || a.frames < opt.maxFrames) && pull(gray)) {
     if (a.frames == 0) {
       a.imageSize = gray.size();
@@ -41,7 +129,7 @@ DrumAnalysis runAnalysis(const std::function<bool(cv::Mat&)>& pull, long declare
     } else if (gray.size() != a.imageSize) {
       throw InputError(source, "frame " + std::to_string(a.frames) + " has a different size than frame 0");
     }
-    mask = segmentBed(gray, model);
+    segmentBed(gray, model, ws, mask);
     cv::accumulate(mask, occ, mask);
     FrameMeasurement fm;
     fm.index = a.frames;
@@ -119,7 +207,11 @@ cv::Mat DrumAnalysis::meanMask() const {
 
 DrumAnalysis analyzeDrum(const std::string& path, const DrumAnalysisOptions& options) {
   FrameSource src(path);
-  DrumAnalysis a = runAnalysis([&](cv::Mat& g) { return src.next(g); }, src.declaredFrames(), options, path);
+  DrumAnalysis a;
+  {
+    PrefetchedFrames frames(src);
+    a = runAnalysis([&](cv::Mat& g) { return frames.next(g); }, src.declaredFrames(), options, path);
+  }  // the decoding thread has ended here, so the source's counts are final
   a.kind = src.kind();
   a.fps = src.fps();
   a.skippedFrames = a.cancelled || (options.maxFrames >= 0 && a.frames >= options.maxFrames) ? 0 : src.skippedFrames();

@@ -132,12 +132,16 @@ bool FrameSource::next(cv::Mat& gray) {
     ++decoded_;
     return true;
   }
-  cv::Mat frame;
   int failures = 0;
   while (failures < kMaxConsecutiveFailures) {
-    if (capture_.read(frame) && !frame.empty()) {
+    if (capture_.read(frame_) && !frame_.empty()) {
       failed_ += failures;  // unreadable frames followed by a good one were skipped
-      gray = toGray8(frame);
+      // Convert into gray's own buffer unless the caller still shares it elsewhere.
+      if (gray.u && gray.u->refcount > 1) gray.release();
+      if (frame_.type() == CV_8UC3)
+        cv::cvtColor(frame_, gray, cv::COLOR_BGR2GRAY);
+      else
+        gray = toGray8(frame_).clone();  // clone: never alias the decoder's buffer
       ++decoded_;
       return true;
     }

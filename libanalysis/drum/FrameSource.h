@@ -25,6 +25,7 @@ class FrameSource {
 
   // Next decoded frame (8-bit gray) into gray; false at the end. A frame the decoder cannot
   // read is skipped and counted; after too many in a row the stream is taken as ended.
+  // gray's buffer is reused when no other cv::Mat shares it.
   bool next(cv::Mat& gray);
 
   SourceKind kind() const { return kind_; }
@@ -42,6 +43,7 @@ class FrameSource {
   std::string path_;
   SourceKind kind_ = SourceKind::Image;
   cv::VideoCapture capture_;
+  cv::Mat frame_;  // decoder output, reused from frame to frame
   std::vector<std::filesystem::path> images_;
   std::size_t nextImage_ = 0;
   double fps_ = 0.0;

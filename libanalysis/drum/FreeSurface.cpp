@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include <opencv2/imgproc.hpp>
 
@@ -11,21 +12,34 @@ SurfaceProfile freeSurfaceProfile(const cv::Mat& workMask, const BedModel& model
   SurfaceProfile p;
   if (workMask.empty()) return p;
   // Plain labelling plus our own area count: several times cheaper than the WithStats variant.
-  cv::Mat labels;
+  // The buffers live per thread, so a stream of frames does not allocate for each one.
+  thread_local cv::Mat labels;
+  thread_local std::vector<long> area;
+  thread_local std::vector<int> firstRow, top;
   const int n = cv::connectedComponents(workMask, labels, 8, CV_32S, cv::CCL_SAUF);
   if (n < 2) return p;
-  std::vector<long> area(static_cast<std::size_t>(n), 0);
+  area.assign(static_cast<std::size_t>(n), 0);
+  firstRow.assign(static_cast<std::size_t>(n), -1);
+  // Labels come in runs along a row: count a run at once; the first row a label appears in is its top.
   for (int v = 0; v < labels.rows; ++v) {
     const int* row = labels.ptr<int>(v);
-    for (int u = 0; u < labels.cols; ++u) ++area[static_cast<std::size_t>(row[u])];
+    for (int u = 0; u < labels.cols;) {
+      const int l = row[u];
+      int end = u + 1;
+      while (end < labels.cols && row[end] == l) ++end;
+      const auto li = static_cast<std::size_t>(l);
+      area[li] += end - u;
+      if (firstRow[li] < 0) firstRow[li] = v;
+      u = end;
+    }
   }
   int best = 1;
   for (int i = 2; i < n; ++i)
     if (area[static_cast<std::size_t>(i)] > area[static_cast<std::size_t>(best)]) best = i;
   const int W = labels.cols;
-  std::vector<int> top(static_cast<std::size_t>(W), -1);
+  top.assign(static_cast<std::size_t>(W), -1);
   int remaining = W;
-  for (int v = 0; v < labels.rows && remaining > 0; ++v) {
+  for (int v = firstRow[static_cast<std::size_t>(best)]; v < labels.rows && remaining > 0; ++v) {
     const int* row = labels.ptr<int>(v);
     for (int u = 0; u < W; ++u)
       if (row[u] == best && top[static_cast<std::size_t>(u)] < 0) {
