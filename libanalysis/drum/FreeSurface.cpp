@@ -1,5 +1,6 @@
 #include "libanalysis/drum/FreeSurface.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -15,11 +16,13 @@ SurfaceProfile freeSurfaceProfile(const cv::Mat& workMask, const BedModel& model
   // The buffers live per thread, so a stream of frames does not allocate for each one.
   thread_local cv::Mat labels;
   thread_local std::vector<long> area;
-  thread_local std::vector<int> firstRow, top;
+  thread_local std::vector<int> firstRow, firstCol, lastCol, top;
   const int n = cv::connectedComponents(workMask, labels, 8, CV_32S, cv::CCL_SAUF);
   if (n < 2) return p;
   area.assign(static_cast<std::size_t>(n), 0);
   firstRow.assign(static_cast<std::size_t>(n), -1);
+  firstCol.assign(static_cast<std::size_t>(n), labels.cols);
+  lastCol.assign(static_cast<std::size_t>(n), -1);
   // Labels come in runs along a row: count a run at once; the first row a label appears in is its top.
   for (int v = 0; v < labels.rows; ++v) {
     const int* row = labels.ptr<int>(v);
@@ -30,6 +33,8 @@ SurfaceProfile freeSurfaceProfile(const cv::Mat& workMask, const BedModel& model
       const auto li = static_cast<std::size_t>(l);
       area[li] += end - u;
       if (firstRow[li] < 0) firstRow[li] = v;
+      firstCol[li] = std::min(firstCol[li], u);
+      lastCol[li] = std::max(lastCol[li], end - 1);
       u = end;
     }
   }
@@ -38,10 +43,13 @@ SurfaceProfile freeSurfaceProfile(const cv::Mat& workMask, const BedModel& model
     if (area[static_cast<std::size_t>(i)] > area[static_cast<std::size_t>(best)]) best = i;
   const int W = labels.cols;
   top.assign(static_cast<std::size_t>(W), -1);
-  int remaining = W;
-  for (int v = firstRow[static_cast<std::size_t>(best)]; v < labels.rows && remaining > 0; ++v) {
+  // Only the columns the region spans: once each has its top pixel the scan ends.
+  const auto bi = static_cast<std::size_t>(best);
+  const int u0 = firstCol[bi], u1 = lastCol[bi];
+  int remaining = u1 - u0 + 1;
+  for (int v = firstRow[bi]; v < labels.rows && remaining > 0; ++v) {
     const int* row = labels.ptr<int>(v);
-    for (int u = 0; u < W; ++u)
+    for (int u = u0; u <= u1; ++u)
       if (row[u] == best && top[static_cast<std::size_t>(u)] < 0) {
         top[static_cast<std::size_t>(u)] = v;
         --remaining;
