@@ -23,7 +23,8 @@ function(powdertwin_test_suite name folder)
   endif()
   if(ARG_ONE_PROCESS)
     add_test(NAME ${name} COMMAND test_${name})
-    set_tests_properties(${name} PROPERTIES ${_properties} TIMEOUT 1200)
+    # A high cost makes ctest start it first, so it runs beside the many short tests.
+    set_tests_properties(${name} PROPERTIES ${_properties} TIMEOUT 1200 COST 10000)
   else()
     gtest_discover_tests(test_${name} DISCOVERY_TIMEOUT 120 PROPERTIES ${_properties})
   endif()
@@ -35,9 +36,16 @@ powdertwin_test_suite(shear libanalysis/shear LIBS powdertwin_analysis)
 powdertwin_test_suite(drum libanalysis/drum LIBS powdertwin_analysis)
 powdertwin_test_suite(cli tools LIBS powdertwin_analysis)
 powdertwin_test_suite(gui gui LIBS powdertwin_gui_app Qt6::Test
-                      ENV "QT_QPA_PLATFORM=offscreen;POWDERTWIN_SCREENSHOTS=${PROJECT_BINARY_DIR}/screenshots")
+                      ENV "QT_QPA_PLATFORM=offscreen")  # screenshots go to build/screenshots
 # Cross-checks against the reference engines (LIGGGHTS, LAMMPS) run inside the tests.
 powdertwin_test_suite(reference reference ONE_PROCESS LIBS powdertwin_analysis)
+# The installed package: another CMake project finds it and links both libraries.
+add_test(NAME package.find_package
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+                 -DCONSUMER=${CMAKE_CURRENT_SOURCE_DIR}/package/consumer
+                 -DWORK=${PROJECT_BINARY_DIR}/package-test
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/package/InstallAndConsume.cmake)
+set_tests_properties(package.find_package PROPERTIES LABELS package TIMEOUT 600)
 if(TARGET test_cli)
   add_dependencies(test_cli powdertwin)
 endif()
