@@ -6,8 +6,28 @@ namespace powdertwin::drum {
 
 BedMoments bedMoments(const cv::Mat& workMask, const BedModel& model) {
   BedMoments b;
-  const cv::Moments mo = cv::moments(workMask, true);
-  b.pixels = static_cast<long>(std::lround(mo.m00));
+  // Only the zeroth and first moments are needed: integer sums over the nonzero pixels (exact,
+  // the same values cv::moments gives, without its higher orders).
+  if (workMask.type() != CV_8UC1) {
+    cv::Mat m8;
+    cv::compare(workMask, 0, m8, cv::CMP_NE);
+    return bedMoments(m8, model);
+  }
+  long long s0 = 0, su = 0, sv = 0;
+  for (int v = 0; v < workMask.rows; ++v) {
+    const uchar* row = workMask.ptr<uchar>(v);
+    long long n = 0, u1 = 0;
+    for (int u = 0; u < workMask.cols; ++u)
+      if (row[u]) {
+        ++n;
+        u1 += u;
+      }
+    s0 += n;
+    su += u1;
+    sv += n * v;
+  }
+  struct { double m00, m10, m01; } mo{static_cast<double>(s0), static_cast<double>(su), static_cast<double>(sv)};
+  b.pixels = static_cast<long>(s0);
   if (b.pixels == 0) return b;
   const double k = model.factor;
   b.areaPx = mo.m00 * k * k;
