@@ -11,27 +11,10 @@
 #include <stdexcept>
 
 #include "libanalysis/common/InputError.h"
+#include "libanalysis/common/TextPosition.h"
 #include "powdertwin/Version.h"
 
 namespace powdertwin::gui {
-namespace {
-
-// QJsonParseError gives a byte offset; the user wants line and column.
-std::pair<std::size_t, std::size_t> lineColumn(const QByteArray& bytes, int offset) {
-  std::size_t line = 1, column = 1;
-  for (int i = 0; i < offset && i < bytes.size(); ++i) {
-    if (bytes[i] == '\n') {
-      ++line;
-      column = 1;
-    } else {
-      ++column;
-    }
-  }
-  return {line, column};
-}
-
-}  // namespace
-
 void saveProject(const Project& project, const QString& path) {
   QJsonObject root;
   root["format"] = kProjectFormat;
@@ -62,7 +45,9 @@ Project loadProject(const QString& path) {
   QJsonParseError parseError;
   const QJsonDocument doc = QJsonDocument::fromJson(bytes, &parseError);
   if (parseError.error != QJsonParseError::NoError) {
-    const auto [line, column] = lineColumn(bytes, parseError.offset);
+    // QJsonParseError gives a byte offset; the user wants line and column.
+    const auto [line, column] = lineAndColumn(std::string_view(bytes.constData(), static_cast<std::size_t>(bytes.size())),
+                                                static_cast<std::size_t>(parseError.offset));
     throw InputError(name, line, column, "not valid JSON: " + parseError.errorString().toStdString());
   }
   if (!doc.isObject()) throw InputError(name, 1, 1, "expected a JSON object at the top of a project file");

@@ -4,4 +4,5 @@ list(APPEND POWDERTWIN_ANALYSIS_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/TextLines.cpp
   ${CMAKE_CURRENT_LIST_DIR}/DelimitedFields.cpp
   ${CMAKE_CURRENT_LIST_DIR}/NumberParsing.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/TextFile.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/TextFile.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/TextPosition.cpp)

@@ -1,4 +1,5 @@
 #include "libanalysis/common/TextDecoding.h"
+#include "libanalysis/common/TextPosition.h"
 
 #include <cstdio>
 
@@ -87,24 +88,6 @@ std::string utf8ToLatin1(std::string_view s) {
   return out;
 }
 
-namespace {
-
-// 1-based line and column (in bytes of the raw file) of byte offset `at`.
-std::pair<std::size_t, std::size_t> locate(std::string_view bytes, std::size_t at) {
-  std::size_t line = 1, column = 1;
-  for (std::size_t i = 0; i < at && i < bytes.size(); ++i) {
-    if (bytes[i] == '\n') {
-      ++line;
-      column = 1;
-    } else {
-      ++column;
-    }
-  }
-  return {line, column};
-}
-
-}  // namespace
-
 DecodedText decodeText(std::string_view bytes, const std::string& file) {
   if (bytes.empty()) throw InputError(file, "the file is empty: expected a shear-test text export");
   if (bytes.size() >= 2 && ((bytes[0] == '\xFF' && bytes[1] == '\xFE') || (bytes[0] == '\xFE' && bytes[1] == '\xFF')))
@@ -119,7 +102,7 @@ DecodedText decodeText(std::string_view bytes, const std::string& file) {
   for (std::size_t i = 0; i < bytes.size(); ++i) {
     const auto c = static_cast<unsigned char>(bytes[i]);
     if (c < 0x20 && c != '\t' && c != '\n' && c != '\r' && c != '\f') {
-      auto [line, column] = locate(bytes, i);
+      auto [line, column] = lineAndColumn(bytes, i);
       char hex[8];
       std::snprintf(hex, sizeof hex, "0x%02X", static_cast<unsigned>(c));
       throw InputError(file, line, column,

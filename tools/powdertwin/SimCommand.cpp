@@ -18,6 +18,7 @@
 #include <string>
 
 #include "libanalysis/common/InputError.h"
+#include "libanalysis/common/TextPosition.h"
 #include "libdem/core/Errors.h"
 #include "libdem/io/AtomicFile.h"
 #include "libdem/io/Trajectory.h"
@@ -79,19 +80,6 @@ std::vector<Binding> bindings(SimDrumOptions& o) {
           {"frame_interval", &o.frameInterval}};
 }
 
-std::pair<std::size_t, std::size_t> lineColumn(const std::string& text, std::size_t byte) {
-  std::size_t line = 1, col = 1;
-  for (std::size_t i = 0; i < std::min(byte, text.size()); ++i) {
-    if (text[i] == '\n') {
-      ++line;
-      col = 1;
-    } else {
-      ++col;
-    }
-  }
-  return {line, col};
-}
-
 void applyJson(SimDrumOptions& o, const json& j, const std::string& file) {
   if (!j.is_object()) throw InputError(file, 1, 1, "expected a JSON object of drum parameters");
   auto binds = bindings(o);
@@ -129,7 +117,7 @@ void readParamsFile(SimDrumOptions& o, const std::string& file) {
   try {
     j = json::parse(text);
   } catch (const json::parse_error& e) {
-    const auto [line, col] = lineColumn(text, e.byte == 0 ? 0 : e.byte - 1);
+    const auto [line, col] = lineAndColumn(text, e.byte == 0 ? 0 : e.byte - 1);
     std::string what = e.what();
     const auto colon = what.find(": ", what.find("parse error"));
     throw InputError(file, line, col, "not valid JSON" + (colon == std::string::npos ? "" : what.substr(colon)));
