@@ -111,7 +111,7 @@ dem::DrumScene drumAt(const DumpFrame& state) {
   dem::DrumParameters params;
   params.radius = kRadius;
   params.length = kLength;
-  params.threads = 2;
+  params.threads = 1;  // one thread: ctest runs other suites beside this one
   dem::DrumScene scene = dem::buildDrum(params);
   if (scene.sim.particleCount() != state.atoms.size())
     throw std::runtime_error("particle counts differ: " + std::to_string(scene.sim.particleCount()) + " vs " +
