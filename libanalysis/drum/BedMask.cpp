@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
 #include <opencv2/imgproc.hpp>
 
@@ -191,6 +192,62 @@ cv::Mat workingImage(const cv::Mat& gray, const BedModel& m) {
   return work;
 }
 
+namespace {
+
+// Rectangles whose union is the kernel, when it is a centred shape whose rows are centred runs
+// that widen towards the middle (the ellipse); empty otherwise. Eroding (dilating) by a union is
+// the AND (OR) of eroding (dilating) by each part, and OpenCV filters rectangles separably, which
+// is several times cheaper than its generic path for the ellipse.
+std::vector<cv::Mat> rectangleCover(const cv::Mat& kernel) {
+  std::vector<cv::Mat> out;
+  if (kernel.type() != CV_8UC1 || kernel.rows % 2 == 0 || kernel.cols % 2 == 0) return out;
+  std::vector<int> width(static_cast<std::size_t>(kernel.rows), 0);
+  for (int y = 0; y < kernel.rows; ++y) {
+    const uchar* k = kernel.ptr<uchar>(y);
+    int w = 0;
+    for (int x = 0; x < kernel.cols; ++x) w += k[x] != 0;
+    const int x0 = (kernel.cols - w) / 2;
+    for (int x = 0; x < kernel.cols; ++x)
+      if ((k[x] != 0) != (x >= x0 && x < x0 + w)) return out;  // not one centred run
+    width[static_cast<std::size_t>(y)] = w;
+  }
+  std::vector<int> widths(width);
+  std::sort(widths.begin(), widths.end());
+  widths.erase(std::unique(widths.begin(), widths.end()), widths.end());
+  cv::Mat painted = cv::Mat::zeros(kernel.size(), CV_8U);
+  for (const int w : widths) {
+    if (w == 0) continue;
+    int h = 0;
+    for (const int wy : width) h += wy >= w;
+    if (h % 2 == 0) return {};
+    out.push_back(cv::getStructuringElement(cv::MORPH_RECT, cv::Size(w, h)));
+    painted(cv::Rect((kernel.cols - w) / 2, (kernel.rows - h) / 2, w, h)).setTo(cv::Scalar(255));
+  }
+  cv::Mat ones;
+  cv::compare(kernel, 0, ones, cv::CMP_NE);
+  if (out.empty() || cv::countNonZero(painted != ones) != 0) return {};  // the union is not the kernel
+  return out;
+}
+
+// src eroded or dilated by the union of the parts into dst (dst, part must not be src).
+void morphByUnion(const cv::Mat& src, cv::Mat& dst, cv::Mat& part, int op, const std::vector<cv::Mat>& parts) {
+  const bool erode = op == cv::MORPH_ERODE;
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    cv::Mat& target = i == 0 ? dst : part;
+    if (erode)
+      cv::erode(src, target, parts[i]);
+    else
+      cv::dilate(src, target, parts[i]);
+    if (i == 0) continue;
+    if (erode)
+      cv::bitwise_and(dst, part, dst);
+    else
+      cv::bitwise_or(dst, part, dst);
+  }
+}
+
+}  // namespace
+
 void segmentBed(const cv::Mat& gray, const BedModel& m, BedWorkspace& ws, cv::Mat& bed) {
   workingImageInto(gray, m, ws.work);
   bed.create(ws.work.size(), CV_8U);
@@ -206,8 +263,19 @@ void segmentBed(const cv::Mat& gray, const BedModel& m, BedWorkspace& ws, cv::Ma
     else
       for (int u = 0; u < ws.work.cols; ++u) b[u] = (p[u] > t[u] ? 255 : 0) & in[u];
   }
-  cv::morphologyEx(bed, ws.tmp, cv::MORPH_OPEN, m.kernel);
-  cv::morphologyEx(ws.tmp, bed, cv::MORPH_CLOSE, m.kernel);
+  if (ws.coverOf.data != m.kernel.data) {  // decompose the kernel once per model
+    ws.cover = rectangleCover(m.kernel);
+    ws.coverOf = m.kernel;
+  }
+  if (ws.cover.empty()) {
+    cv::morphologyEx(bed, ws.tmp, cv::MORPH_OPEN, m.kernel);
+    cv::morphologyEx(ws.tmp, bed, cv::MORPH_CLOSE, m.kernel);
+  } else {  // the same open and close, by the kernel's rectangles
+    morphByUnion(bed, ws.tmp, ws.part, cv::MORPH_ERODE, ws.cover);
+    morphByUnion(ws.tmp, ws.tmp2, ws.part, cv::MORPH_DILATE, ws.cover);
+    morphByUnion(ws.tmp2, ws.tmp, ws.part, cv::MORPH_DILATE, ws.cover);
+    morphByUnion(ws.tmp, bed, ws.part, cv::MORPH_ERODE, ws.cover);
+  }
   cv::bitwise_and(bed, m.inside, bed);
 }
 

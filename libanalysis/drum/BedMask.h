@@ -5,6 +5,8 @@
 // threshold map) is estimated once from a reference frame (BedModel); each frame is then only
 // reduced, thresholded against the map and cleaned, which keeps the per-frame cost far below
 // the decoding cost.
+#include <vector>
+
 #include <opencv2/core.hpp>
 
 #include "libanalysis/drum/DrumGeometry.h"
@@ -54,6 +56,9 @@ cv::Mat segmentBed(const cv::Mat& gray, const BedModel& model);
 struct BedWorkspace {
   cv::Mat work;  // working image
   cv::Mat tmp;   // morphology intermediate
+  cv::Mat tmp2, part;          // more intermediates of the rectangle-wise morphology
+  std::vector<cv::Mat> cover;  // the model's kernel as rectangles (empty: use the kernel itself)
+  cv::Mat coverOf;             // the kernel cover was made from
 };
 // Same result as segmentBed, written into bed (reused when it already has the working size).
 void segmentBed(const cv::Mat& gray, const BedModel& model, BedWorkspace& ws, cv::Mat& bed);
