@@ -12,48 +12,65 @@ namespace powdertwin::drum {
 SurfaceProfile freeSurfaceProfile(const cv::Mat& workMask, const BedModel& model) {
   SurfaceProfile p;
   if (workMask.empty()) return p;
-  // Plain labelling plus our own area count: several times cheaper than the WithStats variant.
+  // The largest 8-connected region, found from the mask's runs with a union-find instead of a
+  // per-pixel label image. A run's root is the component's first run in raster order, so among
+  // regions of equal area the first one wins, as with cv::connectedComponents' label order.
   // The buffers live per thread, so a stream of frames does not allocate for each one.
-  thread_local cv::Mat labels;
+  struct Run {
+    int v, s, e;  // row, columns [s, e)
+  };
+  thread_local std::vector<Run> runs;
+  thread_local std::vector<int> parent;
   thread_local std::vector<long> area;
-  thread_local std::vector<int> firstRow, firstCol, lastCol, top;
-  const int n = cv::connectedComponents(workMask, labels, 8, CV_32S, cv::CCL_SAUF);
-  if (n < 2) return p;
-  area.assign(static_cast<std::size_t>(n), 0);
-  firstRow.assign(static_cast<std::size_t>(n), -1);
-  firstCol.assign(static_cast<std::size_t>(n), labels.cols);
-  lastCol.assign(static_cast<std::size_t>(n), -1);
-  // Labels come in runs along a row: count a run at once; the first row a label appears in is its top.
-  for (int v = 0; v < labels.rows; ++v) {
-    const int* row = labels.ptr<int>(v);
-    for (int u = 0; u < labels.cols;) {
-      const int l = row[u];
-      int end = u + 1;
-      while (end < labels.cols && row[end] == l) ++end;
-      const auto li = static_cast<std::size_t>(l);
-      area[li] += end - u;
-      if (firstRow[li] < 0) firstRow[li] = v;
-      firstCol[li] = std::min(firstCol[li], u);
-      lastCol[li] = std::max(lastCol[li], end - 1);
-      u = end;
+  thread_local std::vector<int> top;
+  runs.clear();
+  parent.clear();
+  auto find = [&](int i) {
+    while (parent[static_cast<std::size_t>(i)] != i) {
+      const int up = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(i)])];
+      parent[static_cast<std::size_t>(i)] = up;  // path halving
+      i = up;
     }
-  }
-  int best = 1;
-  for (int i = 2; i < n; ++i)
-    if (area[static_cast<std::size_t>(i)] > area[static_cast<std::size_t>(best)]) best = i;
-  const int W = labels.cols;
-  top.assign(static_cast<std::size_t>(W), -1);
-  // Only the columns the region spans: once each has its top pixel the scan ends.
-  const auto bi = static_cast<std::size_t>(best);
-  const int u0 = firstCol[bi], u1 = lastCol[bi];
-  int remaining = u1 - u0 + 1;
-  for (int v = firstRow[bi]; v < labels.rows && remaining > 0; ++v) {
-    const int* row = labels.ptr<int>(v);
-    for (int u = u0; u <= u1; ++u)
-      if (row[u] == best && top[static_cast<std::size_t>(u)] < 0) {
-        top[static_cast<std::size_t>(u)] = v;
-        --remaining;
+    return i;
+  };
+  const int W = workMask.cols;
+  int prevBegin = 0, prevEnd = 0;  // the previous row's runs
+  for (int v = 0; v < workMask.rows; ++v) {
+    const uchar* row = workMask.ptr<uchar>(v);
+    const int begin = static_cast<int>(runs.size());
+    int j = prevBegin;
+    for (int u = 0; u < W;) {
+      while (u < W && !row[u]) ++u;
+      if (u == W) break;
+      int e = u + 1;
+      while (e < W && row[e]) ++e;
+      const int id = static_cast<int>(runs.size());
+      runs.push_back({v, u, e});
+      parent.push_back(id);
+      // 8-neighbours above: runs of the previous row covering any column in [u - 1, e].
+      while (j < prevEnd && runs[static_cast<std::size_t>(j)].e < u) ++j;
+      for (int k = j; k < prevEnd && runs[static_cast<std::size_t>(k)].s <= e; ++k) {
+        const int a = find(k), b = find(id);
+        if (a != b) parent[static_cast<std::size_t>(std::max(a, b))] = std::min(a, b);
       }
+      u = e;
+    }
+    prevBegin = begin;
+    prevEnd = static_cast<int>(runs.size());
+  }
+  if (runs.empty()) return p;
+  area.assign(runs.size(), 0);
+  for (std::size_t i = 0; i < runs.size(); ++i)
+    area[static_cast<std::size_t>(find(static_cast<int>(i)))] += runs[i].e - runs[i].s;
+  int best = 0;
+  for (std::size_t i = 1; i < runs.size(); ++i)
+    if (area[i] > area[static_cast<std::size_t>(best)]) best = static_cast<int>(i);
+  top.assign(static_cast<std::size_t>(W), -1);
+  for (std::size_t i = static_cast<std::size_t>(best); i < runs.size(); ++i) {
+    if (find(static_cast<int>(i)) != best) continue;
+    const Run& r = runs[i];
+    for (int u = r.s; u < r.e; ++u)  // runs come in raster order: the first hit is the top
+      if (top[static_cast<std::size_t>(u)] < 0) top[static_cast<std::size_t>(u)] = r.v;
   }
   const DrumGeometry& d = model.workDrum;
   for (int u = 0; u < W; ++u) {
