@@ -196,10 +196,10 @@ namespace {
 
 // Rectangles whose union is the kernel, when it is a centred shape whose rows are centred runs
 // that widen towards the middle (the ellipse); empty otherwise. Eroding (dilating) by a union is
-// the AND (OR) of eroding (dilating) by each part, and OpenCV filters rectangles separably, which
-// is several times cheaper than its generic path for the ellipse.
-std::vector<cv::Mat> rectangleCover(const cv::Mat& kernel) {
-  std::vector<cv::Mat> out;
+// the AND (OR) of eroding (dilating) by each part, and a rectangle filters separably, which is
+// several times cheaper than a generic kernel.
+std::vector<cv::Size> rectangleCover(const cv::Mat& kernel) {
+  std::vector<cv::Size> out;
   if (kernel.type() != CV_8UC1 || kernel.rows % 2 == 0 || kernel.cols % 2 == 0) return out;
   std::vector<int> width(static_cast<std::size_t>(kernel.rows), 0);
   for (int y = 0; y < kernel.rows; ++y) {
@@ -220,7 +220,7 @@ std::vector<cv::Mat> rectangleCover(const cv::Mat& kernel) {
     int h = 0;
     for (const int wy : width) h += wy >= w;
     if (h % 2 == 0) return {};
-    out.push_back(cv::getStructuringElement(cv::MORPH_RECT, cv::Size(w, h)));
+    out.emplace_back(w, h);
     painted(cv::Rect((kernel.cols - w) / 2, (kernel.rows - h) / 2, w, h)).setTo(cv::Scalar(255));
   }
   cv::Mat ones;
@@ -229,20 +229,48 @@ std::vector<cv::Mat> rectangleCover(const cv::Mat& kernel) {
   return out;
 }
 
-// src eroded or dilated by the union of the parts into dst (dst, part must not be src).
-void morphByUnion(const cv::Mat& src, cv::Mat& dst, cv::Mat& part, int op, const std::vector<cv::Mat>& parts) {
-  const bool erode = op == cv::MORPH_ERODE;
+// src eroded (dilated) by the union of the rectangles into dst: per rectangle a running min (max)
+// along the row, then down the column, combined by min (max). Pixels outside the image are left
+// out, as in cv::erode / cv::dilate with their default border, so the result is the same; plain
+// loops over bytes that the compiler vectorises, without OpenCV's per-call filter set-up.
+void morphByUnion(const cv::Mat& src, cv::Mat& dst, BedWorkspace& ws, bool erode, const std::vector<cv::Size>& parts) {
+  const int rows = src.rows, cols = src.cols;
+  const uchar neutral = erode ? 255 : 0;
+  dst.create(src.size(), CV_8U);
+  ws.part.create(src.size(), CV_8U);
   for (std::size_t i = 0; i < parts.size(); ++i) {
-    cv::Mat& target = i == 0 ? dst : part;
-    if (erode)
-      cv::erode(src, target, parts[i]);
-    else
-      cv::dilate(src, target, parts[i]);
-    if (i == 0) continue;
-    if (erode)
-      cv::bitwise_and(dst, part, dst);
-    else
-      cv::bitwise_or(dst, part, dst);
+    const int rw = parts[i].width / 2, rh = parts[i].height / 2;
+    const cv::Mat* along = &src;
+    if (rw > 0) {
+      ws.padded.assign(static_cast<std::size_t>(cols + 2 * rw), neutral);
+      for (int y = 0; y < rows; ++y) {
+        std::copy(src.ptr<uchar>(y), src.ptr<uchar>(y) + cols, ws.padded.begin() + rw);
+        const uchar* pad = ws.padded.data();
+        uchar* h = ws.part.ptr<uchar>(y);
+        std::copy(pad, pad + cols, h);
+        for (int k = 1; k <= 2 * rw; ++k) {
+          const uchar* q = pad + k;
+          if (erode)
+            for (int x = 0; x < cols; ++x) h[x] = std::min(h[x], q[x]);
+          else
+            for (int x = 0; x < cols; ++x) h[x] = std::max(h[x], q[x]);
+        }
+      }
+      along = &ws.part;
+    }
+    for (int y = 0; y < rows; ++y) {
+      uchar* out = dst.ptr<uchar>(y);
+      const int y0 = std::max(0, y - rh), y1 = std::min(rows - 1, y + rh);
+      for (int yy = y0; yy <= y1; ++yy) {
+        const uchar* q = along->ptr<uchar>(yy);
+        if (i == 0 && yy == y0)
+          std::copy(q, q + cols, out);
+        else if (erode)
+          for (int x = 0; x < cols; ++x) out[x] = std::min(out[x], q[x]);
+        else
+          for (int x = 0; x < cols; ++x) out[x] = std::max(out[x], q[x]);
+      }
+    }
   }
 }
 
@@ -271,10 +299,10 @@ void segmentBed(const cv::Mat& gray, const BedModel& m, BedWorkspace& ws, cv::Ma
     cv::morphologyEx(bed, ws.tmp, cv::MORPH_OPEN, m.kernel);
     cv::morphologyEx(ws.tmp, bed, cv::MORPH_CLOSE, m.kernel);
   } else {  // the same open and close, by the kernel's rectangles
-    morphByUnion(bed, ws.tmp, ws.part, cv::MORPH_ERODE, ws.cover);
-    morphByUnion(ws.tmp, ws.tmp2, ws.part, cv::MORPH_DILATE, ws.cover);
-    morphByUnion(ws.tmp2, ws.tmp, ws.part, cv::MORPH_DILATE, ws.cover);
-    morphByUnion(ws.tmp, bed, ws.part, cv::MORPH_ERODE, ws.cover);
+    morphByUnion(bed, ws.tmp, ws, true, ws.cover);
+    morphByUnion(ws.tmp, ws.tmp2, ws, false, ws.cover);
+    morphByUnion(ws.tmp2, ws.tmp, ws, false, ws.cover);
+    morphByUnion(ws.tmp, bed, ws, true, ws.cover);
   }
   cv::bitwise_and(bed, m.inside, bed);
 }

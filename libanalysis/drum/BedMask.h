@@ -57,7 +57,8 @@ struct BedWorkspace {
   cv::Mat work;  // working image
   cv::Mat tmp;   // morphology intermediate
   cv::Mat tmp2, part;          // more intermediates of the rectangle-wise morphology
-  std::vector<cv::Mat> cover;  // the model's kernel as rectangles (empty: use the kernel itself)
+  std::vector<cv::Size> cover;  // the model's kernel as rectangles (empty: use the kernel itself)
+  std::vector<uchar> padded;    // one row with a neutral border
   cv::Mat coverOf;             // the kernel cover was made from
 };
 // Same result as segmentBed, written into bed (reused when it already has the working size).
