@@ -16,12 +16,13 @@ BedMoments bedMoments(const cv::Mat& workMask, const BedModel& model) {
   long long s0 = 0, su = 0, sv = 0;
   for (int v = 0; v < workMask.rows; ++v) {
     const uchar* row = workMask.ptr<uchar>(v);
+    // Branch-free, so the compiler vectorises it.
     long long n = 0, u1 = 0;
-    for (int u = 0; u < workMask.cols; ++u)
-      if (row[u]) {
-        ++n;
-        u1 += u;
-      }
+    for (int u = 0; u < workMask.cols; ++u) {
+      const long long on = row[u] != 0;
+      n += on;
+      u1 += on * u;
+    }
     s0 += n;
     su += u1;
     sv += n * v;
