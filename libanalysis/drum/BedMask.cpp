@@ -231,45 +231,32 @@ std::vector<cv::Size> rectangleCover(const cv::Mat& kernel) {
 
 // src eroded (dilated) by the union of the rectangles into dst: per rectangle a running min (max)
 // along the row, then down the column, combined by min (max). Pixels outside the image are left
-// out, as in cv::erode / cv::dilate with their default border, so the result is the same; plain
-// loops over bytes that the compiler vectorises, without OpenCV's per-call filter set-up.
+// out, as in cv::erode / cv::dilate with their default border, so the result is the same; whole-
+// image cv::min / cv::max over shifted views, without the generic filter's per-call set-up.
 void morphByUnion(const cv::Mat& src, cv::Mat& dst, BedWorkspace& ws, bool erode, const std::vector<cv::Size>& parts) {
   const int rows = src.rows, cols = src.cols;
-  const uchar neutral = erode ? 255 : 0;
-  dst.create(src.size(), CV_8U);
-  ws.part.create(src.size(), CV_8U);
+  auto op = [erode](const cv::Mat& a, const cv::Mat& b, cv::Mat out) {
+    if (erode)
+      cv::min(a, b, out);
+    else
+      cv::max(a, b, out);
+  };
   for (std::size_t i = 0; i < parts.size(); ++i) {
     const int rw = parts[i].width / 2, rh = parts[i].height / 2;
     const cv::Mat* along = &src;
     if (rw > 0) {
-      ws.padded.assign(static_cast<std::size_t>(cols + 2 * rw), neutral);
-      for (int y = 0; y < rows; ++y) {
-        std::copy(src.ptr<uchar>(y), src.ptr<uchar>(y) + cols, ws.padded.begin() + rw);
-        const uchar* pad = ws.padded.data();
-        uchar* h = ws.part.ptr<uchar>(y);
-        std::copy(pad, pad + cols, h);
-        for (int k = 1; k <= 2 * rw; ++k) {
-          const uchar* q = pad + k;
-          if (erode)
-            for (int x = 0; x < cols; ++x) h[x] = std::min(h[x], q[x]);
-          else
-            for (int x = 0; x < cols; ++x) h[x] = std::max(h[x], q[x]);
-        }
-      }
+      cv::copyMakeBorder(src, ws.padded, 0, 0, rw, rw, cv::BORDER_CONSTANT, cv::Scalar(erode ? 255 : 0));
+      ws.padded.colRange(0, cols).copyTo(ws.part);
+      for (int k = 1; k <= 2 * rw; ++k) op(ws.part, ws.padded.colRange(k, k + cols), ws.part);
       along = &ws.part;
     }
-    for (int y = 0; y < rows; ++y) {
-      uchar* out = dst.ptr<uchar>(y);
-      const int y0 = std::max(0, y - rh), y1 = std::min(rows - 1, y + rh);
-      for (int yy = y0; yy <= y1; ++yy) {
-        const uchar* q = along->ptr<uchar>(yy);
-        if (i == 0 && yy == y0)
-          std::copy(q, q + cols, out);
-        else if (erode)
-          for (int x = 0; x < cols; ++x) out[x] = std::min(out[x], q[x]);
-        else
-          for (int x = 0; x < cols; ++x) out[x] = std::max(out[x], q[x]);
-      }
+    if (i == 0) along->copyTo(dst);
+    else op(dst, *along, dst);
+    for (int dy = -rh; dy <= rh; ++dy) {
+      const int y0 = std::max(0, -dy), y1 = std::min(rows, rows - dy);
+      if (dy == 0 || y1 <= y0) continue;
+      cv::Mat out = dst.rowRange(y0, y1);
+      op(out, along->rowRange(y0 + dy, y1 + dy), out);
     }
   }
 }

@@ -58,7 +58,7 @@ struct BedWorkspace {
   cv::Mat tmp;   // morphology intermediate
   cv::Mat tmp2, part;          // more intermediates of the rectangle-wise morphology
   std::vector<cv::Size> cover;  // the model's kernel as rectangles (empty: use the kernel itself)
-  std::vector<uchar> padded;    // one row with a neutral border
+  cv::Mat padded;               // the mask with a neutral left and right border
   cv::Mat coverOf;             // the kernel cover was made from
 };
 // Same result as segmentBed, written into bed (reused when it already has the working size).
