@@ -108,6 +108,8 @@ BedModel calibrateBed(const cv::Mat& gray, const DrumGeometry& drum, const BedMa
   m.insidePixels = cv::countNonZero(m.inside);
   const int rad = std::max(1, static_cast<int>(std::lround(options.cleanRadius * m.workDrum.r)));
   m.kernel = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * rad + 1, 2 * rad + 1));
+  m.kernelParts = rectangleCover(m.kernel);
+  packMask(m.inside, m.insideBits);
 
   m.threshold = cv::Mat(H, W, CV_8U, cv::Scalar(128));
   cv::Mat work = workingImage(gray, m);
@@ -192,106 +194,50 @@ cv::Mat workingImage(const cv::Mat& gray, const BedModel& m) {
   return work;
 }
 
-namespace {
-
-// Rectangles whose union is the kernel, when it is a centred shape whose rows are centred runs
-// that widen towards the middle (the ellipse); empty otherwise. Eroding (dilating) by a union is
-// the AND (OR) of eroding (dilating) by each part, and a rectangle filters separably, which is
-// several times cheaper than a generic kernel.
-std::vector<cv::Size> rectangleCover(const cv::Mat& kernel) {
-  std::vector<cv::Size> out;
-  if (kernel.type() != CV_8UC1 || kernel.rows % 2 == 0 || kernel.cols % 2 == 0) return out;
-  std::vector<int> width(static_cast<std::size_t>(kernel.rows), 0);
-  for (int y = 0; y < kernel.rows; ++y) {
-    const uchar* k = kernel.ptr<uchar>(y);
-    int w = 0;
-    for (int x = 0; x < kernel.cols; ++x) w += k[x] != 0;
-    const int x0 = (kernel.cols - w) / 2;
-    for (int x = 0; x < kernel.cols; ++x)
-      if ((k[x] != 0) != (x >= x0 && x < x0 + w)) return out;  // not one centred run
-    width[static_cast<std::size_t>(y)] = w;
+void segmentBed(const cv::Mat& gray, const BedModel& m, BedWorkspace& ws, BitMask& bed) {
+  workingImageInto(gray, m, ws.work);
+  const int rows = ws.work.rows, cols = ws.work.cols;
+  const BitMask* inside = &m.insideBits;
+  if (inside->rows != rows || inside->cols != cols) {  // a model not made by calibrateBed
+    packMask(m.inside, ws.inside);
+    inside = &ws.inside;
   }
-  std::vector<int> widths(width);
-  std::sort(widths.begin(), widths.end());
-  widths.erase(std::unique(widths.begin(), widths.end()), widths.end());
-  cv::Mat painted = cv::Mat::zeros(kernel.size(), CV_8U);
-  for (const int w : widths) {
-    if (w == 0) continue;
-    int h = 0;
-    for (const int wy : width) h += wy >= w;
-    if (h % 2 == 0) return {};
-    out.emplace_back(w, h);
-    painted(cv::Rect((kernel.cols - w) / 2, (kernel.rows - h) / 2, w, h)).setTo(cv::Scalar(255));
-  }
-  cv::Mat ones;
-  cv::compare(kernel, 0, ones, cv::CMP_NE);
-  if (out.empty() || cv::countNonZero(painted != ones) != 0) return {};  // the union is not the kernel
-  return out;
-}
-
-// src eroded (dilated) by the union of the rectangles into dst: per rectangle a running min (max)
-// along the row, then down the column, combined by min (max). Pixels outside the image are left
-// out, as in cv::erode / cv::dilate with their default border, so the result is the same; whole-
-// image cv::min / cv::max over shifted views, without the generic filter's per-call set-up.
-void morphByUnion(const cv::Mat& src, cv::Mat& dst, BedWorkspace& ws, bool erode, const std::vector<cv::Size>& parts) {
-  const int rows = src.rows, cols = src.cols;
-  auto op = [erode](const cv::Mat& a, const cv::Mat& b, cv::Mat out) {
-    if (erode)
-      cv::min(a, b, out);
-    else
-      cv::max(a, b, out);
-  };
-  for (std::size_t i = 0; i < parts.size(); ++i) {
-    const int rw = parts[i].width / 2, rh = parts[i].height / 2;
-    const cv::Mat* along = &src;
-    if (rw > 0) {
-      cv::copyMakeBorder(src, ws.padded, 0, 0, rw, rw, cv::BORDER_CONSTANT, cv::Scalar(erode ? 255 : 0));
-      ws.padded.colRange(0, cols).copyTo(ws.part);
-      for (int k = 1; k <= 2 * rw; ++k) op(ws.part, ws.padded.colRange(k, k + cols), ws.part);
-      along = &ws.part;
+  if (m.kernelParts.empty()) {  // no rectangle cover: OpenCV's generic morphology on bytes
+    cv::compare(ws.work, m.threshold, ws.bytes, m.darkBed ? cv::CMP_LT : cv::CMP_GT);
+    cv::bitwise_and(ws.bytes, m.inside, ws.bytes);
+    cv::morphologyEx(ws.bytes, ws.tmp, cv::MORPH_OPEN, m.kernel);
+    cv::morphologyEx(ws.tmp, ws.bytes, cv::MORPH_CLOSE, m.kernel);
+    packMask(ws.bytes, bed);
+  } else {
+    // Threshold against the map and keep the drum's inside, a row of bytes at a time, packed.
+    BitMask& raw = ws.a;
+    raw.create(rows, cols);
+    ws.line.resize(static_cast<std::size_t>(cols));
+    uchar* b = ws.line.data();
+    const bool dark = m.darkBed;
+    for (int v = 0; v < rows; ++v) {
+      const uchar* p = ws.work.ptr<uchar>(v);
+      const uchar* t = m.threshold.ptr<uchar>(v);
+      const uchar* in = m.inside.ptr<uchar>(v);
+      if (dark)
+        for (int u = 0; u < cols; ++u) b[u] = (p[u] < t[u] ? 255 : 0) & in[u];
+      else
+        for (int u = 0; u < cols; ++u) b[u] = (p[u] > t[u] ? 255 : 0) & in[u];
+      packRow(b, cols, raw.row(v));
     }
-    if (i == 0) along->copyTo(dst);
-    else op(dst, *along, dst);
-    for (int dy = -rh; dy <= rh; ++dy) {
-      const int y0 = std::max(0, -dy), y1 = std::min(rows, rows - dy);
-      if (dy == 0 || y1 <= y0) continue;
-      cv::Mat out = dst.rowRange(y0, y1);
-      op(out, along->rowRange(y0 + dy, y1 + dy), out);
-    }
+    // Opening then closing by the kernel's rectangles.
+    erodeByRectangles(raw, m.kernelParts, ws.b, ws.scratch);
+    dilateByRectangles(ws.b, m.kernelParts, ws.a, ws.scratch);
+    dilateByRectangles(ws.a, m.kernelParts, ws.b, ws.scratch);
+    erodeByRectangles(ws.b, m.kernelParts, bed, ws.scratch);
   }
+  for (std::size_t i = 0; i < bed.bits.size(); ++i) bed.bits[i] &= inside->bits[i];
 }
-
-}  // namespace
 
 void segmentBed(const cv::Mat& gray, const BedModel& m, BedWorkspace& ws, cv::Mat& bed) {
-  workingImageInto(gray, m, ws.work);
-  bed.create(ws.work.size(), CV_8U);
-  // Threshold against the map and keep the drum's inside in one pass.
-  const bool dark = m.darkBed;
-  for (int v = 0; v < ws.work.rows; ++v) {
-    const uchar* p = ws.work.ptr<uchar>(v);
-    const uchar* t = m.threshold.ptr<uchar>(v);
-    const uchar* in = m.inside.ptr<uchar>(v);
-    uchar* b = bed.ptr<uchar>(v);
-    if (dark)
-      for (int u = 0; u < ws.work.cols; ++u) b[u] = (p[u] < t[u] ? 255 : 0) & in[u];
-    else
-      for (int u = 0; u < ws.work.cols; ++u) b[u] = (p[u] > t[u] ? 255 : 0) & in[u];
-  }
-  if (ws.coverOf.data != m.kernel.data) {  // decompose the kernel once per model
-    ws.cover = rectangleCover(m.kernel);
-    ws.coverOf = m.kernel;
-  }
-  if (ws.cover.empty()) {
-    cv::morphologyEx(bed, ws.tmp, cv::MORPH_OPEN, m.kernel);
-    cv::morphologyEx(ws.tmp, bed, cv::MORPH_CLOSE, m.kernel);
-  } else {  // the same open and close, by the kernel's rectangles
-    morphByUnion(bed, ws.tmp, ws, true, ws.cover);
-    morphByUnion(ws.tmp, ws.tmp2, ws, false, ws.cover);
-    morphByUnion(ws.tmp2, ws.tmp, ws, false, ws.cover);
-    morphByUnion(ws.tmp, bed, ws, true, ws.cover);
-  }
-  cv::bitwise_and(bed, m.inside, bed);
+  BitMask packed;
+  segmentBed(gray, m, ws, packed);
+  unpackMask(packed, bed);
 }
 
 cv::Mat segmentBed(const cv::Mat& gray, const BedModel& m) {

@@ -9,6 +9,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "libanalysis/drum/BinaryMorphology.h"
 #include "libanalysis/drum/DrumGeometry.h"
 
 namespace powdertwin::drum {
@@ -34,6 +35,10 @@ struct BedModel {
   cv::Mat threshold;       // CV_8U per-pixel threshold (working image)
   cv::Mat kernel;          // cleaning structuring element
   long insidePixels = 0;
+  // Derived by calibrateBed for the packed per-frame path: the kernel as centred rectangles
+  // (empty when it is no such union) and the inside of the drum packed.
+  std::vector<cv::Size> kernelParts;
+  BitMask insideBits;
 
   // Working pixel centre -> full-image coordinates (origin at the top-left pixel's centre).
   cv::Point2d toImage(double u, double v) const {
@@ -54,13 +59,14 @@ cv::Mat segmentBed(const cv::Mat& gray, const BedModel& model);
 
 // Buffers kept from frame to frame so that segmenting a stream does not allocate per frame.
 struct BedWorkspace {
-  cv::Mat work;  // working image
-  cv::Mat tmp;   // morphology intermediate
-  cv::Mat tmp2, part;          // more intermediates of the rectangle-wise morphology
-  std::vector<cv::Size> cover;  // the model's kernel as rectangles (empty: use the kernel itself)
-  cv::Mat padded;               // the mask with a neutral left and right border
-  cv::Mat coverOf;             // the kernel cover was made from
+  cv::Mat work;                 // working image
+  std::vector<uchar> line;      // one thresholded row before packing
+  BitMask a, b, scratch;        // morphology intermediates
+  BitMask inside;               // the model's inside, when the model does not carry it packed
+  cv::Mat bytes, tmp;           // for kernels that are no union of rectangles
 };
+// Same result as segmentBed, packed 64 pixels a word (what the per-frame measurements read).
+void segmentBed(const cv::Mat& gray, const BedModel& model, BedWorkspace& ws, BitMask& bed);
 // Same result as segmentBed, written into bed (reused when it already has the working size).
 void segmentBed(const cv::Mat& gray, const BedModel& model, BedWorkspace& ws, cv::Mat& bed);
 

@@ -17,5 +17,7 @@ struct BedMoments {
 };
 
 BedMoments bedMoments(const cv::Mat& workMask, const BedModel& model);
+// The same from the packed mask (whole words at a time: most are all bed or all empty).
+BedMoments bedMoments(const BitMask& workMask, const BedModel& model);
 
 }  // namespace powdertwin::drum

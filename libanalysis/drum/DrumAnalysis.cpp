@@ -12,6 +12,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "libanalysis/common/InputError.h"
+#include "libanalysis/drum/BedOccupancy.h"
 #include "libanalysis/drum/FroudeNumber.h"
 #include "powdertwin/Version.h"
 
@@ -102,8 +103,10 @@ DrumAnalysis runAnalysis(const std::function<bool(cv::Mat&)>& pull, long declare
   a.rpm = opt.rpm;
   a.radiusM = opt.radiusM;
   BedModel model;
-  BedWorkspace ws;          // kept across frames: the per-frame path does not allocate
-  cv::Mat gray, occ, mask;  // occupancy accumulated in working pixels
+  BedWorkspace ws;  // kept across frames: the per-frame path does not allocate
+  cv::Mat gray;
+  BitMask mask;
+  BedOccupancy occupancy;  // in working pixels
   // Reserve what the container declares (capped: a corrupt header may declare anything).
   long expect = std::min(declared, 1L << 16);
   if (opt.maxFrames >= 0) expect = std::min(expect, opt.maxFrames);
@@ -125,12 +128,11 @@ DrumAnalysis runAnalysis(const std::function<bool(cv::Mat&)>& pull, long declare
         throw InputError(source, e.what());
       }
       a.darkBed = model.darkBed;
-      occ = cv::Mat::zeros(model.inside.size(), CV_32F);
     } else if (gray.size() != a.imageSize) {
       throw InputError(source, "frame " + std::to_string(a.frames) + " has a different size than frame 0");
     }
     segmentBed(gray, model, ws, mask);
-    cv::accumulate(mask, occ, mask);
+    occupancy.add(mask);
     FrameMeasurement fm;
     fm.index = a.frames;
     fm.moments = bedMoments(mask, model);
@@ -188,7 +190,10 @@ DrumAnalysis runAnalysis(const std::function<bool(cv::Mat&)>& pull, long declare
     a.regime = flowRegime(*a.froude);
   }
   a.lastFrame = gray.clone();
-  a.lastMask = maskToImage(mask, model, a.imageSize);
+  a.lastMask = maskToImage(unpackMask(mask), model, a.imageSize);
+  // As the sum of 0/255 per frame was (exact in float up to 65793 frames), then normalised.
+  cv::Mat occ;
+  occupancy.counts().convertTo(occ, CV_32F, 255.0);
   occ /= (255.0 * static_cast<double>(a.frames));
   a.occupancy = cv::Mat::zeros(a.imageSize, CV_32F);
   cv::Mat up;

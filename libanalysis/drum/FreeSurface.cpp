@@ -1,6 +1,7 @@
 #include "libanalysis/drum/FreeSurface.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -9,9 +10,47 @@
 
 namespace powdertwin::drum {
 
+namespace {
+
+// First set (clear) bit of a packed row at or after `from`; the row's length when there is none.
+// Bits past the last column are clear, so a run always ends by the row's end.
+int nextSet(const std::uint64_t* row, const BitMask& m, int from) {
+  if (from >= m.cols) return m.cols;
+  int i = from >> 6;
+  std::uint64_t w = row[i] & (~std::uint64_t{0} << (from & 63));
+  while (w == 0) {
+    if (++i == m.words) return m.cols;
+    w = row[i];
+  }
+  return std::min(m.cols, 64 * i + std::countr_zero(w));
+}
+
+int nextClear(const std::uint64_t* row, const BitMask& m, int from) {
+  if (from >= m.cols) return m.cols;
+  int i = from >> 6;
+  std::uint64_t w = ~row[i] & (~std::uint64_t{0} << (from & 63));
+  while (w == 0) {
+    if (++i == m.words) return m.cols;
+    w = ~row[i];
+  }
+  return std::min(m.cols, 64 * i + std::countr_zero(w));
+}
+
+}  // namespace
+
 SurfaceProfile freeSurfaceProfile(const cv::Mat& workMask, const BedModel& model) {
+  if (workMask.empty()) return {};
+  if (workMask.type() != CV_8UC1) {
+    cv::Mat m8;
+    cv::compare(workMask, 0, m8, cv::CMP_NE);
+    return freeSurfaceProfile(packMask(m8), model);
+  }
+  return freeSurfaceProfile(packMask(workMask), model);
+}
+
+SurfaceProfile freeSurfaceProfile(const BitMask& workMask, const BedModel& model) {
   SurfaceProfile p;
-  if (workMask.empty()) return p;
+  if (workMask.rows == 0 || workMask.cols == 0) return p;
   // The largest 8-connected region, found from the mask's runs with a union-find instead of a
   // per-pixel label image. A run's root is the component's first run in raster order, so among
   // regions of equal area the first one wins, as with cv::connectedComponents' label order.
@@ -23,6 +62,7 @@ SurfaceProfile freeSurfaceProfile(const cv::Mat& workMask, const BedModel& model
   thread_local std::vector<int> parent;
   thread_local std::vector<long> area;
   thread_local std::vector<int> top;
+  thread_local std::vector<std::uint64_t> open;
   runs.clear();
   parent.clear();
   auto find = [&](int i) {
@@ -36,14 +76,11 @@ SurfaceProfile freeSurfaceProfile(const cv::Mat& workMask, const BedModel& model
   const int W = workMask.cols;
   int prevBegin = 0, prevEnd = 0;  // the previous row's runs
   for (int v = 0; v < workMask.rows; ++v) {
-    const uchar* row = workMask.ptr<uchar>(v);
+    const std::uint64_t* row = workMask.row(v);
     const int begin = static_cast<int>(runs.size());
     int j = prevBegin;
-    for (int u = 0; u < W;) {
-      while (u < W && !row[u]) ++u;
-      if (u == W) break;
-      int e = u + 1;
-      while (e < W && row[e]) ++e;
+    for (int u = nextSet(row, workMask, 0); u < W; u = nextSet(row, workMask, u)) {
+      const int e = nextClear(row, workMask, u + 1);
       const int id = static_cast<int>(runs.size());
       runs.push_back({v, u, e});
       parent.push_back(id);
@@ -65,12 +102,20 @@ SurfaceProfile freeSurfaceProfile(const cv::Mat& workMask, const BedModel& model
   int best = 0;
   for (std::size_t i = 1; i < runs.size(); ++i)
     if (area[i] > area[static_cast<std::size_t>(best)]) best = static_cast<int>(i);
+  // Runs come in raster order, so a column's top is the first run of the region covering it;
+  // `open` marks the columns still without one, so each column is written once.
   top.assign(static_cast<std::size_t>(W), -1);
+  open.assign(static_cast<std::size_t>(workMask.words), ~std::uint64_t{0});
   for (std::size_t i = static_cast<std::size_t>(best); i < runs.size(); ++i) {
     if (find(static_cast<int>(i)) != best) continue;
     const Run& r = runs[i];
-    for (int u = r.s; u < r.e; ++u)  // runs come in raster order: the first hit is the top
-      if (top[static_cast<std::size_t>(u)] < 0) top[static_cast<std::size_t>(u)] = r.v;
+    for (int w = r.s >> 6; w <= (r.e - 1) >> 6; ++w) {
+      const int lo = std::max(r.s - 64 * w, 0), hi = std::min(r.e - 64 * w, 64);  // bits [lo, hi)
+      const std::uint64_t span = (hi == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << hi) - 1) & (~std::uint64_t{0} << lo);
+      std::uint64_t fresh = open[static_cast<std::size_t>(w)] & span;
+      open[static_cast<std::size_t>(w)] &= ~span;
+      for (; fresh != 0; fresh &= fresh - 1) top[static_cast<std::size_t>(64 * w + std::countr_zero(fresh))] = r.v;
+    }
   }
   const DrumGeometry& d = model.workDrum;
   for (int u = 0; u < W; ++u) {

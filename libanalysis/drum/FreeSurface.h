@@ -21,6 +21,8 @@ struct SurfaceProfile {
 
 // Columns whose topmost bed pixel touches the drum rim are left out (no free surface there).
 SurfaceProfile freeSurfaceProfile(const cv::Mat& workMask, const BedModel& model);
+// The same from the packed mask.
+SurfaceProfile freeSurfaceProfile(const BitMask& workMask, const BedModel& model);
 
 struct SurfaceShape {
   bool valid = false;

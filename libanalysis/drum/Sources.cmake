@@ -1,8 +1,10 @@
 list(APPEND POWDERTWIN_ANALYSIS_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/FrameSource.cpp
   ${CMAKE_CURRENT_LIST_DIR}/DrumGeometry.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/BinaryMorphology.cpp
   ${CMAKE_CURRENT_LIST_DIR}/BedMask.cpp
   ${CMAKE_CURRENT_LIST_DIR}/BedMoments.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/BedOccupancy.cpp
   ${CMAKE_CURRENT_LIST_DIR}/FreeSurface.cpp
   ${CMAKE_CURRENT_LIST_DIR}/Avalanches.cpp
   ${CMAKE_CURRENT_LIST_DIR}/FroudeNumber.cpp
