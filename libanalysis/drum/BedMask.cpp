@@ -174,28 +174,32 @@ BedModel calibrateBed(const cv::Mat& gray, const DrumGeometry& drum, const BedMa
 
 namespace {
 
-// The working image into work (buffer reused across frames).
-void workingImageInto(const cv::Mat& gray, const BedModel& m, cv::Mat& work) {
+// The working image into work (buffers reused across frames). The blur never runs in place
+// (OpenCV would copy its input each frame) and treats the crop as an image of its own
+// (BORDER_ISOLATED: its border, not the pixels around it, as a copy of the crop would have).
+void workingImageInto(const cv::Mat& gray, const BedModel& m, cv::Mat& work, cv::Mat& reduced) {
   if (gray.cols < m.roi.x + m.roi.width || gray.rows < m.roi.y + m.roi.height)
     throw std::invalid_argument("frame smaller than the calibrated drum crop");
   const cv::Mat crop = gray(m.roi);
-  if (m.factor > 1)
-    cv::resize(crop, work, cv::Size(m.roi.width / m.factor, m.roi.height / m.factor), 0, 0, cv::INTER_AREA);
-  else
-    crop.copyTo(work);  // a copy, so the blur sees the crop's own border, not its neighbours
-  cv::GaussianBlur(work, work, cv::Size(3, 3), 0.8);
+  constexpr int kBorder = cv::BORDER_REFLECT_101 | cv::BORDER_ISOLATED;
+  if (m.factor > 1) {
+    cv::resize(crop, reduced, cv::Size(m.roi.width / m.factor, m.roi.height / m.factor), 0, 0, cv::INTER_AREA);
+    cv::GaussianBlur(reduced, work, cv::Size(3, 3), 0.8, 0.8, kBorder);
+  } else {
+    cv::GaussianBlur(crop, work, cv::Size(3, 3), 0.8, 0.8, kBorder);
+  }
 }
 
 }  // namespace
 
 cv::Mat workingImage(const cv::Mat& gray, const BedModel& m) {
-  cv::Mat work;
-  workingImageInto(gray, m, work);
+  cv::Mat work, reduced;
+  workingImageInto(gray, m, work, reduced);
   return work;
 }
 
 void segmentBed(const cv::Mat& gray, const BedModel& m, BedWorkspace& ws, BitMask& bed) {
-  workingImageInto(gray, m, ws.work);
+  workingImageInto(gray, m, ws.work, ws.reduced);
   const int rows = ws.work.rows, cols = ws.work.cols;
   const BitMask* inside = &m.insideBits;
   if (inside->rows != rows || inside->cols != cols) {  // a model not made by calibrateBed

@@ -60,6 +60,7 @@ cv::Mat segmentBed(const cv::Mat& gray, const BedModel& model);
 // Buffers kept from frame to frame so that segmenting a stream does not allocate per frame.
 struct BedWorkspace {
   cv::Mat work;                 // working image
+  cv::Mat reduced;              // the crop reduced, before the blur
   std::vector<uchar> line;      // one thresholded row before packing
   BitMask a, b, scratch;        // morphology intermediates
   BitMask inside;               // the model's inside, when the model does not carry it packed

@@ -90,6 +90,17 @@ const std::vector<std::pair<Scene, cv::Mat>>& sceneFrames() {
 
 }  // namespace
 
+TEST(BedMask, WorkingImageIsTheBlurredCropAsAnImageOfItsOwn) {
+  for (const auto& [sc, gray] : sceneFrames()) {
+    const BedModel m = calibrateBed(gray, DrumGeometry{sc.bed.cx, sc.bed.cy, sc.bed.r});
+    cv::Mat own = gray(m.roi).clone();  // a copy: its border is its own
+    if (m.factor > 1)
+      cv::resize(own, own, cv::Size(m.roi.width / m.factor, m.roi.height / m.factor), 0, 0, cv::INTER_AREA);
+    cv::GaussianBlur(own, own, cv::Size(3, 3), 0.8);
+    EXPECT_EQ(cv::countNonZero(workingImage(gray, m) != own), 0) << gray.cols << "x" << gray.rows;
+  }
+}
+
 TEST(BedMask, PackedPathEqualsOpenCVMorphology) {
   for (const auto& [sc, gray] : sceneFrames()) {
     const BedModel m = calibrateBed(gray, DrumGeometry{sc.bed.cx, sc.bed.cy, sc.bed.r});
