@@ -52,15 +52,18 @@ class PrefetchedFrames {
   }
 
  private:
-  static constexpr std::size_t kDepth = 2;  // frames decoded ahead
+  // Frames decoded ahead: up to 32 or 32 MB, so that decoding goes on while the first frame finds
+  // the drum and calibrates the bed (several ms, once); in steady state the queue stays short.
+  static constexpr std::size_t kMaxDepth = 32, kAheadBytes = std::size_t{32} << 20;
 
   void run() {
     try {
+      bool first = true;
       for (;;) {
         cv::Mat buffer;
         {
           std::unique_lock<std::mutex> lock(mutex_);
-          changed_.wait(lock, [&] { return stop_ || ready_.size() < kDepth; });
+          changed_.wait(lock, [&] { return stop_ || ready_.size() < depth_; });
           if (stop_) break;
           if (!free_.empty()) {
             buffer = std::move(free_.back());
@@ -73,6 +76,11 @@ class PrefetchedFrames {
           if (!ok) {
             done_ = true;
             break;
+          }
+          if (first) {
+            const std::size_t bytes = std::max<std::size_t>(1, buffer.total() * buffer.elemSize());
+            depth_ = std::clamp<std::size_t>(kAheadBytes / bytes, 2, kMaxDepth);
+            first = false;
           }
           ready_.push_back(std::move(buffer));
         }
@@ -90,6 +98,7 @@ class PrefetchedFrames {
   std::mutex mutex_;
   std::condition_variable changed_;
   std::deque<cv::Mat> ready_, free_;
+  std::size_t depth_ = 2;
   bool stop_ = false, done_ = false;
   std::exception_ptr error_;
   std::thread worker_;  // last: starts once everything above exists
