@@ -177,10 +177,9 @@ namespace {
 // The working image into work (buffers reused across frames). The blur never runs in place
 // (OpenCV would copy its input each frame) and treats the crop as an image of its own
 // (BORDER_ISOLATED: its border, not the pixels around it, as a copy of the crop would have).
-void workingImageInto(const cv::Mat& gray, const BedModel& m, cv::Mat& work, cv::Mat& reduced) {
-  if (gray.cols < m.roi.x + m.roi.width || gray.rows < m.roi.y + m.roi.height)
-    throw std::invalid_argument("frame smaller than the calibrated drum crop");
-  const cv::Mat crop = gray(m.roi);
+void workingImageOfCrop(const cv::Mat& crop, const BedModel& m, cv::Mat& work, cv::Mat& reduced) {
+  if (crop.size() != m.roi.size() || crop.type() != CV_8UC1)
+    throw std::invalid_argument("crop is not the calibrated drum crop of an 8-bit gray frame");
   constexpr int kBorder = cv::BORDER_REFLECT_101 | cv::BORDER_ISOLATED;
   if (m.factor > 1) {
     cv::resize(crop, reduced, cv::Size(m.roi.width / m.factor, m.roi.height / m.factor), 0, 0, cv::INTER_AREA);
@@ -190,16 +189,26 @@ void workingImageInto(const cv::Mat& gray, const BedModel& m, cv::Mat& work, cv:
   }
 }
 
+cv::Mat cropOf(const cv::Mat& gray, const BedModel& m) {
+  if (gray.cols < m.roi.x + m.roi.width || gray.rows < m.roi.y + m.roi.height)
+    throw std::invalid_argument("frame smaller than the calibrated drum crop");
+  return gray(m.roi);
+}
+
 }  // namespace
 
 cv::Mat workingImage(const cv::Mat& gray, const BedModel& m) {
   cv::Mat work, reduced;
-  workingImageInto(gray, m, work, reduced);
+  workingImageOfCrop(cropOf(gray, m), m, work, reduced);
   return work;
 }
 
 void segmentBed(const cv::Mat& gray, const BedModel& m, BedWorkspace& ws, BitMask& bed) {
-  workingImageInto(gray, m, ws.work, ws.reduced);
+  segmentCrop(cropOf(gray, m), m, ws, bed);
+}
+
+void segmentCrop(const cv::Mat& crop, const BedModel& m, BedWorkspace& ws, BitMask& bed) {
+  workingImageOfCrop(crop, m, ws.work, ws.reduced);
   const int rows = ws.work.rows, cols = ws.work.cols;
   const BitMask* inside = &m.insideBits;
   if (inside->rows != rows || inside->cols != cols) {  // a model not made by calibrateBed

@@ -36,14 +36,14 @@ class PrefetchedFrames {
     worker_.join();
   }
 
-  bool next(cv::Mat& gray) {
+  bool next(cv::Mat& frame) {
     std::unique_lock<std::mutex> lock(mutex_);
     changed_.wait(lock, [&] { return !ready_.empty() || done_; });
     if (ready_.empty()) {
       if (error_) std::rethrow_exception(error_);
       return false;
     }
-    std::swap(gray, ready_.front());  // the caller's previous frame becomes a free buffer
+    std::swap(frame, ready_.front());  // the caller's previous frame becomes a free buffer
     free_.push_back(std::move(ready_.front()));
     ready_.pop_front();
     lock.unlock();
@@ -70,7 +70,7 @@ class PrefetchedFrames {
             free_.pop_back();
           }
         }
-        const bool ok = source_.next(buffer);
+        const bool ok = source_.nextDecoded(buffer);
         {
           const std::lock_guard<std::mutex> lock(mutex_);
           if (!ok) {
@@ -104,7 +104,9 @@ class PrefetchedFrames {
   std::thread worker_;  // last: starts once everything above exists
 };
 
-// Streams frames through the analysis; `pull` yields the next gray frame or false.
+// Streams frames through the analysis; `pull` yields the next frame as decoded (see
+// FrameSource::nextDecoded) or false. Only the first and the last frame are converted to gray
+// whole; of the others only the drum's crop.
 DrumAnalysis runAnalysis(const std::function<bool(cv::Mat&)>& pull, long declared, const DrumAnalysisOptions& opt,
                          const std::string& source) {
   DrumAnalysis a;
@@ -113,15 +115,16 @@ DrumAnalysis runAnalysis(const std::function<bool(cv::Mat&)>& pull, long declare
   a.radiusM = opt.radiusM;
   BedModel model;
   BedWorkspace ws;  // kept across frames: the per-frame path does not allocate
-  cv::Mat gray;
+  cv::Mat frame, gray, crop;
   BitMask mask;
   BedOccupancy occupancy;  // in working pixels
   // Reserve what the container declares (capped: a corrupt header may declare anything).
   long expect = std::min(declared, 1L << 16);
   if (opt.maxFrames >= 0) expect = std::min(expect, opt.maxFrames);
   if (expect > 0) a.perFrame.reserve(static_cast<std::size_t>(expect));
-  while ((opt.maxFrames < 0 || a.frames < opt.maxFrames) && pull(gray)) {
+  while ((opt.maxFrames < 0 || a.frames < opt.maxFrames) && pull(frame)) {
     if (a.frames == 0) {
+      grayRegion(frame, cv::Rect(0, 0, frame.cols, frame.rows), gray);
       a.imageSize = gray.size();
       a.firstFrame = gray.clone();
       a.drum = opt.drum ? *opt.drum : findDrum(gray, source);
@@ -137,10 +140,14 @@ DrumAnalysis runAnalysis(const std::function<bool(cv::Mat&)>& pull, long declare
         throw InputError(source, e.what());
       }
       a.darkBed = model.darkBed;
-    } else if (gray.size() != a.imageSize) {
+    } else if (frame.size() != a.imageSize) {
       throw InputError(source, "frame " + std::to_string(a.frames) + " has a different size than frame 0");
     }
-    segmentBed(gray, model, ws, mask);
+    if (a.frames == 0)
+      crop = gray(model.roi);
+    else
+      grayRegion(frame, model.roi, crop);
+    segmentCrop(crop, model, ws, mask);
     occupancy.add(mask);
     FrameMeasurement fm;
     fm.index = a.frames;
@@ -198,6 +205,7 @@ DrumAnalysis runAnalysis(const std::function<bool(cv::Mat&)>& pull, long declare
     a.froude = froudeNumber(*opt.rpm, *opt.radiusM);
     a.regime = flowRegime(*a.froude);
   }
+  grayRegion(frame, cv::Rect(0, 0, frame.cols, frame.rows), gray);
   a.lastFrame = gray.clone();
   a.lastMask = maskToImage(unpackMask(mask), model, a.imageSize);
   // As the sum of 0/255 per frame was (exact in float up to 65793 frames), then normalised.

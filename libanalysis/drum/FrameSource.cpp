@@ -69,6 +69,16 @@ cv::Mat toGray8(const cv::Mat& image) {
   return out;
 }
 
+void grayRegion(const cv::Mat& frame, cv::Rect roi, cv::Mat& gray) {
+  if ((roi & cv::Rect(0, 0, frame.cols, frame.rows)) != roi) throw std::invalid_argument("grayRegion: region outside the frame");
+  if (frame.type() == CV_8UC3) {
+    if (gray.u && gray.u->refcount > 1) gray.release();
+    cv::cvtColor(frame(roi), gray, cv::COLOR_BGR2GRAY);  // per pixel: the region of the whole conversion
+  } else {
+    gray = toGray8(frame)(roi);
+  }
+}
+
 FrameSource::FrameSource(const std::string& path) : path_(path) {
   const bool isGlob = path.find_first_of("*?") != std::string::npos;
   std::error_code ec;
@@ -115,7 +125,7 @@ FrameSource::FrameSource(const std::string& path) : path_(path) {
   declared_ = 1;
 }
 
-bool FrameSource::next(cv::Mat& gray) {
+bool FrameSource::nextDecoded(cv::Mat& frame) {
   if (ended_) return false;
   if (kind_ != SourceKind::Video) {
     if (nextImage_ >= images_.size()) {
@@ -124,24 +134,20 @@ bool FrameSource::next(cv::Mat& gray) {
     }
     const fs::path& p = images_[nextImage_++];
     cv::Mat img = readImage(p);
-    cv::Mat g = toGray8(img);
-    if (decoded_ > 0 && (g.cols != gray.cols || g.rows != gray.rows) && !gray.empty())
-      throw InputError(p.string(), "image size " + std::to_string(g.cols) + "x" + std::to_string(g.rows) +
+    if (decoded_ == 0) firstImage_ = img.size();
+    if (img.size() != firstImage_)
+      throw InputError(p.string(), "image size " + std::to_string(img.cols) + "x" + std::to_string(img.rows) +
                                        " differs from the sequence's first image");
-    gray = g;
+    frame = img;
     ++decoded_;
     return true;
   }
   int failures = 0;
   while (failures < kMaxConsecutiveFailures) {
-    if (capture_.read(frame_) && !frame_.empty()) {
+    // Decode into frame's own buffer unless the caller still shares it elsewhere.
+    if (frame.u && frame.u->refcount > 1) frame.release();
+    if (capture_.read(frame) && !frame.empty()) {
       failed_ += failures;  // unreadable frames followed by a good one were skipped
-      // Convert into gray's own buffer unless the caller still shares it elsewhere.
-      if (gray.u && gray.u->refcount > 1) gray.release();
-      if (frame_.type() == CV_8UC3)
-        cv::cvtColor(frame_, gray, cv::COLOR_BGR2GRAY);
-      else
-        gray = toGray8(frame_).clone();  // clone: never alias the decoder's buffer
       ++decoded_;
       return true;
     }
@@ -151,6 +157,21 @@ bool FrameSource::next(cv::Mat& gray) {
   }
   ended_ = true;
   return false;
+}
+
+bool FrameSource::next(cv::Mat& gray) {
+  if (!nextDecoded(frame_)) return false;
+  if (kind_ != SourceKind::Video) {
+    gray = toGray8(frame_);
+    return true;
+  }
+  // Convert into gray's own buffer unless the caller still shares it elsewhere.
+  if (gray.u && gray.u->refcount > 1) gray.release();
+  if (frame_.type() == CV_8UC3)
+    cv::cvtColor(frame_, gray, cv::COLOR_BGR2GRAY);
+  else
+    gray = toGray8(frame_).clone();  // clone: never alias the decoder's buffer
+  return true;
 }
 
 long FrameSource::skippedFrames() const {

@@ -18,6 +18,11 @@ enum class SourceKind { Video, ImageSequence, Image };
 // 0.1 / 99.9 % percentiles to 0..255 so that dim 12-bit sensors stored in 16 bit stay usable.
 cv::Mat toGray8(const cv::Mat& image);
 
+// The region roi of toGray8(frame), into gray. An 8-bit BGR frame (what videos decode to) has
+// only that region converted; other frames are converted whole first (the 16-bit stretch
+// depends on the whole image) and gray is then a view of the region.
+void grayRegion(const cv::Mat& frame, cv::Rect roi, cv::Mat& gray);
+
 class FrameSource {
  public:
   // Throws InputError when the path does not exist, is empty, or is neither video nor image.
@@ -27,6 +32,10 @@ class FrameSource {
   // read is skipped and counted; after too many in a row the stream is taken as ended.
   // gray's buffer is reused when no other cv::Mat shares it.
   bool next(cv::Mat& gray);
+  // The same frame before the gray conversion (8-bit BGR from videos, images as read), for
+  // callers that convert only the part they need (grayRegion). frame's buffer is reused when
+  // no other cv::Mat shares it.
+  bool nextDecoded(cv::Mat& frame);
 
   SourceKind kind() const { return kind_; }
   const std::string& path() const { return path_; }
@@ -44,6 +53,7 @@ class FrameSource {
   SourceKind kind_ = SourceKind::Image;
   cv::VideoCapture capture_;
   cv::Mat frame_;  // decoder output, reused from frame to frame
+  cv::Size firstImage_;  // size of a sequence's first image
   std::vector<std::filesystem::path> images_;
   std::size_t nextImage_ = 0;
   double fps_ = 0.0;

@@ -157,3 +157,34 @@ TEST(GrayConversion, SixteenBitIsStretched) {
   EXPECT_EQ(g.at<uchar>(0, 0), 255);
   EXPECT_EQ(g.at<uchar>(0, 9), 0);
 }
+
+TEST(GrayConversion, RegionEqualsTheRegionOfTheWholeConversion) {
+  cv::RNG rng(5);
+  const cv::Rect roi(7, 3, 41, 29);
+  for (const int type : {CV_8UC3, CV_8UC4, CV_8UC1, CV_16UC1, CV_16UC3}) {
+    cv::Mat frame(40, 64, type);
+    rng.fill(frame, cv::RNG::UNIFORM, 0, type == CV_16UC1 || type == CV_16UC3 ? 4096 : 256);
+    cv::Mat part;
+    grayRegion(frame, roi, part);
+    ASSERT_EQ(part.size(), roi.size());
+    EXPECT_EQ(cv::countNonZero(part != toGray8(frame)(roi)), 0) << "type " << type;
+  }
+  cv::Mat out;
+  EXPECT_THROW(grayRegion(cv::Mat(10, 10, CV_8UC3), cv::Rect(5, 5, 10, 2), out), std::invalid_argument);
+}
+
+TEST_F(FrameSourceTest, DecodedFramesConvertToTheFramesNextGives) {
+  const std::string path = writeVideo("decoded.mp4", cv::VideoWriter::fourcc('a', 'v', 'c', '1'), frames(4)).string();
+  FrameSource gray(path), decoded(path);
+  cv::Mat g, f, region;
+  int n = 0;
+  while (gray.next(g)) {
+    ASSERT_TRUE(decoded.nextDecoded(f));
+    EXPECT_EQ(f.type(), CV_8UC3);
+    grayRegion(f, cv::Rect(0, 0, f.cols, f.rows), region);
+    EXPECT_EQ(cv::countNonZero(region != g), 0);
+    ++n;
+  }
+  EXPECT_FALSE(decoded.nextDecoded(f));
+  EXPECT_EQ(n, 4);
+}
