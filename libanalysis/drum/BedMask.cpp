@@ -8,6 +8,8 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "libanalysis/drum/LightBlur.h"
+
 namespace powdertwin::drum {
 namespace {
 
@@ -174,18 +176,16 @@ BedModel calibrateBed(const cv::Mat& gray, const DrumGeometry& drum, const BedMa
 
 namespace {
 
-// The working image into work (buffers reused across frames). The blur never runs in place
-// (OpenCV would copy its input each frame) and treats the crop as an image of its own
-// (BORDER_ISOLATED: its border, not the pixels around it, as a copy of the crop would have).
+// The working image into work (buffers reused across frames). The blur treats the crop as an
+// image of its own (its border, not the pixels around it, as a copy of the crop would have).
 void workingImageOfCrop(const cv::Mat& crop, const BedModel& m, cv::Mat& work, cv::Mat& reduced) {
   if (crop.size() != m.roi.size() || crop.type() != CV_8UC1)
     throw std::invalid_argument("crop is not the calibrated drum crop of an 8-bit gray frame");
-  constexpr int kBorder = cv::BORDER_REFLECT_101 | cv::BORDER_ISOLATED;
   if (m.factor > 1) {
     cv::resize(crop, reduced, cv::Size(m.roi.width / m.factor, m.roi.height / m.factor), 0, 0, cv::INTER_AREA);
-    cv::GaussianBlur(reduced, work, cv::Size(3, 3), 0.8, 0.8, kBorder);
+    lightBlur(reduced, work);
   } else {
-    cv::GaussianBlur(crop, work, cv::Size(3, 3), 0.8, 0.8, kBorder);
+    lightBlur(crop, work);
   }
 }
 

@@ -2,6 +2,7 @@ list(APPEND POWDERTWIN_ANALYSIS_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/FrameSource.cpp
   ${CMAKE_CURRENT_LIST_DIR}/DrumGeometry.cpp
   ${CMAKE_CURRENT_LIST_DIR}/BinaryMorphology.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/LightBlur.cpp
   ${CMAKE_CURRENT_LIST_DIR}/BedMask.cpp
   ${CMAKE_CURRENT_LIST_DIR}/BedMoments.cpp
   ${CMAKE_CURRENT_LIST_DIR}/BedOccupancy.cpp
