@@ -73,7 +73,16 @@ void grayRegion(const cv::Mat& frame, cv::Rect roi, cv::Mat& gray) {
   if ((roi & cv::Rect(0, 0, frame.cols, frame.rows)) != roi) throw std::invalid_argument("grayRegion: region outside the frame");
   if (frame.type() == CV_8UC3) {
     if (gray.u && gray.u->refcount > 1) gray.release();
-    cv::cvtColor(frame(roi), gray, cv::COLOR_BGR2GRAY);  // per pixel: the region of the whole conversion
+    gray.create(roi.size(), CV_8U);
+    // Per pixel, so the region of the whole conversion. In bands of under 1.5 * 2^16 pixels,
+    // which OpenCV converts on the calling thread: for a crop its thread pool's wake-ups cost
+    // more than they save while the decoder keeps the other core busy.
+    const int band = std::max(1, 90000 / std::max(1, roi.width));
+    for (int y = 0; y < roi.height; y += band) {
+      const int h = std::min(band, roi.height - y);
+      cv::Mat out = gray.rowRange(y, y + h);
+      cv::cvtColor(frame(cv::Rect(roi.x, roi.y + y, roi.width, h)), out, cv::COLOR_BGR2GRAY);
+    }
   } else {
     gray = toGray8(frame)(roi);
   }

@@ -169,6 +169,12 @@ TEST(GrayConversion, RegionEqualsTheRegionOfTheWholeConversion) {
     ASSERT_EQ(part.size(), roi.size());
     EXPECT_EQ(cv::countNonZero(part != toGray8(frame)(roi)), 0) << "type " << type;
   }
+  // A wide region is converted in several bands of rows.
+  cv::Mat wide(260, 1300, CV_8UC3);
+  rng.fill(wide, cv::RNG::UNIFORM, 0, 256);
+  cv::Mat part;
+  grayRegion(wide, cv::Rect(150, 10, 1100, 247), part);
+  EXPECT_EQ(cv::countNonZero(part != toGray8(wide)(cv::Rect(150, 10, 1100, 247))), 0);
   cv::Mat out;
   EXPECT_THROW(grayRegion(cv::Mat(10, 10, CV_8UC3), cv::Rect(5, 5, 10, 2), out), std::invalid_argument);
 }
