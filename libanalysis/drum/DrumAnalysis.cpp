@@ -43,6 +43,7 @@ class PrefetchedFrames {
       if (error_) std::rethrow_exception(error_);
       return false;
     }
+    if (++pulled_ == 2) depth_ = kDepth;  // the first frame has been analysed
     std::swap(frame, ready_.front());  // the caller's previous frame becomes a free buffer
     free_.push_back(std::move(ready_.front()));
     ready_.pop_front();
@@ -52,9 +53,10 @@ class PrefetchedFrames {
   }
 
  private:
-  // Frames decoded ahead: up to 32 or 32 MB, so that decoding goes on while the first frame finds
-  // the drum and calibrates the bed (several ms, once); in steady state the queue stays short.
-  static constexpr std::size_t kMaxDepth = 32, kAheadBytes = std::size_t{32} << 20;
+  // Frames decoded ahead. While the first frame finds the drum and calibrates the bed (several
+  // ms, once) up to 32 frames or 32 MB, so decoding goes on meanwhile; then 2, so the few
+  // buffers in turn stay in the cache (a deep queue of frames measurably slows the copies).
+  static constexpr std::size_t kDepth = 2, kStartDepth = 32, kStartBytes = std::size_t{32} << 20;
 
   void run() {
     try {
@@ -79,7 +81,7 @@ class PrefetchedFrames {
           }
           if (first) {
             const std::size_t bytes = std::max<std::size_t>(1, buffer.total() * buffer.elemSize());
-            depth_ = std::clamp<std::size_t>(kAheadBytes / bytes, 2, kMaxDepth);
+            if (pulled_ < 2) depth_ = std::clamp<std::size_t>(kStartBytes / bytes, kDepth, kStartDepth);
             first = false;
           }
           ready_.push_back(std::move(buffer));
@@ -98,7 +100,8 @@ class PrefetchedFrames {
   std::mutex mutex_;
   std::condition_variable changed_;
   std::deque<cv::Mat> ready_, free_;
-  std::size_t depth_ = 2;
+  std::size_t depth_ = kDepth;
+  long pulled_ = 0;
   bool stop_ = false, done_ = false;
   std::exception_ptr error_;
   std::thread worker_;  // last: starts once everything above exists
