@@ -6,6 +6,7 @@
 #include <deque>
 #include <exception>
 #include <mutex>
+#include <optional>
 #include <thread>
 #include <utility>
 
@@ -107,6 +108,17 @@ class PrefetchedFrames {
   std::thread worker_;  // last: starts once everything above exists
 };
 
+// f() with OpenCV's own parallel loops run on the calling thread: OpenCV does not split a loop
+// nested in another one, and a loop over one item runs directly. Finding the drum (Hough
+// circles) gains no time from OpenCV's pool while the decoder, running ahead, keeps the other
+// core busy; on one thread the Hough candidates are also merged in a fixed order.
+template <class F>
+auto onThisThread(F&& f) {
+  std::optional<decltype(f())> out;
+  cv::parallel_for_(cv::Range(0, 1), [&](const cv::Range&) { out = f(); });
+  return *out;
+}
+
 // Streams frames through the analysis; `pull` yields the next frame as decoded (see
 // FrameSource::nextDecoded) or false. Only the first and the last frame are converted to gray
 // whole; of the others only the drum's crop.
@@ -130,7 +142,7 @@ DrumAnalysis runAnalysis(const std::function<bool(cv::Mat&)>& pull, long declare
       grayRegion(frame, cv::Rect(0, 0, frame.cols, frame.rows), gray);
       a.imageSize = gray.size();
       a.firstFrame = gray.clone();
-      a.drum = opt.drum ? *opt.drum : findDrum(gray, source);
+      a.drum = opt.drum ? *opt.drum : onThisThread([&] { return findDrum(gray, source); });
       if (!a.drum.valid() || !std::isfinite(a.drum.cx) || !std::isfinite(a.drum.cy) || !std::isfinite(a.drum.r))
         throw InputError(source, "drum geometry must have finite centre and a radius > 0");
       if (a.drum.cx + a.drum.r < 0 || a.drum.cy + a.drum.r < 0 || a.drum.cx - a.drum.r > gray.cols ||
