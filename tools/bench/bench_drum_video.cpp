@@ -1,6 +1,8 @@
 // Drum video analysis speed: frames per second analysed (decode + drum + bed + measurements)
 // next to the pure decode rate of the same H.264 file, for a 400x400 and a 1920x1080 video made
 // in a temporary folder by the virtual camera. Target: analysis adds at most 25 % to decoding.
+// Both sides decode with OpenCV's defaults (FFmpeg with as many threads as cores); a third
+// row analyses with the drum circle given (--drum / --calibration), without the one-off search.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -22,7 +24,7 @@ using namespace powdertwin::drum;
 namespace {
 
 constexpr int kFrames = 100;
-std::map<std::string, double> gDecodeFps, gAnalyseFps;
+std::map<std::string, double> gDecodeFps, gAnalyseFps, gGivenFps;
 
 // A bed of 2 mm spheres below an inclined surface, turned a little each frame.
 std::vector<DrumParticle> bed(double surfaceDeg) {
@@ -57,7 +59,7 @@ fs::path makeVideo(const fs::path& dir, cv::Size size) {
   return path;
 }
 
-void decodeOnly(benchmark::State& state, const std::string& path, const std::string& label) {
+void decodeOnly(benchmark::State& state, const std::string& path) {
   long frames = 0;
   for (auto _ : state) {
     cv::VideoCapture cap(path, cv::CAP_FFMPEG);
@@ -69,19 +71,19 @@ void decodeOnly(benchmark::State& state, const std::string& path, const std::str
   }
   state.SetItemsProcessed(frames);
   state.counters["fps"] = benchmark::Counter(static_cast<double>(frames), benchmark::Counter::kIsRate);
-  gDecodeFps[label] = 0;  // filled in by the reporter
 }
 
-void analyse(benchmark::State& state, const std::string& path, const std::string& label) {
+void analyse(benchmark::State& state, const std::string& path, bool drumGiven) {
+  DrumAnalysisOptions opt;
+  if (drumGiven) opt.drum = analyzeDrum(path, {}).drum;  // found once, outside the timing
   long frames = 0;
   for (auto _ : state) {
-    const DrumAnalysis a = analyzeDrum(path);
+    const DrumAnalysis a = analyzeDrum(path, opt);
     benchmark::DoNotOptimize(a.centroidPx);
     frames += a.frames;
   }
   state.SetItemsProcessed(frames);
   state.counters["fps"] = benchmark::Counter(static_cast<double>(frames), benchmark::Counter::kIsRate);
-  gAnalyseFps[label] = 0;
 }
 
 // Collects the fps counters to print the overhead at the end.
@@ -97,7 +99,7 @@ class Collect : public benchmark::ConsoleReporter {
       // "decode/400x400/real_time" -> "400x400"
       const std::size_t a = name.find('/') + 1, b = name.find('/', a);
       const std::string label = name.substr(a, b == std::string::npos ? std::string::npos : b - a);
-      (name.rfind("decode", 0) == 0 ? gDecodeFps : gAnalyseFps)[label] = fps;
+      (name.rfind("decode", 0) == 0 ? gDecodeFps : name.rfind("given", 0) == 0 ? gGivenFps : gAnalyseFps)[label] = fps;
     }
   }
 };
@@ -111,8 +113,9 @@ int main(int argc, char** argv) {
   for (const cv::Size s : {cv::Size(400, 400), cv::Size(1920, 1080)})
     videos.emplace_back(std::to_string(s.width) + "x" + std::to_string(s.height), makeVideo(dir, s).string());
   for (const auto& [label, path] : videos) {
-    benchmark::RegisterBenchmark(("decode/" + label).c_str(), decodeOnly, path, label)->Unit(benchmark::kMillisecond)->UseRealTime();
-    benchmark::RegisterBenchmark(("analyse/" + label).c_str(), analyse, path, label)->Unit(benchmark::kMillisecond)->UseRealTime();
+    benchmark::RegisterBenchmark(("decode/" + label).c_str(), decodeOnly, path)->Unit(benchmark::kMillisecond)->UseRealTime();
+    benchmark::RegisterBenchmark(("analyse/" + label).c_str(), analyse, path, false)->Unit(benchmark::kMillisecond)->UseRealTime();
+    benchmark::RegisterBenchmark(("given/" + label).c_str(), analyse, path, true)->Unit(benchmark::kMillisecond)->UseRealTime();
   }
   benchmark::Initialize(&argc, argv);
   Collect reporter;
@@ -122,6 +125,11 @@ int main(int argc, char** argv) {
     const double d = gDecodeFps[label], a = gAnalyseFps[label];
     if (d > 0 && a > 0)
       std::printf("%-10s %12.1f %12.1f %15.1f%%   (target <= 25 %%)\n", label.c_str(), d, a, (d / a - 1.0) * 100.0);
+  }
+  for (const auto& [label, path] : videos) {
+    const double d = gDecodeFps[label], g = gGivenFps[label];
+    if (d > 0 && g > 0)
+      std::printf("%-10s %12.1f %12.1f %15.1f%%   (drum circle given)\n", label.c_str(), d, g, (d / g - 1.0) * 100.0);
   }
   benchmark::Shutdown();
   fs::remove_all(dir);
