@@ -17,6 +17,9 @@ target_link_libraries(powdertwin_dem
   PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX HDF5::HDF5
   PRIVATE $<BUILD_INTERFACE:powdertwin_warnings>)
 target_compile_options(powdertwin_dem PRIVATE $<$<CONFIG:Release>:-O3>)
+# sqrt without errno: the contact loop only takes roots of non-negative numbers, and a sqrt
+# that may set errno cannot be vectorised.
+target_compile_options(powdertwin_dem PRIVATE -fno-math-errno)
 # The contact loop is the speed of every calibration run: let the compiler use the build
 # machine's vector units (and FMA): results stay bit-identical run to run on one machine, but
 # may differ in the last digits between CPUs.

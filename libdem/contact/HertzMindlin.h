@@ -22,8 +22,9 @@ struct HertzContact {
   double tangentialDamping;    // gamma_t
 };
 
-inline HertzContact hertzMindlin(const PairCoefficients& c, double overlap, double effRadius,
-                                 double effMass, double normalVelocity) {
+template <class Pair = PairCoefficients>
+inline HertzContact hertzMindlin(const Pair& c, double overlap, double effRadius, double effMass,
+                                 double normalVelocity) {
   const double s = std::sqrt(effRadius * overlap);
   const double kn = (4.0 / 3.0) * c.effectiveYoung * s;
   const double gammaN = c.dampingFactor * std::sqrt(2.0 * c.effectiveYoung * s * effMass);

@@ -9,32 +9,31 @@
 //   M -= k_r w dt, k_r = 2.25 kn mu_r^2 R*^2, projected onto the tangent plane each step and
 //   capped at |M| <= mu_r R* |Fn| (where it turns into the CDT torque).
 // Coarse graining: mu_r is dimensionless and carries over unchanged.
+// Both are written without jumps so that contacts can share a vector loop.
 #include <cmath>
 
-#include "libdem/core/Vec3.h"
+#include "libdem/contact/ContactVector.h"
 
 namespace powdertwin::dem {
 
-inline Vec3 rollingTorqueCDT(const Vec3& w, double rollingFriction, double effRadius,
-                             double normalForceAbs) {
-  const double wn = w.norm();
-  // Below this spin the direction is numerical noise; no torque avoids chatter at rest.
-  if (wn < 1e-9) return Vec3::Zero();
-  return (-rollingFriction * effRadius * normalForceAbs / wn) * w;
+inline CVec3 rollingTorqueCDT(CVec3 w, double rollingFriction, double effRadius, double normalForceAbs) {
+  const double w2 = squaredNorm(w);
+  // Below a spin of 1e-9 rad/s the direction is numerical noise; no torque avoids chatter at rest.
+  const bool spinning = w2 >= 1e-18;
+  const double k = spinning ? -rollingFriction * effRadius * normalForceAbs / std::sqrt(spinning ? w2 : 1.0) : 0.0;
+  return k * w;
 }
 
-template <bool UpdateHistory = true>
-inline Vec3 rollingTorqueEPSD2(Vec3& spring, const Vec3& n, const Vec3& w, double dt,
-                               double normalStiffness, double rollingFriction, double effRadius,
-                               double normalForceAbs) {
+// Returns the new spring torque, which is also the torque on i.
+inline CVec3 rollingTorqueEPSD2(CVec3 spring, CVec3 n, CVec3 w, double dt, double normalStiffness,
+                                double rollingFriction, double effRadius, double normalForceAbs) {
   const double kr = 2.25 * normalStiffness * rollingFriction * rollingFriction * effRadius * effRadius;
-  Vec3 m = spring - spring.dot(n) * n;
-  m -= kr * dt * w;
+  CVec3 m = spring - dot(spring, n) * n;
+  m = m - (kr * dt) * w;
   const double cap = rollingFriction * effRadius * normalForceAbs;
-  const double m2 = m.squaredNorm();
-  if (m2 > cap * cap) m *= cap / std::sqrt(m2);
-  if constexpr (UpdateHistory) spring = m;
-  return m;
+  const double m2 = squaredNorm(m);
+  const bool capped = m2 > cap * cap;
+  return (capped ? cap / std::sqrt(capped ? m2 : 1.0) : 1.0) * m;
 }
 
 }  // namespace powdertwin::dem

@@ -8,10 +8,12 @@
 //   damping while sliding); it sticks again as soon as |Fs| <= mu_d |Fn|.
 // With mu_s = mu_d this is exactly LIGGGHTS 3.8 'tangential history' (cap on the spring force,
 // damping dropped while sliding, |Fn| = |Hertz + damping|, cohesion not in the limit).
+// Written without jumps (both outcomes computed, one selected) so that contacts can share a
+// vector loop.
 #include <cmath>
 #include <cstdint>
 
-#include "libdem/core/Vec3.h"
+#include "libdem/contact/ContactVector.h"
 
 namespace powdertwin::dem {
 
@@ -19,31 +21,25 @@ namespace powdertwin::dem {
 inline constexpr std::uint8_t kContactActive = 1;   // history holds a live contact
 inline constexpr std::uint8_t kContactSliding = 2;  // the contact slides (dynamic friction)
 
-template <bool UpdateHistory = true>
-inline Vec3 tangentialForce(Vec3& spring, std::uint8_t& state, const Vec3& n, const Vec3& vt,
-                            double dt, double kt, double gammaT, double normalForceAbs,
-                            double staticFriction, double dynamicFriction) {
-  Vec3 xi = spring + vt * dt;
-  xi -= xi.dot(n) * n;
-  Vec3 fs = -kt * xi;
-  const double f2 = fs.squaredNorm();
-  const bool wasSliding = (state & kContactSliding) != 0;
-  const double mu = wasSliding ? dynamicFriction : staticFriction;
-  const double limit = mu * normalForceAbs;
-  std::uint8_t newState = kContactActive;
-  if (f2 > limit * limit) {
-    const double cap = dynamicFriction * normalForceAbs;
-    fs *= cap / std::sqrt(f2);
-    xi = fs * (-1.0 / kt);
-    newState |= kContactSliding;
-  } else {
-    fs -= gammaT * vt;
-  }
-  if constexpr (UpdateHistory) {
-    spring = xi;
-    state = newState;
-  }
-  return fs;
+struct TangentialResult {
+  CVec3 force;
+  CVec3 spring;  // the spring to keep for the next step
+  bool sliding;
+};
+
+inline TangentialResult tangentialForce(CVec3 spring, bool wasSliding, CVec3 n, CVec3 vt, double dt, double kt,
+                                        double gammaT, double normalForceAbs, double staticFriction,
+                                        double dynamicFriction) {
+  CVec3 xi = spring + dt * vt;
+  xi = xi - dot(xi, n) * n;
+  CVec3 fs = -kt * xi;
+  const double f2 = squaredNorm(fs);
+  const double limit = (wasSliding ? dynamicFriction : staticFriction) * normalForceAbs;
+  const bool slide = f2 > limit * limit;
+  // The root of 1 when sticking keeps the unused side finite.
+  const double scale = slide ? dynamicFriction * normalForceAbs / std::sqrt(slide ? f2 : 1.0) : 1.0;
+  fs = scale * fs;
+  return {select(slide, fs, fs - gammaT * vt), select(slide, (-1.0 / kt) * fs, xi), slide};
 }
 
 }  // namespace powdertwin::dem

@@ -11,6 +11,7 @@
 #include "libdem/core/Errors.h"
 #include "libdem/core/RayleighTimeStep.h"
 #include "libdem/neighbour/CellGrid.h"
+#include "libdem/sim/PairForces.h"
 
 namespace powdertwin::dem {
 
@@ -211,6 +212,7 @@ void Simulation::balanceRows() {
   bufForce_.resize(static_cast<std::size_t>(t));
   bufTorque_.resize(static_cast<std::size_t>(t));
   bufLoads_.resize(static_cast<std::size_t>(t));
+  pairScratch_.resize(static_cast<std::size_t>(t));
   for (int k = 0; k < t; ++k) {
     bufForce_[static_cast<std::size_t>(k)].resize(n, Vec3::Zero());
     bufTorque_[static_cast<std::size_t>(k)].resize(n, Vec3::Zero());
@@ -242,11 +244,6 @@ void Simulation::forcesImpl() {
   const double vmax2 = settings_.maxSpeed * settings_.maxSpeed;
   const auto nm = static_cast<std::size_t>(nMaterials_);
   const PairCoefficients* coeff = coeff_.data();
-  const std::uint32_t* start = list_.start.data();
-  const std::uint32_t* nb = list_.neighbour.data();
-  Vec3* tang = list_.tangential.data();
-  std::uint8_t* state = list_.state.data();
-  Vec3* roll = anyEpsd2_ ? list_.rolling.data() : nullptr;
   const Vec3* x = P.position.data();
   const Vec3* v = P.velocity.data();
   const Vec3* w = P.angularVelocity.data();
@@ -265,44 +262,7 @@ void Simulation::forcesImpl() {
     // The buffers are all zero here: the per-particle pass below clears what it reads.
 
     // --- particle pairs (half list, this thread's rows) ---
-    for (std::uint32_t i = r0; i < r1; ++i) {
-      const Vec3 xi = x[i], vi = v[i], wi = w[i];
-      const double ri = rad[i], mi = mass[i];
-      const std::size_t rowMat = mat[i] * nm;
-      Vec3 fi = Vec3::Zero(), ti = Vec3::Zero();
-      for (std::uint32_t k = start[i]; k < start[i + 1]; ++k) {
-        const std::uint32_t j = nb[k];
-        const Vec3 d = xi - x[j];
-        const double r2 = d.squaredNorm();
-        const double rj = rad[j];
-        const double rs = ri + rj;
-        if (r2 >= rs * rs) {
-          if constexpr (Update) {
-            if (state[k] != 0) {
-              state[k] = 0;
-              tang[k].setZero();
-              if (roll) roll[k].setZero();
-            }
-          }
-          continue;
-        }
-        const double dist = std::sqrt(r2);
-        const Vec3 nrm = d * (1.0 / dist);
-        const double overlap = rs - dist;
-        const double mj = mass[j];
-        ContactInput in{nrm,           overlap,          ri * rj / rs,       mi * mj / (mi + mj),
-                        ri - 0.5 * overlap, rj - 0.5 * overlap, vi - v[j], wi, w[j], 0.0};
-        if constexpr (Cohesion) in.cohesionArea = pairContactArea(dist, ri, rj);
-        const ContactOutput out = evaluateContact<Rolling, Cohesion, Update>(
-            coeff[rowMat + mat[j]], in, ContactHistoryRef{tang[k], state[k], roll ? roll + k : nullptr}, dt);
-        fi += out.force;
-        ti += out.torqueI;
-        F[j] -= out.force;
-        M[j] += out.torqueJ;
-      }
-      F[i] += fi;
-      M[i] += ti;
-    }
+    addPairForces<Rolling, Cohesion, Update>(P, list_, coeff_, nMaterials_, dt, r0, r1, F, M, pairScratch_[tu]);
 #pragma omp barrier
 
     // --- one pass per particle: sum (and clear) the pair buffers in thread order, body
@@ -380,20 +340,26 @@ void Simulation::forcesImpl() {
         if (hit) {
           const WallMotion& motion = wall.motion;
           const Vec3 vw = motion.velocity + motion.angularVelocity.cross(c - motion.origin);
-          ContactInput in{nrm, r - dist, r, mass[i], dist, 0.0, v[i] - vw, w[i], Vec3::Zero(), 0.0};
+          ContactInput in{toContact(nrm), r - dist, r, mass[i], dist, 0.0, toContact(v[i] - vw), toContact(w[i]),
+                          CVec3{}, 0.0};
           if constexpr (Cohesion) in.cohesionArea = wallContactArea(r, dist);
-          const ContactOutput out = evaluateContact<Rolling, Cohesion, Update>(
-              coeff[mat[i] * nm + static_cast<std::size_t>(wall.material)], in, ContactHistoryRef{wt, ws, &wr}, dt);
-          f += out.force;
-          m += out.torqueI;
-          L[wi].force -= out.force;
-          L[wi].torque += (c - motion.origin).cross(-out.force) + out.torqueJ;
-        } else if constexpr (Update) {
-          if (ws != 0) {
-            ws = 0;
-            wt.setZero();
-            wr.setZero();
+          const bool live = ws != 0;
+          const ContactHistory h{live ? toContact(wt) : CVec3{}, (ws & kContactSliding) != 0,
+                                 live ? toContact(wr) : CVec3{}};
+          const ContactOutput out = evaluateContact<Rolling, Cohesion>(
+              coeff[mat[i] * nm + static_cast<std::size_t>(wall.material)], in, h, dt);
+          const Vec3 force = toVec3(out.force);
+          f += force;
+          m += toVec3(out.torqueI);
+          L[wi].force -= force;
+          L[wi].torque += (c - motion.origin).cross(-force) + toVec3(out.torqueJ);
+          if constexpr (Update) {
+            wt = toVec3(out.next.tangential);
+            ws = out.next.sliding ? (kContactActive | kContactSliding) : kContactActive;
+            wr = toVec3(out.next.rolling);
           }
+        } else if constexpr (Update) {
+          ws = 0;  // the springs are forgotten; their stale values are never read again
         }
       }
       P.force[i] = f;
@@ -597,6 +563,7 @@ std::size_t Simulation::memoryBytes() const {
   std::size_t b = particles_.memoryBytes() + list_.memoryBytes() + reference_.capacity() * sizeof(Vec3);
   for (const auto& a : bufForce_) b += a.capacity() * sizeof(Vec3);
   for (const auto& a : bufTorque_) b += a.capacity() * sizeof(Vec3);
+  for (const auto& a : pairScratch_) b += a.memoryBytes();
   for (std::size_t k = 0; k < walls_.size(); ++k)
     b += wallTangential_[k].capacity() * sizeof(Vec3) + wallState_[k].capacity() + wallRolling_[k].capacity() * sizeof(Vec3);
   return b;

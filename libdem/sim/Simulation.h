@@ -21,6 +21,7 @@
 #include "libdem/core/ParticleSet.h"
 #include "libdem/core/Vec3.h"
 #include "libdem/neighbour/NeighbourList.h"
+#include "libdem/sim/PairForces.h"
 #include "libdem/walls/Wall.h"
 
 namespace powdertwin::dem {
@@ -141,6 +142,7 @@ class Simulation {
   std::vector<std::uint32_t> rowChunk_;  // thread t owns rows [rowChunk_[t], rowChunk_[t+1])
   std::vector<std::vector<Vec3>> bufForce_, bufTorque_;
   std::vector<std::vector<WallLoad>> bufLoads_;
+  std::vector<PairScratch> pairScratch_;  // per thread
 
   std::int64_t step_ = 0;
   double time_ = 0.0;
