@@ -3,6 +3,7 @@
 #include <chrono>
 #include <ctime>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -31,6 +32,7 @@ struct BenchDrumOptions {
   unsigned long long seed = 32452843ULL;
   bool json = false;
   std::string writeData;  // settled bed as a LAMMPS/LIGGGHTS data file
+  std::string settled;    // checkpoint of the settled bed, reused when it exists
 };
 
 // The settled bed in the data-file format LAMMPS (atom_style sphere) and LIGGGHTS (atom_style
@@ -63,6 +65,25 @@ std::string settledDataFile(const dem::DrumScene& scene) {
   return out;
 }
 
+// Settling takes longer than the timed run: with --settled the settled bed is kept as a
+// checkpoint and reused by later runs of the same drum (same version, length and seed).
+void settleOrReuse(dem::DrumScene& scene, const BenchDrumOptions& o) {
+  char tag[160];
+  std::snprintf(tag, sizeof tag, "bench drum settled bed: version %s, length %.9g m, seed %llu", kVersion, o.length,
+                o.seed);
+  if (!o.settled.empty() && std::filesystem::exists(o.settled)) {
+    const std::string found = dem::Simulation::readCheckpointMetadata(o.settled);
+    if (found != tag)
+      throw std::invalid_argument(o.settled + ": holds '" + found + "', not the bed this run needs ('" + tag +
+                                  "'); delete it or name another file");
+    scene.sim.loadCheckpoint(o.settled);
+    return;
+  }
+  if (!o.json) std::fprintf(stderr, "settling %lld particles (not timed)...\n", static_cast<long long>(scene.sim.particleCount()));
+  dem::settleDrum(scene);
+  if (!o.settled.empty()) scene.sim.saveCheckpoint(o.settled, tag);
+}
+
 void runBenchDrum(const BenchDrumOptions& o) {
   if (o.threads > 1) preferPassiveOpenMpWait();
   if (o.steps < 1) throw std::invalid_argument("--steps must be at least 1");
@@ -71,8 +92,7 @@ void runBenchDrum(const BenchDrumOptions& o) {
   p.threads = o.threads;
   p.seed = o.seed;
   dem::DrumScene scene = dem::buildDrum(p);
-  if (!o.json) std::fprintf(stderr, "settling %lld particles (not timed)...\n", static_cast<long long>(scene.sim.particleCount()));
-  dem::settleDrum(scene);
+  settleOrReuse(scene, o);
   if (!o.writeData.empty()) writeTextAtomically(o.writeData, settledDataFile(scene));
   dem::startRotation(scene, o.rpm);
   scene.sim.prepare();
@@ -124,6 +144,8 @@ void addBenchCommands(CLI::App& app) {
   drum->add_option("--seed", opts->seed, "seed of the particle placement")->capture_default_str();
   drum->add_option("--write-data", opts->writeData,
                    "also write the settled bed as a LAMMPS/LIGGGHTS data file (for the reference decks)");
+  drum->add_option("--settled", opts->settled,
+                   "checkpoint of the settled bed: written after settling, or loaded instead of settling when it exists");
   drum->add_flag("--json", opts->json, "print one JSON object (particles, steps, seconds, particle_steps_per_s, ...)");
   drum->callback([opts] { runBenchDrum(*opts); });
 }
