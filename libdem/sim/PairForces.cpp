@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 #include "libdem/contact/ContactLaw.h"
 
@@ -42,9 +43,8 @@ void PairScratch::reserve() {
 }
 
 template <bool Rolling, bool Cohesion, bool Update>
-void addPairForces(const ParticleSet& P, NeighbourList& list, const std::vector<PairCoefficients>& coeffTable,
-                   int materials, double dt, std::uint32_t rowBegin, std::uint32_t rowEnd, Vec3* F, Vec3* M,
-                   PairScratch& scratch) {
+void addPairForces(const ParticleSet& P, NeighbourList& list, const PairModel& model, std::uint32_t rowBegin,
+                   std::uint32_t rowEnd, Vec3* F, Vec3* M, PairScratch& scratch) {
   const double* X = P.position.data()->data();
   const double* V = P.velocity.data()->data();
   const double* W = P.angularVelocity.data()->data();
@@ -56,8 +56,16 @@ void addPairForces(const ParticleSet& P, NeighbourList& list, const std::vector<
   double* T = list.tangential.data()->data();
   double* R = list.rolling.empty() ? nullptr : list.rolling.data()->data();
   std::uint8_t* state = list.state.data();
-  const PairCoefficients* coeff = coeffTable.data();
-  const auto nm = static_cast<std::size_t>(materials);
+  const PairCoefficients* coeff = model.table;
+  const auto nm = static_cast<std::size_t>(model.materials);
+  const double dt = model.timeStep;
+  const bool uniform = model.uniform != nullptr;
+  LanePair lanePair{};
+  if (uniform) {
+    const PairCoefficients& u = *model.uniform;
+    lanePair = {u.effectiveYoung, u.effectiveShear, u.dampingFactor, u.tangentialDampingRatio, u.staticFriction,
+                u.dynamicFriction, u.rollingFriction, static_cast<double>(u.rolling), u.cohesionEnergyDensity};
+  }
   scratch.reserve();
   std::uint32_t* cK = scratch.index_.data();
   std::uint32_t* cI = cK + kBlockPairs;
@@ -85,6 +93,8 @@ void addPairForces(const ParticleSet& P, NeighbourList& list, const std::vector<
         cI[nc] = i;
         cJ[nc] = j;
         nc += touch;
+        // The spring of a touching pair is read in the gather below: ask for it now.
+        __builtin_prefetch(T + 3 * k);
         // A pair that came apart forgets its springs: the cleared state says so, and the stale
         // spring values are never read again.
         if constexpr (Update) state[k] = static_cast<std::uint8_t>(state[k] & -touch);
@@ -115,6 +125,7 @@ void addPairForces(const ParticleSet& P, NeighbourList& list, const std::vector<
       lane(kTy)[c] = live ? T[3 * q + 1] : 0.0;
       lane(kTz)[c] = live ? T[3 * q + 2] : 0.0;
       lane(kSliding)[c] = (state[q] & kContactSliding) != 0 ? 1.0 : 0.0;
+      if (uniform) continue;  // the coefficients are constants of the vector loop
       const PairCoefficients& cf = coeff[mat[a] * nm + mat[b]];
       lane(kYoung)[c] = cf.effectiveYoung;
       lane(kShear)[c] = cf.effectiveShear;
@@ -139,40 +150,48 @@ void addPairForces(const ParticleSet& P, NeighbourList& list, const std::vector<
       lane(static_cast<Lane>(x + 1))[c] = v.y;
       lane(static_cast<Lane>(x + 2))[c] = v.z;
     };
+    const auto evaluate = [&](auto uniformTag) {
+      constexpr bool kUniform = decltype(uniformTag)::value;
 #pragma GCC ivdep
-    for (int c = 0; c < nc; ++c) {
-      const CVec3 d = v3(kDx, c);
-      const double ri = lane(kRi)[c], rj = lane(kRj)[c], mi = lane(kMi)[c], mj = lane(kMj)[c];
-      const double dist = std::sqrt(squaredNorm(d));
-      const double rs = ri + rj;
-      const double overlap = rs - dist;
-      LanePair cf{lane(kYoung)[c], lane(kShear)[c], lane(kDamping)[c], lane(kDampingRatio)[c], lane(kMuS)[c],
-                  lane(kMuD)[c], 0.0, 0.0, 0.0};
-      if constexpr (Rolling) {
-        cf.rollingFriction = lane(kMuR)[c];
-        cf.rollingCode = lane(kRollModel)[c];
+      for (int c = 0; c < nc; ++c) {
+        const CVec3 d = v3(kDx, c);
+        const double ri = lane(kRi)[c], rj = lane(kRj)[c], mi = lane(kMi)[c], mj = lane(kMj)[c];
+        const double dist = std::sqrt(squaredNorm(d));
+        const double rs = ri + rj;
+        const double overlap = rs - dist;
+        LanePair cf = lanePair;
+        if constexpr (!kUniform) {
+          cf = {lane(kYoung)[c], lane(kShear)[c], lane(kDamping)[c], lane(kDampingRatio)[c], lane(kMuS)[c],
+                lane(kMuD)[c], 0.0, 0.0, 0.0};
+          if constexpr (Rolling) {
+            cf.rollingFriction = lane(kMuR)[c];
+            cf.rollingCode = lane(kRollModel)[c];
+          }
+          if constexpr (Cohesion) cf.cohesionEnergyDensity = lane(kCohesion)[c];
+        }
+        ContactInput in{(1.0 / dist) * d,
+                        overlap,
+                        ri * rj / rs,
+                        mi * mj / (mi + mj),
+                        ri - 0.5 * overlap,
+                        rj - 0.5 * overlap,
+                        v3(kVx, c),
+                        v3(kWix, c),
+                        v3(kWjx, c),
+                        0.0};
+        if constexpr (Cohesion) in.cohesionArea = pairContactArea(dist, ri, rj);
+        const ContactHistory h{v3(kTx, c), lane(kSliding)[c] != 0.0, Rolling ? v3(kRx, c) : CVec3{}};
+        const ContactOutput out = evaluateContact<Rolling, Cohesion>(cf, in, h, dt);
+        put(kFx, c, out.force);
+        put(kMix, c, out.torqueI);
+        put(kMjx, c, out.torqueJ);
+        put(kNx, c, out.next.tangential);
+        lane(kNewSliding)[c] = out.next.sliding ? 1.0 : 0.0;
+        if constexpr (Rolling) put(kNrx, c, out.next.rolling);
       }
-      if constexpr (Cohesion) cf.cohesionEnergyDensity = lane(kCohesion)[c];
-      ContactInput in{(1.0 / dist) * d,
-                      overlap,
-                      ri * rj / rs,
-                      mi * mj / (mi + mj),
-                      ri - 0.5 * overlap,
-                      rj - 0.5 * overlap,
-                      v3(kVx, c),
-                      v3(kWix, c),
-                      v3(kWjx, c),
-                      0.0};
-      if constexpr (Cohesion) in.cohesionArea = pairContactArea(dist, ri, rj);
-      const ContactHistory h{v3(kTx, c), lane(kSliding)[c] != 0.0, Rolling ? v3(kRx, c) : CVec3{}};
-      const ContactOutput out = evaluateContact<Rolling, Cohesion>(cf, in, h, dt);
-      put(kFx, c, out.force);
-      put(kMix, c, out.torqueI);
-      put(kMjx, c, out.torqueJ);
-      put(kNx, c, out.next.tangential);
-      lane(kNewSliding)[c] = out.next.sliding ? 1.0 : 0.0;
-      if constexpr (Rolling) put(kNrx, c, out.next.rolling);
-    }
+    };
+    if (uniform) evaluate(std::true_type{});
+    else evaluate(std::false_type{});
 
     // 3. scatter, in contact order
     for (int c = 0; c < nc; ++c) {
@@ -200,8 +219,8 @@ void addPairForces(const ParticleSet& P, NeighbourList& list, const std::vector<
 }
 
 #define POWDERTWIN_PAIR_FORCES(R, C, U)                                                                            \
-  template void addPairForces<R, C, U>(const ParticleSet&, NeighbourList&, const std::vector<PairCoefficients>&, \
-                                       int, double, std::uint32_t, std::uint32_t, Vec3*, Vec3*, PairScratch&);
+  template void addPairForces<R, C, U>(const ParticleSet&, NeighbourList&, const PairModel&, std::uint32_t,    \
+                                       std::uint32_t, Vec3*, Vec3*, PairScratch&);
 POWDERTWIN_PAIR_FORCES(false, false, false)
 POWDERTWIN_PAIR_FORCES(false, false, true)
 POWDERTWIN_PAIR_FORCES(false, true, false)

@@ -20,6 +20,14 @@
 
 namespace powdertwin::dem {
 
+// The contact coefficients the pair loop reads.
+struct PairModel {
+  const PairCoefficients* table = nullptr;    // materials x materials, row-major
+  int materials = 0;
+  const PairCoefficients* uniform = nullptr;  // set when every particle has the same material
+  double timeStep = 0.0;
+};
+
 // Per-thread working memory of the pair loop, kept between steps.
 class PairScratch {
  public:
@@ -27,19 +35,17 @@ class PairScratch {
 
  private:
   template <bool, bool, bool>
-  friend void addPairForces(const ParticleSet&, NeighbourList&, const std::vector<PairCoefficients>&, int, double,
-                            std::uint32_t, std::uint32_t, Vec3*, Vec3*, PairScratch&);
+  friend void addPairForces(const ParticleSet&, NeighbourList&, const PairModel&, std::uint32_t, std::uint32_t, Vec3*,
+                            Vec3*, PairScratch&);
   std::vector<double> lanes_;
   std::vector<std::uint32_t> index_;
   void reserve();
 };
 
 // Adds the pair forces and torques of rows [rowBegin, rowEnd) to force/torque (indexed like the
-// particles) and, if Update, advances the pairs' contact history. coeff is the materials x
-// materials table of resolved pair coefficients.
+// particles) and, if Update, advances the pairs' contact history.
 template <bool Rolling, bool Cohesion, bool Update>
-void addPairForces(const ParticleSet& particles, NeighbourList& list, const std::vector<PairCoefficients>& coeff,
-                   int materials, double dt, std::uint32_t rowBegin, std::uint32_t rowEnd, Vec3* force, Vec3* torque,
-                   PairScratch& scratch);
+void addPairForces(const ParticleSet& particles, NeighbourList& list, const PairModel& model, std::uint32_t rowBegin,
+                   std::uint32_t rowEnd, Vec3* force, Vec3* torque, PairScratch& scratch);
 
 }  // namespace powdertwin::dem

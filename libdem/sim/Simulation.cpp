@@ -164,6 +164,11 @@ void Simulation::resolveModel() {
     anyCohesion_ = anyCohesion_ || c.cohesionEnergyDensity > 0.0;
   }
   validateTimeStep();
+  // One particle material: the pair loop takes its coefficients as constants.
+  const auto& mats = particles_.material;
+  uniformPair_ = -1;
+  if (!mats.empty() && std::all_of(mats.begin(), mats.end(), [&](std::uint16_t k) { return k == mats.front(); }))
+    uniformPair_ = mats.front() * nMaterials_ + mats.front();
   double rmax = 0.0;
   for (double r : particles_.radius) rmax = std::max(rmax, r);
   for (auto& w : walls_)
@@ -251,6 +256,7 @@ void Simulation::forcesImpl() {
   const double* mass = P.mass.data();
   const std::uint16_t* mat = P.material.data();
   std::vector<std::int64_t> bad(static_cast<std::size_t>(nt), -1);
+  const PairModel pairModel{coeff, nMaterials_, uniformPair_ >= 0 ? coeff + uniformPair_ : nullptr, dt};
 
 #pragma omp parallel num_threads(nt)
   {
@@ -262,7 +268,7 @@ void Simulation::forcesImpl() {
     // The buffers are all zero here: the per-particle pass below clears what it reads.
 
     // --- particle pairs (half list, this thread's rows) ---
-    addPairForces<Rolling, Cohesion, Update>(P, list_, coeff_, nMaterials_, dt, r0, r1, F, M, pairScratch_[tu]);
+    addPairForces<Rolling, Cohesion, Update>(P, list_, pairModel, r0, r1, F, M, pairScratch_[tu]);
 #pragma omp barrier
 
     // --- one pass per particle: sum (and clear) the pair buffers in thread order, body

@@ -143,6 +143,7 @@ class Simulation {
   std::vector<std::vector<Vec3>> bufForce_, bufTorque_;
   std::vector<std::vector<WallLoad>> bufLoads_;
   std::vector<PairScratch> pairScratch_;  // per thread
+  int uniformPair_ = -1;  // index into coeff_ when all particles share one material
 
   std::int64_t step_ = 0;
   double time_ = 0.0;
