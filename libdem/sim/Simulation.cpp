@@ -218,9 +218,12 @@ void Simulation::balanceRows() {
   bufTorque_.resize(static_cast<std::size_t>(t));
   bufLoads_.resize(static_cast<std::size_t>(t));
   pairScratch_.resize(static_cast<std::size_t>(t));
+  // Thread 0 adds its pair forces straight into the particles' force arrays; the others get
+  // buffers of their own.
   for (int k = 0; k < t; ++k) {
-    bufForce_[static_cast<std::size_t>(k)].resize(n, Vec3::Zero());
-    bufTorque_[static_cast<std::size_t>(k)].resize(n, Vec3::Zero());
+    const std::size_t size = k == 0 ? 0 : n;
+    bufForce_[static_cast<std::size_t>(k)].resize(size, Vec3::Zero());
+    bufTorque_[static_cast<std::size_t>(k)].resize(size, Vec3::Zero());
     bufLoads_[static_cast<std::size_t>(k)].resize(walls_.size());
   }
 }
@@ -257,15 +260,20 @@ void Simulation::forcesImpl() {
   const std::uint16_t* mat = P.material.data();
   std::vector<std::int64_t> bad(static_cast<std::size_t>(nt), -1);
   const PairModel pairModel{coeff, nMaterials_, uniformPair_ >= 0 ? coeff + uniformPair_ : nullptr, dt};
+  if constexpr (!Update) {
+    std::fill(P.force.begin(), P.force.end(), Vec3::Zero());
+    std::fill(P.torque.begin(), P.torque.end(), Vec3::Zero());
+  }
 
 #pragma omp parallel num_threads(nt)
   {
     const int t = omp_get_thread_num();
     const auto tu = static_cast<std::size_t>(t);
-    Vec3* F = bufForce_[tu].data();
-    Vec3* M = bufTorque_[tu].data();
+    Vec3* F = t == 0 ? P.force.data() : bufForce_[tu].data();
+    Vec3* M = t == 0 ? P.torque.data() : bufTorque_[tu].data();
     const std::uint32_t r0 = rowChunk_[tu], r1 = rowChunk_[tu + 1];
-    // The buffers are all zero here: the per-particle pass below clears what it reads.
+    // Everything is zero here: the first kick of step() clears the particles' forces as it
+    // uses them, the per-particle pass below clears the other threads' buffers.
 
     // --- particle pairs (half list, this thread's rows) ---
     addPairForces<Rolling, Cohesion, Update>(P, list_, pairModel, r0, r1, F, M, pairScratch_[tu]);
@@ -284,8 +292,8 @@ void Simulation::forcesImpl() {
     Vec3* ww = P.angularVelocity.data();
     std::int64_t firstBad = -1;
     for (std::size_t i = p0; i < p1; ++i) {
-      Vec3 f = Vec3::Zero(), m = Vec3::Zero();
-      for (int s = 0; s < nt; ++s) {
+      Vec3 f = P.force[i], m = P.torque[i];
+      for (int s = 1; s < nt; ++s) {
         const auto su = static_cast<std::size_t>(s);
         if (rowChunk_[su] <= i) {
           Vec3& bf = bufForce_[su][i];
@@ -434,6 +442,8 @@ void Simulation::step() {
     const auto i = static_cast<std::size_t>(ii);
     P.velocity[i] += (half * P.invMass[i]) * P.force[i];
     P.angularVelocity[i] += (half * P.invInertia[i]) * P.torque[i];
+    P.force[i].setZero();  // the pair loop adds into it next
+    P.torque[i].setZero();
     P.position[i] += dt * P.velocity[i];
     maxd2 = std::max(maxd2, (P.position[i] - reference_[i]).squaredNorm());
   }
