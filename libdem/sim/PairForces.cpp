@@ -125,6 +125,11 @@ void addPairForces(const ParticleSet& P, NeighbourList& list, const PairModel& m
       lane(kTy)[c] = live ? T[3 * q + 1] : 0.0;
       lane(kTz)[c] = live ? T[3 * q + 2] : 0.0;
       lane(kSliding)[c] = (state[q] & kContactSliding) != 0 ? 1.0 : 0.0;
+      if constexpr (Rolling) {
+        lane(kRx)[c] = live && R ? R[3 * q] : 0.0;
+        lane(kRy)[c] = live && R ? R[3 * q + 1] : 0.0;
+        lane(kRz)[c] = live && R ? R[3 * q + 2] : 0.0;
+      }
       if (uniform) continue;  // the coefficients are constants of the vector loop
       const PairCoefficients& cf = coeff[mat[a] * nm + mat[b]];
       lane(kYoung)[c] = cf.effectiveYoung;
@@ -136,9 +141,6 @@ void addPairForces(const ParticleSet& P, NeighbourList& list, const PairModel& m
       if constexpr (Rolling) {
         lane(kMuR)[c] = cf.rollingFriction;
         lane(kRollModel)[c] = static_cast<double>(cf.rolling);
-        lane(kRx)[c] = live && R ? R[3 * q] : 0.0;
-        lane(kRy)[c] = live && R ? R[3 * q + 1] : 0.0;
-        lane(kRz)[c] = live && R ? R[3 * q + 2] : 0.0;
       }
       if constexpr (Cohesion) lane(kCohesion)[c] = cf.cohesionEnergyDensity;
     }
