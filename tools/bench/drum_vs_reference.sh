@@ -5,7 +5,8 @@
 #
 # usage: tools/bench/drum_vs_reference.sh [BUILD_DIR] [LENGTH=0.12] [STEPS=5000]
 # env:   WORK=folder for logs (default a fresh temporary folder), SKIP_REFERENCE=1 to time
-#        only PowderTwin.
+#        only PowderTwin, REPEATS=N to run every engine N times (alternating) and report the
+#        median (default 1; this machine's run-to-run noise is about 10 %).
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 build="$(cd "${1:-$here/../../build}" && pwd)"
@@ -21,11 +22,17 @@ echo "drum L = $length m, $steps rotating steps at 44 rpm; logs in $work"
 
 json_field() { python3 -c "import json,sys; print(json.load(open(sys.argv[1]))[sys.argv[2]])" "$1" "$2"; }
 
-"$pt" bench drum --length "$length" --steps "$steps" --threads 1 --json --write-data drum.data > pt1.json
-"$pt" bench drum --length "$length" --steps "$steps" --threads 2 --json > pt2.json
-n=$(json_field pt1.json particles)
-pt1=$(json_field pt1.json particle_steps_per_s)
-pt2=$(json_field pt2.json particle_steps_per_s)
+repeats="${REPEATS:-1}"
+# The bed is settled once; the first run keeps it as a checkpoint for every later run.
+"$pt" bench drum --length "$length" --steps 1 --threads 1 --json --write-data drum.data --settled settled.ptchk > /dev/null
+for r in $(seq "$repeats"); do
+  "$pt" bench drum --length "$length" --steps "$steps" --threads 1 --json --settled settled.ptchk > "pt1.$r.json"
+  "$pt" bench drum --length "$length" --steps "$steps" --threads 2 --json --settled settled.ptchk > "pt2.$r.json"
+done
+n=$(json_field pt1.1.json particles)
+median() { python3 -c "import statistics,sys; print(statistics.median(float(x) for x in sys.argv[1:]))" "$@"; }
+pt1=$(median $(for r in $(seq "$repeats"); do json_field "pt1.$r.json" particle_steps_per_s; done))
+pt2=$(median $(for r in $(seq "$repeats"); do json_field "pt2.$r.json" particle_steps_per_s; done))
 
 loop_rate() {  # particle-steps/s from a LAMMPS/LIGGGHTS log
   python3 - "$1" "$n" "$steps" <<'PY'
@@ -40,21 +47,24 @@ lig1=nan; lig2=nan; lmp1=nan; lmp2=nan
 if [ "${SKIP_REFERENCE:-0}" != "1" ]; then
   python3 "$here/drum_meshes.py" "$length" . > meshes.txt
   mpi="mpirun --allow-run-as-root"
-  for np in 1 2; do
-    $mpi -np $np liggghts -in "$here/drum_liggghts.in" -var datafile drum.data -var L "$length" \
-        -var omega "$omega" -var nsteps "$steps" -log "liggghts.np$np.log" > "liggghts.np$np.out" 2>&1
-    $mpi -np $np lmp -in "$here/drum_lammps.in" -var datafile drum.data -var L "$length" \
-        -var omega "$omega" -var nsteps "$steps" -log "lammps.np$np.log" > "lammps.np$np.out" 2>&1
+  for r in $(seq "$repeats"); do
+    for np in 1 2; do
+      $mpi -np $np liggghts -in "$here/drum_liggghts.in" -var datafile drum.data -var L "$length" \
+          -var omega "$omega" -var nsteps "$steps" -log "liggghts.np$np.$r.log" > "liggghts.np$np.$r.out" 2>&1
+      $mpi -np $np lmp -in "$here/drum_lammps.in" -var datafile drum.data -var L "$length" \
+          -var omega "$omega" -var nsteps "$steps" -log "lammps.np$np.$r.log" > "lammps.np$np.$r.out" 2>&1
+    done
   done
-  lig1=$(loop_rate liggghts.np1.log); lig2=$(loop_rate liggghts.np2.log)
-  lmp1=$(loop_rate lammps.np1.log); lmp2=$(loop_rate lammps.np2.log)
+  rates() { for r in $(seq "$repeats"); do loop_rate "$1.$r.log"; done; }
+  lig1=$(median $(rates liggghts.np1)); lig2=$(median $(rates liggghts.np2))
+  lmp1=$(median $(rates lammps.np1)); lmp2=$(median $(rates lammps.np2))
 fi
 
-python3 - "$n" "$steps" "$pt1" "$pt2" "$lig1" "$lig2" "$lmp1" "$lmp2" <<'PY'
+python3 - "$n" "$steps" "$pt1" "$pt2" "$lig1" "$lig2" "$lmp1" "$lmp2" "$repeats" <<'PY'
 import math, sys
 n, steps = int(sys.argv[1]), int(sys.argv[2])
-pt1, pt2, lig1, lig2, lmp1, lmp2 = (float(x) for x in sys.argv[3:])
-print(f"particles {n}, steps {steps}")
+pt1, pt2, lig1, lig2, lmp1, lmp2 = (float(x) for x in sys.argv[3:9])
+print(f"particles {n}, steps {steps}, median of {sys.argv[9]} run(s) per engine")
 print(f"{'engine':<22}{'1 core':>14}{'2 cores':>14}{'speed-up':>10}")
 for name, a, b in (("PowderTwin (OpenMP)", pt1, pt2), ("LIGGGHTS 3.8 (MPI)", lig1, lig2), ("LAMMPS (MPI)", lmp1, lmp2)):
     print(f"{name:<22}{a:>14.4g}{b:>14.4g}{b / a if a == a and b == b else float('nan'):>10.2f}")
