@@ -25,11 +25,12 @@ json_field() { python3 -c "import json,sys; print(json.load(open(sys.argv[1]))[s
 repeats="${REPEATS:-1}"
 # The bed is settled once; the first run keeps it as a checkpoint for every later run.
 "$pt" bench drum --length "$length" --steps 1 --threads 1 --json --write-data drum.data --settled settled.ptchk > /dev/null
-# OpenMP threads wait spinning, as the reference engines' MPI ranks do (the CLI's default,
-# passive waiting, is for machines shared with other jobs).
+# With two threads, the OpenMP threads wait spinning, as the reference engines' MPI ranks do
+# (the CLI's default, passive waiting, is for machines shared with other jobs). Not with one:
+# OpenMP's idle spare thread would then spin on the other core, which slows the measured one
+# here by about 20 % (the two virtual cores seem to share a physical one).
 for r in $(seq "$repeats"); do
-  OMP_WAIT_POLICY=active "$pt" bench drum --length "$length" --steps "$steps" --threads 1 --json \
-      --settled settled.ptchk > "pt1.$r.json"
+  "$pt" bench drum --length "$length" --steps "$steps" --threads 1 --json --settled settled.ptchk > "pt1.$r.json"
   OMP_WAIT_POLICY=active "$pt" bench drum --length "$length" --steps "$steps" --threads 2 --json \
       --settled settled.ptchk > "pt2.$r.json"
 done
