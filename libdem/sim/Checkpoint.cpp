@@ -15,7 +15,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr char kMagic[8] = {'P', 'T', 'D', 'E', 'M', 'C', 'K', '1'};
+// Version 2 added the walls' travel since the last list build and the wall candidates.
+constexpr char kMagic[8] = {'P', 'T', 'D', 'E', 'M', 'C', 'K', '2'};
 
 struct Out {
   std::string bytes;
@@ -104,7 +105,7 @@ In openCheckpoint(const fs::path& path) {
   s << f.rdbuf();
   In in{path, s.str(), 0};
   in.need(sizeof kMagic, "the header");
-  if (std::memcmp(in.bytes.data(), kMagic, sizeof kMagic) != 0) in.fail("not a PowderTwin DEM checkpoint (bad magic)");
+  if (std::memcmp(in.bytes.data(), kMagic, sizeof kMagic) != 0) in.fail("not a PowderTwin DEM checkpoint of this version (bad magic)");
   in.pos = sizeof kMagic;
   return in;
 }
@@ -148,7 +149,9 @@ void Simulation::saveCheckpoint(const fs::path& path, const std::string& metadat
     o.vecs(wallTangential_[w]);
     o.array(wallState_[w]);
     o.vecs(wallRolling_[w]);
+    o.put(w < wallTravel_.size() ? wallTravel_[w] : 0.0);
   }
+  o.array(nearWalls_);
   o.array(list_.start);
   o.array(list_.neighbour);
   o.vecs(list_.tangential);
@@ -196,6 +199,7 @@ void Simulation::loadCheckpoint(const fs::path& path) {
   std::vector<WallLoad> loads(nw);
   std::vector<std::vector<Vec3>> wt(nw), wr(nw);
   std::vector<std::vector<std::uint8_t>> ws(nw);
+  std::vector<double> travel(nw, 0.0);
   for (std::size_t w = 0; w < nw; ++w) {
     const Vec3 at = in.get3("wall position");
     std::visit(
@@ -214,7 +218,11 @@ void Simulation::loadCheckpoint(const fs::path& path) {
     in.vecs(wt[w], "wall tangential history", n);
     in.array(ws[w], "wall contact state", n);
     in.vecs(wr[w], "wall rolling history", n);
+    travel[w] = in.get<double>("wall travel");
   }
+  std::vector<std::uint8_t> nearWalls;
+  in.array(nearWalls, "wall candidates");
+  if (!nearWalls.empty() && nearWalls.size() != n) in.fail("wall candidates do not match the particle count");
   NeighbourList list;
   in.array(list.start, "neighbour rows", n + 1);
   in.array(list.neighbour, "neighbours");
@@ -243,6 +251,8 @@ void Simulation::loadCheckpoint(const fs::path& path) {
   builds_ = builds;
   step_ = step;
   time_ = time;
+  nearWalls_ = std::move(nearWalls);
+  wallTravel_ = std::move(travel);
   resolveModel();
   if (anyEpsd2_ && list_.rolling.size() != list_.neighbour.size())
     throw FileFormatError(path.string() + ": checkpoint lacks the rolling springs this model needs");

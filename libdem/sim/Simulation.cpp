@@ -59,6 +59,7 @@ int Simulation::addWall(Wall w) {
   wallTangential_.emplace_back(n, Vec3::Zero());
   wallState_.emplace_back(n, 0);
   wallRolling_.emplace_back(n, Vec3::Zero());
+  nearWalls_.clear();
   ready_ = false;
   return static_cast<int>(walls_.size()) - 1;
 }
@@ -196,7 +197,27 @@ void Simulation::rebuild() {
                              list_, newToOld, anyEpsd2_);
   reference_ = particles_.position;
   ++builds_;
+  findWallCandidates();
   balanceRows();
+}
+
+void Simulation::findWallCandidates() {
+  const std::size_t n = particles_.size();
+  nearWalls_.assign(n, 0);
+  wallTravel_.assign(walls_.size(), 0.0);
+  const double reach = settings_.skin;
+  for (std::size_t w = 0; w < walls_.size() && w < kCandidateWalls; ++w) {
+    const bool mesh = std::holds_alternative<TriangleMesh>(walls_[w].geometry);
+    const auto bit = static_cast<std::uint8_t>(1u << w);
+    for (std::size_t i = 0; i < n; ++i) {
+      // A mesh's facet grid only answers within the particle radius: meshes are always checked.
+      if (mesh || touchWall(walls_[w], particles_.position[i], particles_.radius[i] + reach).hit) {
+        nearWalls_[i] |= bit;
+      } else {
+        wallState_[w][i] = 0;  // out of reach: no live spring
+      }
+    }
+  }
 }
 
 void Simulation::balanceRows() {
@@ -260,6 +281,7 @@ void Simulation::forcesImpl() {
   const std::uint16_t* mat = P.material.data();
   std::vector<std::int64_t> bad(static_cast<std::size_t>(nt), -1);
   const PairModel pairModel{coeff, nMaterials_, uniformPair_ >= 0 ? coeff + uniformPair_ : nullptr, dt};
+  if (nearWalls_.size() != n) findWallCandidates();
   if constexpr (!Update) {
     std::fill(P.force.begin(), P.force.end(), Vec3::Zero());
     std::fill(P.torque.begin(), P.torque.end(), Vec3::Zero());
@@ -307,47 +329,17 @@ void Simulation::forcesImpl() {
       f += mass[i] * g;
       if (withDrag) f += airDragForce(drag, v[i], 2.0 * rad[i]);
       const double r = rad[i];
+      const std::uint8_t near = nearWalls_[i];
       for (std::size_t wi = 0; wi < nw; ++wi) {
+        // Walls this particle cannot reach before the next list build are skipped (their
+        // springs were cleared when the list was built).
+        if (wi < kCandidateWalls && (near & (1u << wi)) == 0) continue;
         const Wall& wall = walls_[wi];
-        double dist = 0.0;
-        Vec3 nrm, c;
-        bool hit = false;
-        if (const auto* pl = std::get_if<PlaneWall>(&wall.geometry)) {
-          dist = (x[i] - pl->point).dot(pl->normal);
-          if (dist < r && dist > -r) {
-            hit = true;
-            nrm = pl->normal;
-            c = x[i] - dist * nrm;
-          }
-        } else if (const auto* cy = std::get_if<CylinderWall>(&wall.geometry)) {
-          const Vec3 a = x[i] - cy->axisPoint;
-          const double sa = a.dot(cy->axis);
-          const Vec3 radial = a - sa * cy->axis;
-          const double rho2 = radial.squaredNorm();
-          // Cheap reject before the square root: far from the mantle.
-          const double lo = cy->inside ? cy->radius - r : 0.0;
-          if ((!cy->inside || lo <= 0.0 || rho2 > lo * lo) && sa >= cy->axialMin && sa <= cy->axialMax && rho2 > 0.0) {
-            const double rho = std::sqrt(rho2);
-            dist = cy->inside ? cy->radius - rho : rho - cy->radius;
-            if (dist < r) {
-              hit = true;
-              nrm = radial * ((cy->inside ? -1.0 : 1.0) / rho);
-              c = x[i] - dist * nrm;
-            }
-          }
-        } else {
-          const auto& mesh = std::get<TriangleMesh>(wall.geometry);
-          Vec3 q;
-          if (nearestMeshPoint(mesh, x[i], r, q)) {
-            const Vec3 dv = x[i] - q;
-            dist = dv.norm();
-            if (dist > 0.0) {
-              hit = true;
-              nrm = dv * (1.0 / dist);
-              c = q;
-            }
-          }
-        }
+        const WallHit contact = touchWall(wall, x[i], r);
+        const bool hit = contact.hit;
+        const double dist = contact.distance;
+        const Vec3& nrm = contact.normal;
+        const Vec3& c = contact.point;
         Vec3& wt = wallTangential_[wi][i];
         std::uint8_t& ws = wallState_[wi][i];
         Vec3& wr = wallRolling_[wi][i];
@@ -449,9 +441,12 @@ void Simulation::step() {
   }
   ++step_;
   time_ += dt;
-  for (auto& w : walls_) {
+  double wallTravel = 0.0;
+  for (std::size_t k = 0; k < walls_.size(); ++k) {
+    Wall& w = walls_[k];
     const Vec3 dx = dt * w.motion.velocity;
     if (dx.isZero(0.0)) continue;
+    if (k < wallTravel_.size()) wallTravel = std::max(wallTravel, wallTravel_[k] += dx.norm());
     w.motion.origin += dx;
     std::visit(
         [&](auto& geo) {
@@ -463,7 +458,7 @@ void Simulation::step() {
         w.geometry);
   }
   const double halfSkin = 0.5 * settings_.skin;
-  if (needRebuild_ || maxd2 > halfSkin * halfSkin) {
+  if (needRebuild_ || maxd2 > halfSkin * halfSkin || wallTravel > halfSkin) {
     rebuild();
     needRebuild_ = false;
   }

@@ -137,6 +137,12 @@ class Simulation {
   std::vector<std::vector<std::uint8_t>> wallState_;
   std::vector<std::vector<Vec3>> wallRolling_;
 
+  // Per particle, bit w set: the particle may reach wall w (w < kCandidateWalls, meshes always
+  // set) before the next list build; walls translate at most skin/2 between builds.
+  static constexpr std::size_t kCandidateWalls = 8;
+  std::vector<std::uint8_t> nearWalls_;
+  std::vector<double> wallTravel_;       // distance each wall has translated since the last build
+
   NeighbourList list_;
   std::vector<Vec3> reference_;          // positions at the last build
   std::vector<std::uint32_t> rowChunk_;  // thread t owns rows [rowChunk_[t], rowChunk_[t+1])
@@ -156,6 +162,7 @@ class Simulation {
   void validateTimeStep() const;
   void rebuild();
   void balanceRows();
+  void findWallCandidates();
   template <bool Update>
   void computeForces();
   template <bool Rolling, bool Cohesion, bool Update>

@@ -57,4 +57,35 @@ void validate(const Wall& w) {
   }
 }
 
+WallHit touchWall(const Wall& wall, const Vec3& x, double reach) {
+  WallHit h;
+  if (const auto* pl = std::get_if<PlaneWall>(&wall.geometry)) {
+    const double dist = (x - pl->point).dot(pl->normal);
+    if (dist < reach && dist > -reach) h = {true, dist, pl->normal, x - dist * pl->normal};
+  } else if (const auto* cy = std::get_if<CylinderWall>(&wall.geometry)) {
+    const Vec3 a = x - cy->axisPoint;
+    const double sa = a.dot(cy->axis);
+    const Vec3 radial = a - sa * cy->axis;
+    const double rho2 = radial.squaredNorm();
+    // Cheap reject before the square root: far from the mantle.
+    const double lo = cy->inside ? cy->radius - reach : 0.0;
+    if ((!cy->inside || lo <= 0.0 || rho2 > lo * lo) && sa >= cy->axialMin && sa <= cy->axialMax && rho2 > 0.0) {
+      const double rho = std::sqrt(rho2);
+      const double dist = cy->inside ? cy->radius - rho : rho - cy->radius;
+      if (dist < reach) {
+        const Vec3 n = radial * ((cy->inside ? -1.0 : 1.0) / rho);
+        h = {true, dist, n, x - dist * n};
+      }
+    }
+  } else {
+    Vec3 q;
+    if (nearestMeshPoint(std::get<TriangleMesh>(wall.geometry), x, reach, q)) {
+      const Vec3 dv = x - q;
+      const double dist = dv.norm();
+      if (dist > 0.0) h = {true, dist, dv * (1.0 / dist), q};
+    }
+  }
+  return h;
+}
+
 }  // namespace powdertwin::dem

@@ -72,4 +72,16 @@ std::vector<Wall> annularTrough(const Vec3& base, const Vec3& axis, double inner
 // Throws ParameterError when the wall is malformed or its rotation is not a symmetry.
 void validate(const Wall& wall);
 
+// Where a sphere at x reaches a wall: hit when its centre is closer than reach to the wall
+// (reach = r for a contact; r + skin for "may touch before the next list build"). normal points
+// from the wall to the sphere, point is the wall point nearest to x. For a mesh, reach must not
+// exceed the radius the mesh was prepared for (prepareMesh).
+struct WallHit {
+  bool hit = false;
+  double distance = 0.0;
+  Vec3 normal = Vec3::Zero();
+  Vec3 point = Vec3::Zero();
+};
+WallHit touchWall(const Wall& wall, const Vec3& x, double reach);
+
 }  // namespace powdertwin::dem
