@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <sstream>
 #include <variant>
@@ -235,6 +236,24 @@ void Simulation::balanceRows() {
       rowChunk_[static_cast<std::size_t>(k)] = i;
     }
   }
+  // The per-particle pass: a particle near walls costs more (the bed's bottom touches the
+  // mantle, and the particles are sorted by cell, so an even split would load one thread).
+  particleChunk_.assign(static_cast<std::size_t>(t) + 1, n);
+  particleChunk_[0] = 0;
+  if (t > 1) {
+    const auto cost = [&](std::uint32_t i) {
+      return 2.0 + (nearWalls_.size() == n ? 3.0 * std::popcount(nearWalls_[i]) : 0.0);
+    };
+    double total = 0.0;
+    for (std::uint32_t i = 0; i < n; ++i) total += cost(i);
+    double sum = 0.0;
+    std::uint32_t i = 0;
+    for (int k = 1; k < t; ++k) {
+      const double target = total * k / t;
+      while (i < n && sum < target) sum += cost(i++);
+      particleChunk_[static_cast<std::size_t>(k)] = i;
+    }
+  }
   bufForce_.resize(static_cast<std::size_t>(t));
   bufTorque_.resize(static_cast<std::size_t>(t));
   bufLoads_.resize(static_cast<std::size_t>(t));
@@ -281,7 +300,10 @@ void Simulation::forcesImpl() {
   const std::uint16_t* mat = P.material.data();
   std::vector<std::int64_t> bad(static_cast<std::size_t>(nt), -1);
   const PairModel pairModel{coeff, nMaterials_, uniformPair_ >= 0 ? coeff + uniformPair_ : nullptr, dt};
-  if (nearWalls_.size() != n) findWallCandidates();
+  if (nearWalls_.size() != n) {
+    findWallCandidates();
+    balanceRows();
+  }
   if constexpr (!Update) {
     std::fill(P.force.begin(), P.force.end(), Vec3::Zero());
     std::fill(P.torque.begin(), P.torque.end(), Vec3::Zero());
@@ -303,8 +325,7 @@ void Simulation::forcesImpl() {
 
     // --- one pass per particle: sum (and clear) the pair buffers in thread order, body
     // forces, every wall, final kick ---
-    const std::size_t p0 = n * tu / static_cast<std::size_t>(nt);
-    const std::size_t p1 = n * (tu + 1) / static_cast<std::size_t>(nt);
+    const std::size_t p0 = particleChunk_[tu], p1 = particleChunk_[tu + 1];
     std::vector<WallLoad>& L = bufLoads_[tu];
     for (auto& l : L) l = WallLoad{};
     const std::size_t nw = walls_.size();

@@ -146,6 +146,7 @@ class Simulation {
   NeighbourList list_;
   std::vector<Vec3> reference_;          // positions at the last build
   std::vector<std::uint32_t> rowChunk_;  // thread t owns rows [rowChunk_[t], rowChunk_[t+1])
+  std::vector<std::uint32_t> particleChunk_;  // and particles [particleChunk_[t], ...[t+1]) after the pairs
   std::vector<std::vector<Vec3>> bufForce_, bufTorque_;
   std::vector<std::vector<WallLoad>> bufLoads_;
   std::vector<PairScratch> pairScratch_;  // per thread
