@@ -563,16 +563,10 @@ double Simulation::normalElasticEnergy() const {
       }
   for (const auto& w : walls_) {
     for (std::size_t i = 0; i < P.size(); ++i) {
-      double dist = 1e300;
-      if (const auto* p = std::get_if<PlaneWall>(&w.geometry)) dist = (P.position[i] - p->point).dot(p->normal);
-      else if (const auto* c = std::get_if<CylinderWall>(&w.geometry)) {
-        const Vec3 a = P.position[i] - c->axisPoint;
-        const double rho = (a - a.dot(c->axis) * c->axis).norm();
-        dist = c->inside ? c->radius - rho : rho - c->radius;
-      }
-      if (dist < P.radius[i])
+      const WallHit h = touchWall(w, P.position[i], P.radius[i]);
+      if (h.hit)
         e += hertz(resolved[P.material[i] * nm + static_cast<std::size_t>(w.material)].effectiveYoung,
-                   P.radius[i], P.radius[i] - dist);
+                   P.radius[i], P.radius[i] - h.distance);
     }
   }
   return e;
