@@ -42,10 +42,10 @@ struct ContactOutput {
   ContactHistory next;
 };
 
-// Pair: PairCoefficients, or any type with the same members (the batched pair loop passes
-// plain doubles from its lanes).
 inline RollingModel rollingModel(const PairCoefficients& c) { return c.rolling; }
 
+// Pair: PairCoefficients, or any type with the same members and a rollingModel() overload (the
+// batched pair loop passes plain doubles from its lanes).
 template <bool Rolling, bool Cohesion, class Pair = PairCoefficients>
 inline ContactOutput evaluateContact(const Pair& c, const ContactInput& in, const ContactHistory& h, double dt) {
   const CVec3 n = in.n;
