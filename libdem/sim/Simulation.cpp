@@ -221,39 +221,45 @@ void Simulation::findWallCandidates() {
   }
 }
 
+namespace {
+
+// Boundaries (t + 1 of them) splitting the items [0, n) into t contiguous chunks of about equal
+// total cost.
+template <class Cost>
+std::vector<std::uint32_t> splitByCost(std::uint32_t n, int t, Cost cost) {
+  std::vector<std::uint32_t> bounds(static_cast<std::size_t>(t) + 1, n);
+  bounds[0] = 0;
+  if (t == 1) return bounds;
+  double total = 0.0;
+  for (std::uint32_t i = 0; i < n; ++i) total += cost(i);
+  double sum = 0.0;
+  std::uint32_t i = 0;
+  for (int k = 1; k < t; ++k) {
+    const double target = total * k / t;
+    while (i < n && sum < target) sum += cost(i++);
+    bounds[static_cast<std::size_t>(k)] = i;
+  }
+  return bounds;
+}
+
+}  // namespace
+
 void Simulation::balanceRows() {
   const int t = settings_.threads;
   const auto n = static_cast<std::uint32_t>(particles_.size());
-  rowChunk_.assign(static_cast<std::size_t>(t) + 1, n);
-  rowChunk_[0] = 0;
   if (list_.start.size() == n + 1) {
     // Cost of a row ~ pairs + a constant for the row itself.
-    const double total = static_cast<double>(list_.start[n]) + 2.0 * n;
-    std::uint32_t i = 0;
-    for (int k = 1; k < t; ++k) {
-      const double target = total * k / t;
-      while (i < n && static_cast<double>(list_.start[i]) + 2.0 * i < target) ++i;
-      rowChunk_[static_cast<std::size_t>(k)] = i;
-    }
+    rowChunk_ = splitByCost(n, t, [&](std::uint32_t i) { return 2.0 + (list_.start[i + 1] - list_.start[i]); });
+  } else {
+    rowChunk_.assign(static_cast<std::size_t>(t) + 1, n);
+    rowChunk_[0] = 0;
   }
   // The per-particle pass: a particle near walls costs more (the bed's bottom touches the
   // mantle, and the particles are sorted by cell, so an even split would load one thread).
-  particleChunk_.assign(static_cast<std::size_t>(t) + 1, n);
-  particleChunk_[0] = 0;
-  if (t > 1) {
-    const auto cost = [&](std::uint32_t i) {
-      return 2.0 + (nearWalls_.size() == n ? 3.0 * std::popcount(nearWalls_[i]) : 0.0);
-    };
-    double total = 0.0;
-    for (std::uint32_t i = 0; i < n; ++i) total += cost(i);
-    double sum = 0.0;
-    std::uint32_t i = 0;
-    for (int k = 1; k < t; ++k) {
-      const double target = total * k / t;
-      while (i < n && sum < target) sum += cost(i++);
-      particleChunk_[static_cast<std::size_t>(k)] = i;
-    }
-  }
+  const bool candidates = nearWalls_.size() == n;
+  particleChunk_ = splitByCost(n, t, [&](std::uint32_t i) {
+    return 2.0 + (candidates ? 3.0 * std::popcount(nearWalls_[i]) : 0.0);
+  });
   bufForce_.resize(static_cast<std::size_t>(t));
   bufTorque_.resize(static_cast<std::size_t>(t));
   bufLoads_.resize(static_cast<std::size_t>(t));
