@@ -78,8 +78,9 @@ DrumGeometry fitCircle(const std::vector<cv::Point2d>& points) {
 
 DrumGeometry findDrum(const cv::Mat& gray, const std::string& source) {
   if (gray.empty() || gray.type() != CV_8UC1) throw InputError(source, "empty frame, cannot find the drum");
-  // Hough on a copy about 400 px across: enough for a first guess and cheap.
-  const double shrink = std::max(1.0, std::max(gray.cols, gray.rows) / 400.0);
+  // Hough on a copy about 200 px across: the guess only has to fall within the refinement's
+  // band (several per cent of the radius), and the search costs about the square of the size.
+  const double shrink = std::max(1.0, std::max(gray.cols, gray.rows) / 200.0);
   cv::Mat small;
   cv::resize(gray, small, cv::Size(), 1.0 / shrink, 1.0 / shrink, cv::INTER_AREA);
   cv::GaussianBlur(small, small, cv::Size(5, 5), 1.5);
@@ -98,12 +99,14 @@ DrumGeometry findDrum(const cv::Mat& gray, const std::string& source) {
   // Refine on the full image. The rim is taken to be the image's strongest circular edge where
   // the empty drum meets the wall (true for back-lit and front-lit drums alike); along each ray
   // the strongest edge of that sign near the guessed radius is located to a sub-sample.
+  // Smoothing and band widths scale with the image's size in units of about 400 px.
+  const double detail = std::max(1.0, std::max(gray.cols, gray.rows) / 400.0);
   cv::Mat f;
   gray.convertTo(f, CV_32F);
-  cv::GaussianBlur(f, f, cv::Size(0, 0), std::max(1.0, 0.5 * shrink));
+  cv::GaussianBlur(f, f, cv::Size(0, 0), std::max(1.0, 0.5 * detail));
   const int rays = 720;
   // The Hough circle may be the wall's outer edge: search mostly inward of it.
-  const double band = std::max(4.0, 0.12 * guess.r) + 2.0 * shrink, stepR = 0.5;
+  const double band = std::max(4.0, 0.12 * guess.r) + 2.0 * detail, stepR = 0.5;
   const double searchCentre = guess.r - 0.5 * band;
   const int n = static_cast<int>(2 * band / stepR) + 1;
   struct RayEdge {
@@ -188,7 +191,7 @@ DrumGeometry findDrum(const cv::Mat& gray, const std::string& source) {
       // radius along this ray (from the guess centre) at which the fitted circle lies
       const double b = ox * e.ux + oy * e.uy, c = ox * ox + oy * oy - fit.r * fit.r;
       const double r0 = b + std::sqrt(std::max(0.0, b * b - c));
-      if (edgesOnRay(r0, 3.0 + shrink, e.ux, e.uy, e) && e.strength[sgn] >= keep)
+      if (edgesOnRay(r0, 3.0 + detail, e.ux, e.uy, e) && e.strength[sgn] >= keep)
         pts.emplace_back(guess.cx + e.pos[sgn] * e.ux, guess.cy + e.pos[sgn] * e.uy);
     }
     if (pts.size() >= 20) {
