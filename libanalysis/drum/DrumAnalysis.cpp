@@ -21,8 +21,11 @@ namespace powdertwin::drum {
 namespace {
 
 // Decodes on a second thread while the caller analyses, so frame k+1 is decoded while frame k is
-// measured. Frames travel by swapping cv::Mat buffers, so neither side allocates per frame; a
-// decoding error reaches the caller after the frames decoded before it, as without the thread.
+// measured. The decoder writes every frame into the same buffer, which stays in that core's
+// cache, and the thread converts it to gray there: a third of the bytes then crosses to the
+// analysing core. Gray frames travel by swapping cv::Mat buffers, so neither side allocates per
+// frame; a decoding error reaches the caller after the frames decoded before it, as without the
+// thread.
 class PrefetchedFrames {
  public:
   explicit PrefetchedFrames(FrameSource& source) : source_(source), worker_([this] { run(); }) {}
@@ -73,7 +76,8 @@ class PrefetchedFrames {
             free_.pop_back();
           }
         }
-        const bool ok = source_.nextDecoded(buffer);
+        const bool ok = source_.nextDecoded(decoded_);
+        if (ok) grayRegion(decoded_, cv::Rect(0, 0, decoded_.cols, decoded_.rows), buffer);
         {
           const std::lock_guard<std::mutex> lock(mutex_);
           if (!ok) {
@@ -98,6 +102,7 @@ class PrefetchedFrames {
   }
 
   FrameSource& source_;
+  cv::Mat decoded_;  // the decoder's output, used by the worker only
   std::mutex mutex_;
   std::condition_variable changed_;
   std::deque<cv::Mat> ready_, free_;
@@ -119,9 +124,7 @@ auto onThisThread(F&& f) {
   return *out;
 }
 
-// Streams frames through the analysis; `pull` yields the next frame as decoded (see
-// FrameSource::nextDecoded) or false. Only the first and the last frame are converted to gray
-// whole; of the others only the drum's crop.
+// Streams frames through the analysis; `pull` yields the next frame in 8-bit gray or false.
 DrumAnalysis runAnalysis(const std::function<bool(cv::Mat&)>& pull, long declared, const DrumAnalysisOptions& opt,
                          const std::string& source) {
   DrumAnalysis a;
@@ -130,7 +133,7 @@ DrumAnalysis runAnalysis(const std::function<bool(cv::Mat&)>& pull, long declare
   a.radiusM = opt.radiusM;
   BedModel model;
   BedWorkspace ws;  // kept across frames: the per-frame path does not allocate
-  cv::Mat frame, gray, crop;
+  cv::Mat frame;
   BitMask mask;
   BedOccupancy occupancy;  // in working pixels
   // Reserve what the container declares (capped: a corrupt header may declare anything).
@@ -139,7 +142,7 @@ DrumAnalysis runAnalysis(const std::function<bool(cv::Mat&)>& pull, long declare
   if (expect > 0) a.perFrame.reserve(static_cast<std::size_t>(expect));
   while ((opt.maxFrames < 0 || a.frames < opt.maxFrames) && pull(frame)) {
     if (a.frames == 0) {
-      grayRegion(frame, cv::Rect(0, 0, frame.cols, frame.rows), gray);
+      const cv::Mat& gray = frame;
       a.imageSize = gray.size();
       a.firstFrame = gray.clone();
       a.drum = opt.drum ? *opt.drum : onThisThread([&] { return findDrum(gray, source); });
@@ -158,11 +161,9 @@ DrumAnalysis runAnalysis(const std::function<bool(cv::Mat&)>& pull, long declare
     } else if (frame.size() != a.imageSize) {
       throw InputError(source, "frame " + std::to_string(a.frames) + " has a different size than frame 0");
     }
-    if (a.frames == 0)
-      crop = gray(model.roi);
-    else
-      grayRegion(frame, model.roi, crop);
-    segmentCrop(crop, model, ws, mask);
+    // A view for this call only: once the frame's buffer goes back to the decoding thread nothing
+    // else may share it, or that thread would have to allocate a new one.
+    segmentCrop(frame(model.roi), model, ws, mask);
     occupancy.add(mask);
     FrameMeasurement fm;
     fm.index = a.frames;
@@ -220,8 +221,7 @@ DrumAnalysis runAnalysis(const std::function<bool(cv::Mat&)>& pull, long declare
     a.froude = froudeNumber(*opt.rpm, *opt.radiusM);
     a.regime = flowRegime(*a.froude);
   }
-  grayRegion(frame, cv::Rect(0, 0, frame.cols, frame.rows), gray);
-  a.lastFrame = gray.clone();
+  a.lastFrame = frame.clone();
   a.lastMask = maskToImage(unpackMask(mask), model, a.imageSize);
   // As the sum of 0/255 per frame was (exact in float up to 65793 frames), then normalised.
   cv::Mat occ;
