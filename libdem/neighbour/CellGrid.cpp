@@ -21,21 +21,20 @@ CellGrid makeCellGrid(const std::vector<Vec3>& x, double minCell, std::vector<st
     cell *= 1.25;
   g.lower = lo;
   g.cell = cell;
-  g.nx = static_cast<int>(ext.x() / cell) + 1;
-  g.ny = static_cast<int>(ext.y() / cell) + 1;
-  g.nz = static_cast<int>(ext.z() / cell) + 1;
+  for (int k = 0; k < 3; ++k) g.count[static_cast<std::size_t>(k)] = static_cast<int>(ext[k] / cell) + 1;
+  // Longest axis slowest; ties keep z before y before x.
+  std::stable_sort(g.major.begin(), g.major.end(), [&](int a, int b) {
+    return g.count[static_cast<std::size_t>(a)] > g.count[static_cast<std::size_t>(b)];
+  });
+  std::size_t step = 1;
+  for (int k = 2; k >= 0; --k) {
+    const auto axis = static_cast<std::size_t>(g.major[static_cast<std::size_t>(k)]);
+    g.stride[axis] = step;
+    step *= static_cast<std::size_t>(g.count[axis]);
+  }
   const std::size_t nc = g.cells();
   std::vector<std::uint32_t> cellOf(n);
-  const double inv = 1.0 / cell;
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec3 r = (x[i] - lo) * inv;
-    const int cx = std::min(static_cast<int>(r.x()), g.nx - 1);
-    const int cy = std::min(static_cast<int>(r.y()), g.ny - 1);
-    const int cz = std::min(static_cast<int>(r.z()), g.nz - 1);
-    cellOf[i] = static_cast<std::uint32_t>((static_cast<std::size_t>(cz) * static_cast<std::size_t>(g.ny) +
-                                            static_cast<std::size_t>(cy)) * static_cast<std::size_t>(g.nx) +
-                                           static_cast<std::size_t>(cx));
-  }
+  for (std::size_t i = 0; i < n; ++i) cellOf[i] = static_cast<std::uint32_t>(g.index(g.cellOf(x[i])));
   // Counting sort: stable, so the order is a pure function of the positions and the old order.
   g.cellStart.assign(nc + 1, 0);
   for (std::size_t i = 0; i < n; ++i) ++g.cellStart[cellOf[i] + 1];

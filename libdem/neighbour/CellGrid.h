@@ -1,7 +1,11 @@
 #pragma once
-// Uniform cell grid for the neighbour search. Particles are sorted by cell (z-major linear
-// cell index, stable), so the particles of a cell are one contiguous index range: this gives
-// the pair loop memory locality and makes the half list's j > i ordering free.
+// Uniform cell grid for the neighbour search. Particles are sorted by cell (linear cell index,
+// stable), so the particles of a cell are one contiguous index range: this gives the pair loop
+// memory locality and makes the half list's j > i ordering free. The longest axis varies
+// slowest in the index, so that the threads' contiguous index ranges meet across the smallest
+// cross-section of the packing (few particles shared between two threads' pairs).
+#include <algorithm>
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -12,11 +16,24 @@ namespace powdertwin::dem {
 struct CellGrid {
   Vec3 lower = Vec3::Zero();
   double cell = 0.0;
-  int nx = 0, ny = 0, nz = 0;
+  std::array<int, 3> count{};           // cells along x, y, z
+  std::array<int, 3> major{2, 1, 0};    // the axes from the slowest- to the fastest-varying
+  std::array<std::size_t, 3> stride{};  // index step of one cell along x, y, z
   std::vector<std::uint32_t> cellStart;  // size cells + 1, over the sorted particles
 
   std::size_t cells() const {
-    return static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny) * static_cast<std::size_t>(nz);
+    return static_cast<std::size_t>(count[0]) * static_cast<std::size_t>(count[1]) *
+           static_cast<std::size_t>(count[2]);
+  }
+  // Cell coordinates of a point inside the grid's box (clamped at the upper faces).
+  std::array<int, 3> cellOf(const Vec3& x) const {
+    const Vec3 r = (x - lower) / cell;
+    return {std::min(static_cast<int>(r.x()), count[0] - 1), std::min(static_cast<int>(r.y()), count[1] - 1),
+            std::min(static_cast<int>(r.z()), count[2] - 1)};
+  }
+  std::size_t index(const std::array<int, 3>& c) const {
+    return static_cast<std::size_t>(c[0]) * stride[0] + static_cast<std::size_t>(c[1]) * stride[1] +
+           static_cast<std::size_t>(c[2]) * stride[2];
   }
 };
 

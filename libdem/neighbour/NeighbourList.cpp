@@ -1,6 +1,7 @@
 #include "libdem/neighbour/NeighbourList.h"
 
 #include <algorithm>
+#include <array>
 
 namespace powdertwin::dem {
 
@@ -12,26 +13,27 @@ std::size_t NeighbourList::memoryBytes() const {
 namespace {
 
 // Visits the candidates j > i of particle i: later particles of its own cell, then every
-// particle of the 13 "forward" neighbour cells (positive linear offset).
+// particle of the 13 "forward" neighbour cells (positive linear offset: the offsets are walked
+// from the slowest- to the fastest-varying axis of the cell index).
 template <class F>
 void forEachForwardCandidate(const CellGrid& g, const Vec3& xi, std::uint32_t i, F&& f) {
-  const Vec3 r = (xi - g.lower) / g.cell;
-  const int cx = std::min(static_cast<int>(r.x()), g.nx - 1);
-  const int cy = std::min(static_cast<int>(r.y()), g.ny - 1);
-  const int cz = std::min(static_cast<int>(r.z()), g.nz - 1);
-  const auto cellIndex = [&](int x, int y, int z) {
-    return (static_cast<std::size_t>(z) * static_cast<std::size_t>(g.ny) + static_cast<std::size_t>(y)) *
-               static_cast<std::size_t>(g.nx) + static_cast<std::size_t>(x);
-  };
-  const std::size_t own = cellIndex(cx, cy, cz);
-  for (std::uint32_t j = i + 1; j < g.cellStart[own + 1]; ++j) f(j);
-  for (int dz = 0; dz <= 1; ++dz)
-    for (int dy = (dz == 0 ? 0 : -1); dy <= 1; ++dy)
-      for (int dx = (dz == 0 && dy == 0 ? 1 : -1); dx <= 1; ++dx) {
-        const int x = cx + dx, y = cy + dy, z = cz + dz;
-        if (x < 0 || y < 0 || x >= g.nx || y >= g.ny || z >= g.nz) continue;
-        const std::size_t c = cellIndex(x, y, z);
-        for (std::uint32_t j = g.cellStart[c]; j < g.cellStart[c + 1]; ++j) f(j);
+  const std::array<int, 3> own = g.cellOf(xi);
+  const std::size_t ownIndex = g.index(own);
+  for (std::uint32_t j = i + 1; j < g.cellStart[ownIndex + 1]; ++j) f(j);
+  const auto a = static_cast<std::size_t>(g.major[0]), b = static_cast<std::size_t>(g.major[1]),
+             c = static_cast<std::size_t>(g.major[2]);
+  for (int da = 0; da <= 1; ++da)
+    for (int db = (da == 0 ? 0 : -1); db <= 1; ++db)
+      for (int dc = (da == 0 && db == 0 ? 1 : -1); dc <= 1; ++dc) {
+        std::array<int, 3> cell = own;
+        cell[a] += da;
+        cell[b] += db;
+        cell[c] += dc;
+        bool inside = true;
+        for (std::size_t k = 0; k < 3; ++k) inside = inside && cell[k] >= 0 && cell[k] < g.count[k];
+        if (!inside) continue;
+        const std::size_t ci = g.index(cell);
+        for (std::uint32_t j = g.cellStart[ci]; j < g.cellStart[ci + 1]; ++j) f(j);
       }
 }
 

@@ -256,7 +256,7 @@ void Simulation::loadCheckpoint(const fs::path& path) {
   resolveModel();
   if (anyEpsd2_ && list_.rolling.size() != list_.neighbour.size())
     throw FileFormatError(path.string() + ": checkpoint lacks the rolling springs this model needs");
-  balanceRows();
+  balanceThreads();
   needRebuild_ = false;
   ready_ = true;
 }

@@ -6,6 +6,7 @@
 #include <bit>
 #include <cmath>
 #include <sstream>
+#include <thread>
 #include <variant>
 
 #include "libdem/contact/ContactLaw.h"
@@ -91,7 +92,7 @@ void Simulation::resetWallHistory(int index) {
 void Simulation::setThreads(int threads) {
   if (threads < 1) throw ParameterError("thread count must be at least 1");
   settings_.threads = threads;
-  if (ready_) balanceRows();
+  if (ready_) balanceThreads();
 }
 
 void Simulation::setParticleState(std::int64_t id, const Vec3& x, const Vec3& v, const Vec3& w) {
@@ -150,7 +151,7 @@ void Simulation::setup() {
   if (anyEpsd2_ && list_.rolling.size() != list_.neighbour.size()) needRebuild_ = true;
   if (needRebuild_ || list_.start.size() != particles_.size() + 1) rebuild();
   needRebuild_ = false;
-  balanceRows();
+  balanceThreads();
   ready_ = true;
   // Forces of the current state; histories are not advanced by this evaluation.
   computeForces<false>();
@@ -199,7 +200,7 @@ void Simulation::rebuild() {
   reference_ = particles_.position;
   ++builds_;
   findWallCandidates();
-  balanceRows();
+  balanceThreads();
 }
 
 void Simulation::findWallCandidates() {
@@ -242,35 +243,54 @@ std::vector<std::uint32_t> splitByCost(std::uint32_t n, int t, Cost cost) {
   return bounds;
 }
 
+// Costs of the force pass in units of one listed pair (measured on the drum with a profiler).
+constexpr double kParticleCost = 1.5;
+constexpr double kWallCost = 3.0;
+
+// Spins until another thread has published `pass` (its pairs are done); yields now and then so
+// that more threads than cores still make progress.
+void awaitPass(const std::uint64_t& flag, std::uint64_t pass) {
+  for (int spins = 0; std::atomic_ref<const std::uint64_t>(flag).load(std::memory_order_acquire) != pass; ++spins) {
+    if (spins % 256 == 255) std::this_thread::yield();
+    else __builtin_ia32_pause();
+  }
+}
+
 }  // namespace
 
-void Simulation::balanceRows() {
+void Simulation::balanceThreads() {
   const int t = settings_.threads;
+  const auto tu = static_cast<std::size_t>(t);
   const auto n = static_cast<std::uint32_t>(particles_.size());
-  if (list_.start.size() == n + 1) {
-    // Cost of a row ~ pairs + a constant for the row itself.
-    rowChunk_ = splitByCost(n, t, [&](std::uint32_t i) { return 2.0 + (list_.start[i + 1] - list_.start[i]); });
-  } else {
-    rowChunk_.assign(static_cast<std::size_t>(t) + 1, n);
-    rowChunk_[0] = 0;
-  }
-  // The per-particle pass: a particle near walls costs more (the bed's bottom touches the
-  // mantle, and the particles are sorted by cell, so an even split would load one thread).
+  const bool listed = list_.start.size() == n + 1;
   const bool candidates = nearWalls_.size() == n;
-  particleChunk_ = splitByCost(n, t, [&](std::uint32_t i) {
-    return 2.0 + (candidates ? 3.0 * std::popcount(nearWalls_[i]) : 0.0);
+  // One split serves the pairs and the per-particle pass, so that a thread's surplus in one
+  // makes up for a shortfall in the other. Costs are in units of one listed pair: a particle's
+  // own pass (sums, body forces, kick) and each wall it may reach cost a few of them.
+  chunk_ = splitByCost(n, t, [&](std::uint32_t i) {
+    return kParticleCost + (listed ? list_.start[i + 1] - list_.start[i] : 0.0) +
+           (candidates ? kWallCost * std::popcount(nearWalls_[i]) : 0.0);
   });
-  bufForce_.resize(static_cast<std::size_t>(t));
-  bufTorque_.resize(static_cast<std::size_t>(t));
-  bufLoads_.resize(static_cast<std::size_t>(t));
-  pairScratch_.resize(static_cast<std::size_t>(t));
+  reach_.assign(tu, 0);
+  for (std::size_t k = 0; k < tu; ++k) {
+    std::uint32_t r = chunk_[k + 1];
+    if (listed)
+      for (std::uint32_t p = list_.start[chunk_[k]]; p < list_.start[chunk_[k + 1]]; ++p)
+        r = std::max(r, list_.neighbour[p] + 1);
+    reach_[k] = r;
+  }
+  if (pairsDone_.size() != tu) pairsDone_.assign(tu, PairsDone{});
+  bufForce_.resize(tu);
+  bufTorque_.resize(tu);
+  bufLoads_.resize(tu);
+  pairScratch_.resize(tu);
   // Thread 0 adds its pair forces straight into the particles' force arrays; the others get
   // buffers of their own.
-  for (int k = 0; k < t; ++k) {
+  for (std::size_t k = 0; k < tu; ++k) {
     const std::size_t size = k == 0 ? 0 : n;
-    bufForce_[static_cast<std::size_t>(k)].resize(size, Vec3::Zero());
-    bufTorque_[static_cast<std::size_t>(k)].resize(size, Vec3::Zero());
-    bufLoads_[static_cast<std::size_t>(k)].resize(walls_.size());
+    bufForce_[k].resize(size, Vec3::Zero());
+    bufTorque_[k].resize(size, Vec3::Zero());
+    bufLoads_[k].resize(walls_.size());
   }
 }
 
@@ -308,12 +328,14 @@ void Simulation::forcesImpl() {
   const PairModel pairModel{coeff, nMaterials_, uniformPair_ >= 0 ? coeff + uniformPair_ : nullptr, dt};
   if (nearWalls_.size() != n) {
     findWallCandidates();
-    balanceRows();
+    balanceThreads();
   }
   if constexpr (!Update) {
     std::fill(P.force.begin(), P.force.end(), Vec3::Zero());
     std::fill(P.torque.begin(), P.torque.end(), Vec3::Zero());
   }
+
+  const std::uint64_t pass = ++forcePass_;
 
 #pragma omp parallel num_threads(nt)
   {
@@ -321,17 +343,16 @@ void Simulation::forcesImpl() {
     const auto tu = static_cast<std::size_t>(t);
     Vec3* F = t == 0 ? P.force.data() : bufForce_[tu].data();
     Vec3* M = t == 0 ? P.torque.data() : bufTorque_[tu].data();
-    const std::uint32_t r0 = rowChunk_[tu], r1 = rowChunk_[tu + 1];
+    const std::uint32_t c0 = chunk_[tu], c1 = chunk_[tu + 1];
     // Everything is zero here: the first kick of step() clears the particles' forces as it
     // uses them, the per-particle pass below clears the other threads' buffers.
 
     // --- particle pairs (half list, this thread's rows) ---
-    addPairForces<Rolling, Cohesion, Update>(P, list_, pairModel, r0, r1, F, M, pairScratch_[tu]);
-#pragma omp barrier
+    addPairForces<Rolling, Cohesion, Update>(P, list_, pairModel, c0, c1, F, M, pairScratch_[tu]);
+    std::atomic_ref<std::uint64_t>(pairsDone_[tu].pass).store(pass, std::memory_order_release);
 
     // --- one pass per particle: sum (and clear) the pair buffers in thread order, body
     // forces, every wall, final kick ---
-    const std::size_t p0 = particleChunk_[tu], p1 = particleChunk_[tu + 1];
     std::vector<WallLoad>& L = bufLoads_[tu];
     for (auto& l : L) l = WallLoad{};
     const std::size_t nw = walls_.size();
@@ -340,13 +361,12 @@ void Simulation::forcesImpl() {
     Vec3* vv = P.velocity.data();
     Vec3* ww = P.angularVelocity.data();
     std::int64_t firstBad = -1;
-    for (std::size_t i = p0; i < p1; ++i) {
+    auto finish = [&](std::size_t i) {
       Vec3 f = P.force[i], m = P.torque[i];
-      for (int s = 1; s < nt; ++s) {
-        const auto su = static_cast<std::size_t>(s);
-        if (rowChunk_[su] <= i) {
-          Vec3& bf = bufForce_[su][i];
-          Vec3& bm = bufTorque_[su][i];
+      for (std::size_t s = 1; s <= tu; ++s) {
+        if (chunk_[s] <= i && i < reach_[s]) {
+          Vec3& bf = bufForce_[s][i];
+          Vec3& bm = bufTorque_[s][i];
           f += bf;
           m += bm;
           bf.setZero();  // ready for the next step
@@ -401,10 +421,19 @@ void Simulation::forcesImpl() {
         vv[i] += (half * invM[i]) * f;
         ww[i] += (half * invI[i]) * m;
         if (!(vv[i].squaredNorm() <= vmax2) || !ww[i].allFinite()) {
-          if (firstBad < 0) firstBad = static_cast<std::int64_t>(i);
+          if (firstBad < 0 || static_cast<std::int64_t>(i) < firstBad) firstBad = static_cast<std::int64_t>(i);
         }
       }
-    }
+    };
+    // Particles that earlier threads' pairs reach come last, after those threads have
+    // published their pairs; the rest need only this thread's own. Nothing here waits on a
+    // later thread, so the waits cannot deadlock.
+    std::uint32_t shared = c0;
+    for (std::size_t s = 0; s < tu; ++s) shared = std::max(shared, std::min(reach_[s], c1));
+    for (std::size_t i = shared; i < c1; ++i) finish(i);
+    for (std::size_t s = 0; s < tu; ++s)
+      if (reach_[s] > c0) awaitPass(pairsDone_[s].pass, pass);
+    for (std::size_t i = c0; i < shared; ++i) finish(i);
     bad[tu] = firstBad;
   }
 
@@ -456,15 +485,23 @@ void Simulation::step() {
   ParticleSet& P = particles_;
   const auto n = static_cast<std::int64_t>(P.size());
   double maxd2 = 0.0;
-#pragma omp parallel for num_threads(nt) schedule(static) reduction(max : maxd2)
-  for (std::int64_t ii = 0; ii < n; ++ii) {
-    const auto i = static_cast<std::size_t>(ii);
-    P.velocity[i] += (half * P.invMass[i]) * P.force[i];
-    P.angularVelocity[i] += (half * P.invInertia[i]) * P.torque[i];
-    P.force[i].setZero();  // the pair loop adds into it next
-    P.torque[i].setZero();
-    P.position[i] += dt * P.velocity[i];
-    maxd2 = std::max(maxd2, (P.position[i] - reference_[i]).squaredNorm());
+  // Each thread moves the particles whose pairs and walls it computes next, so they are still
+  // in its cache then (an even split until the first list build).
+  const auto nu = static_cast<std::size_t>(n);
+  const bool owned = chunk_.size() == static_cast<std::size_t>(nt) + 1 && chunk_.back() == nu;
+#pragma omp parallel num_threads(nt) reduction(max : maxd2)
+  {
+    const auto t = static_cast<std::size_t>(omp_get_thread_num());
+    const auto ntu = static_cast<std::size_t>(nt);
+    const std::size_t i0 = owned ? chunk_[t] : nu * t / ntu, i1 = owned ? chunk_[t + 1] : nu * (t + 1) / ntu;
+    for (std::size_t i = i0; i < i1; ++i) {
+      P.velocity[i] += (half * P.invMass[i]) * P.force[i];
+      P.angularVelocity[i] += (half * P.invInertia[i]) * P.torque[i];
+      P.force[i].setZero();  // the pair loop adds into it next
+      P.torque[i].setZero();
+      P.position[i] += dt * P.velocity[i];
+      maxd2 = std::max(maxd2, (P.position[i] - reference_[i]).squaredNorm());
+    }
   }
   ++step_;
   time_ += dt;

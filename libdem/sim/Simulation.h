@@ -145,8 +145,15 @@ class Simulation {
 
   NeighbourList list_;
   std::vector<Vec3> reference_;          // positions at the last build
-  std::vector<std::uint32_t> rowChunk_;  // thread t owns rows [rowChunk_[t], rowChunk_[t+1])
-  std::vector<std::uint32_t> particleChunk_;  // and particles [particleChunk_[t], ...[t+1]) after the pairs
+  // Thread t owns rows, and then particles, [chunk_[t], chunk_[t+1]). Its pairs reach particles
+  // below reach_[t]; a particle below an earlier thread's reach waits for that thread's pairs.
+  std::vector<std::uint32_t> chunk_, reach_;
+  // Per thread, the number of the force pass whose pairs it has finished (read atomically).
+  struct alignas(64) PairsDone {
+    std::uint64_t pass = 0;
+  };
+  std::vector<PairsDone> pairsDone_;
+  std::uint64_t forcePass_ = 0;
   std::vector<std::vector<Vec3>> bufForce_, bufTorque_;
   std::vector<std::vector<WallLoad>> bufLoads_;
   std::vector<PairScratch> pairScratch_;  // per thread
@@ -162,7 +169,7 @@ class Simulation {
   void resolveModel();
   void validateTimeStep() const;
   void rebuild();
-  void balanceRows();
+  void balanceThreads();
   void findWallCandidates();
   template <bool Update>
   void computeForces();
