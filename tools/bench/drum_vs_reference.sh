@@ -35,9 +35,8 @@ for r in $(seq "$repeats"); do
       --settled settled.ptchk > "pt2.$r.json"
 done
 n=$(json_field pt1.1.json particles)
-median() { python3 -c "import statistics,sys; print(statistics.median(float(x) for x in sys.argv[1:]))" "$@"; }
-pt1=$(median $(for r in $(seq "$repeats"); do json_field "pt1.$r.json" particle_steps_per_s; done))
-pt2=$(median $(for r in $(seq "$repeats"); do json_field "pt2.$r.json" particle_steps_per_s; done))
+pt1=$(for r in $(seq "$repeats"); do json_field "pt1.$r.json" particle_steps_per_s; done)
+pt2=$(for r in $(seq "$repeats"); do json_field "pt2.$r.json" particle_steps_per_s; done)
 
 loop_rate() {  # particle-steps/s from a LAMMPS/LIGGGHTS log
   python3 - "$1" "$n" "$steps" <<'PY'
@@ -61,19 +60,32 @@ if [ "${SKIP_REFERENCE:-0}" != "1" ]; then
     done
   done
   rates() { for r in $(seq "$repeats"); do loop_rate "$1.$r.log"; done; }
-  lig1=$(median $(rates liggghts.np1)); lig2=$(median $(rates liggghts.np2))
-  lmp1=$(median $(rates lammps.np1)); lmp2=$(median $(rates lammps.np2))
+  lig1=$(rates liggghts.np1); lig2=$(rates liggghts.np2)
+  lmp1=$(rates lammps.np1); lmp2=$(rates lammps.np2)
 fi
 
-python3 - "$n" "$steps" "$pt1" "$pt2" "$lig1" "$lig2" "$lmp1" "$lmp2" "$repeats" <<'PY'
-import math, sys
-n, steps = int(sys.argv[1]), int(sys.argv[2])
-pt1, pt2, lig1, lig2, lmp1, lmp2 = (float(x) for x in sys.argv[3:9])
-print(f"particles {n}, steps {steps}, median of {sys.argv[9]} run(s) per engine")
-print(f"{'engine':<22}{'1 core':>14}{'2 cores':>14}{'speed-up':>10}")
-for name, a, b in (("PowderTwin (OpenMP)", pt1, pt2), ("LIGGGHTS 3.8 (MPI)", lig1, lig2), ("LAMMPS (MPI)", lmp1, lmp2)):
-    print(f"{name:<22}{a:>14.4g}{b:>14.4g}{b / a if a == a and b == b else float('nan'):>10.2f}")
+# Each list holds one rate per repeat, in run order. The speed-up is the median of the
+# ratios of runs made next to each other (the machine's speed drifts between minutes, so
+# this is steadier than a ratio of medians); both are printed.
+python3 - "$n" "$steps" "$repeats" "$pt1" "$pt2" "$lig1" "$lig2" "$lmp1" "$lmp2" <<'PY'
+import math, statistics, sys
+n, steps, repeats = int(sys.argv[1]), int(sys.argv[2]), int(sys.argv[3])
+runs = [[float(x) for x in arg.split()] for arg in sys.argv[4:10]]
+med = [statistics.median(r) for r in runs]
+pt1, pt2, lig1, lig2, lmp1, lmp2 = med
+def paired(a, b):
+    return statistics.median(y / x for x, y in zip(a, b))
+print(f"particles {n}, steps {steps}, median of {repeats} run(s) per engine")
+print(f"{'engine':<22}{'1 core':>14}{'2 cores':>14}{'speed-up':>10}{'paired':>9}")
+for name, k in (("PowderTwin (OpenMP)", 0), ("LIGGGHTS 3.8 (MPI)", 2), ("LAMMPS (MPI)", 4)):
+    a, b = med[k], med[k + 1]
+    print(f"{name:<22}{a:>14.4g}{b:>14.4g}{b / a:>10.2f}{paired(runs[k], runs[k + 1]):>9.2f}")
 for name, a, b in (("LIGGGHTS", lig1, lig2), ("LAMMPS", lmp1, lmp2)):
     if not math.isnan(a):
         print(f"PowderTwin / {name}: {pt1 / a:.2f}x on 1 core, {pt2 / b:.2f}x on 2 cores")
+if repeats > 1:
+    print("runs (particle-steps/s, in order):")
+    for name, k in (("PowderTwin", 0), ("LIGGGHTS", 2), ("LAMMPS", 4)):
+        if not math.isnan(med[k]):
+            print(f"  {name:<11} 1: " + " ".join(f"{x:.3g}" for x in runs[k]) + "   2: " + " ".join(f"{x:.3g}" for x in runs[k + 1]))
 PY
