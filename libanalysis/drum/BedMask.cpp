@@ -262,9 +262,8 @@ cv::Mat segmentBed(const cv::Mat& gray, const BedModel& m) {
 
 cv::Mat maskToImage(const cv::Mat& workMask, const BedModel& m, cv::Size image) {
   cv::Mat out = cv::Mat::zeros(image, workMask.type());
-  cv::Mat up;
-  cv::resize(workMask, up, m.roi.size(), 0, 0, cv::INTER_NEAREST);
-  up.copyTo(out(m.roi));
+  cv::Mat crop = out(m.roi);  // resized in place: no second image
+  cv::resize(workMask, crop, m.roi.size(), 0, 0, cv::INTER_NEAREST);
   return out;
 }
 

@@ -1,5 +1,6 @@
 #include "libanalysis/drum/BedOccupancy.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace powdertwin::drum {
@@ -40,6 +41,26 @@ cv::Mat BedOccupancy::counts() const {
     }
   }
   return out;
+}
+
+void BedOccupancy::scaledCounts(float scale, cv::Mat& out) const {
+  if (frames_ == 0) {
+    out.release();
+    return;
+  }
+  out.create(rows_, cols_, CV_32F);
+  std::vector<std::int32_t> row(static_cast<std::size_t>(cols_));
+  for (int y = 0; y < rows_; ++y) {
+    std::fill(row.begin(), row.end(), 0);
+    for (std::size_t k = 0; k < planes_.size(); ++k) {
+      const std::int32_t weight = static_cast<std::int32_t>(1) << k;
+      const std::uint64_t* w = planes_[k].data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(words_);
+      for (int x = 0; x < cols_; ++x)
+        if ((w[x >> 6] >> (x & 63)) & 1U) row[static_cast<std::size_t>(x)] += weight;
+    }
+    float* o = out.ptr<float>(y);
+    for (int x = 0; x < cols_; ++x) o[x] = static_cast<float>(row[static_cast<std::size_t>(x)]) * scale;
+  }
 }
 
 }  // namespace powdertwin::drum

@@ -19,6 +19,10 @@ class BedOccupancy {
   long frames() const { return frames_; }
   // Frames each pixel was set in (CV_32S, the masks' size; empty before the first add).
   cv::Mat counts() const;
+  // The counts times scale, as CV_32F, into out: its own pixels when it already has the masks'
+  // size and type (e.g. a view into a larger image), so no count image is made on the way.
+  // Equal to counts() converted with that scale while count * scale stays below 2^24.
+  void scaledCounts(float scale, cv::Mat& out) const;
 
  private:
   int rows_ = 0, cols_ = 0, words_ = 0;

@@ -221,16 +221,19 @@ DrumAnalysis runAnalysis(const std::function<bool(cv::Mat&)>& pull, long declare
     a.froude = froudeNumber(*opt.rpm, *opt.radiusM);
     a.regime = flowRegime(*a.froude);
   }
-  a.lastFrame = frame.clone();
+  // The last frame's buffer is handed over unless something else (the caller's frames) shares
+  // it. Fresh images cost page faults per run; the results below are written in place.
+  a.lastFrame = frame.u && frame.u->refcount == 1 && frame.isContinuous() ? frame : frame.clone();
   a.lastMask = maskToImage(unpackMask(mask), model, a.imageSize);
-  // As the sum of 0/255 per frame was (exact in float up to 65793 frames), then normalised.
-  cv::Mat occ;
-  occupancy.counts().convertTo(occ, CV_32F, 255.0);
-  occ /= (255.0 * static_cast<double>(a.frames));
+  // As the sum of 0/255 per frame was (exact in float up to 65793 frames), then normalised;
+  // in working pixels, straight into the crop when those are full pixels.
   a.occupancy = cv::Mat::zeros(a.imageSize, CV_32F);
-  cv::Mat up;
-  cv::resize(occ, up, model.roi.size(), 0, 0, cv::INTER_NEAREST);
-  up.copyTo(a.occupancy(model.roi));
+  cv::Mat crop = a.occupancy(model.roi), occ;
+  const bool fullPixels = mask.rows == model.roi.height && mask.cols == model.roi.width;
+  cv::Mat& work = fullPixels ? crop : occ;
+  occupancy.scaledCounts(255.0f, work);
+  work /= (255.0 * static_cast<double>(a.frames));
+  if (!fullPixels) cv::resize(occ, crop, model.roi.size(), 0, 0, cv::INTER_NEAREST);
   return a;
 }
 

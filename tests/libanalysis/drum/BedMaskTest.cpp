@@ -178,6 +178,14 @@ TEST(BedOccupancy, CountsEqualSummedMasks) {
   EXPECT_EQ(occ.frames(), 300);
   EXPECT_EQ(cv::countNonZero(occ.counts() != sum), 0);
   EXPECT_EQ(occ.counts().at<int>(3, 100), 300);
+  // Scaled straight into a view of a larger image: the same floats as converting the counts.
+  cv::Mat converted, big = cv::Mat::zeros(size.height + 4, size.width + 6, CV_32F);
+  occ.counts().convertTo(converted, CV_32F, 255.0);
+  cv::Mat view = big(cv::Rect(3, 2, size.width, size.height));
+  occ.scaledCounts(255.0f, view);
+  EXPECT_EQ(view.data, big.ptr(2) + 3 * sizeof(float));  // written in place
+  EXPECT_EQ(cv::countNonZero(view != converted), 0);
+  EXPECT_EQ(cv::countNonZero(big), cv::countNonZero(converted));  // nothing outside the view
   EXPECT_THROW(occ.add(packMask(cv::Mat::zeros(5, 5, CV_8U))), std::invalid_argument);
 }
 
