@@ -143,15 +143,20 @@ TEST(Determinism, IdenticalRunToRunForAFixedThreadCount) {
   }
 }
 
-TEST(Determinism, TwoThreadsAgreeWithOneToRoundOff) {
+// Five threads on a 125-particle box: a thread's pairs reach past its neighbour's particles,
+// and there are more threads than cores (the waits must still make progress).
+TEST(Determinism, MoreThreadsAgreeWithOneToRoundOff) {
   SimulationSettings s = quiet(1e-6);
   s.gravity = Vec3(0, 0, -9.81);
   Simulation a = boxOfParticles(props(0.5, 0.5), 5, s, 3);
-  s.threads = 2;
-  Simulation b = boxOfParticles(props(0.5, 0.5), 5, s, 3);
   a.run(500);
-  b.run(500);
-  const Snapshot sa = a.snapshot(), sb = b.snapshot();
-  for (std::size_t i = 0; i < sa.position.size(); ++i)
-    EXPECT_LT((sa.position[i] - sb.position[i]).norm(), 1e-12) << i;
+  const Snapshot sa = a.snapshot();
+  for (int threads : {2, 5}) {
+    s.threads = threads;
+    Simulation b = boxOfParticles(props(0.5, 0.5), 5, s, 3);
+    b.run(500);
+    const Snapshot sb = b.snapshot();
+    for (std::size_t i = 0; i < sa.position.size(); ++i)
+      EXPECT_LT((sa.position[i] - sb.position[i]).norm(), 1e-12) << "threads " << threads << " particle " << i;
+  }
 }
