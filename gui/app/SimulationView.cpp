@@ -443,38 +443,25 @@ void SimulationView::run() {
 
     const auto totalSteps = static_cast<std::int64_t>(std::llround(s.seconds / s.params.timeStep));
     const auto frameSteps = std::max<std::int64_t>(1, std::llround(s.frameInterval / s.params.timeStep));
-    dem::TrajectoryInfo info;
     const nlohmann::json parameters = drumRunToJson(s);
-    info.parameters = parameters.dump();
-    info.seed = s.params.seed;
-    info.timeStep = s.params.timeStep;
-    for (int w = 0; w < scene.sim.wallCount(); ++w) info.wallNames.push_back(scene.sim.wall(w).name);
+    const dem::TrajectoryInfo info = dem::trajectoryInfo(scene.sim, parameters.dump(), s.params.seed);
 
     auto result = std::make_shared<Result>();
     result->trajectory = trajectory;
     result->particles = scene.sim.particleCount();
     result->parameters = parameters;
-    dem::Snapshot frame = scene.sim.snapshot();
-    dem::TrajectoryWriter writer(trajectory.toStdString(), info, frame);
-    writer.writeFrame(frame);
-    std::int64_t stepsRun = 0;
+    dem::TrajectoryWriter writer(trajectory.toStdString(), info, scene.sim.snapshot());
     const auto start = Clock::now();
-    double pps = 0;
-    while (stepsRun < totalSteps) {
-      const std::int64_t now = std::min(frameSteps, totalSteps - stepsRun);
-      const std::int64_t base = stepsRun;
-      control.progress = [&](std::int64_t done, std::int64_t) {
-        const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
-        pps = seconds > 0 ? n * double(base + done) / seconds : 0.0;
-        context.reportProgress(0.15 + 0.85 * double(base + done) / double(totalSteps), QObject::tr("Rotating"));
-        publish(QObject::tr("Rotating at %1 rpm").arg(formatNumber(s.rpm, 1)), pps, false);
-      };
-      const dem::RunResult r = scene.sim.run(now, control);
-      stepsRun += r.steps;
-      if (r.cancelled) throw TaskCancelled{};
-      scene.sim.snapshotInto(frame);
-      writer.writeFrame(frame);
-    }
+    control.progress = [&](std::int64_t done, std::int64_t total) {
+      const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
+      const double pps = seconds > 0 ? n * double(done) / seconds : 0.0;
+      context.reportProgress(0.15 + 0.85 * double(done) / double(std::max<std::int64_t>(total, 1)),
+                             QObject::tr("Rotating"));
+      publish(QObject::tr("Rotating at %1 rpm").arg(formatNumber(s.rpm, 1)), pps, false);
+    };
+    const dem::RunResult run = dem::recordTrajectory(scene.sim, writer, totalSteps, frameSteps, control);
+    if (run.cancelled) throw TaskCancelled{};
+    const std::int64_t stepsRun = run.steps;
     writer.close();
     const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
     result->frameTimes = writer.frameTimes();

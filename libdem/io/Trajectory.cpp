@@ -2,9 +2,11 @@
 
 #include <hdf5.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 #include "powdertwin/Version.h"
 
@@ -143,6 +145,37 @@ void TrajectoryWriter::close() {
 
 TrajectoryWriter::~TrajectoryWriter() {
   if (file_ >= 0) H5Fclose(static_cast<hid_t>(file_));
+}
+
+TrajectoryInfo trajectoryInfo(const Simulation& sim, std::string parameters, std::uint64_t seed) {
+  TrajectoryInfo info;
+  info.parameters = std::move(parameters);
+  info.seed = seed;
+  info.timeStep = sim.timeStep();
+  for (int w = 0; w < sim.wallCount(); ++w) info.wallNames.push_back(sim.wall(w).name);
+  return info;
+}
+
+RunResult recordTrajectory(Simulation& sim, TrajectoryWriter& writer, std::int64_t steps, std::int64_t frameSteps,
+                           const RunControl& control) {
+  Snapshot snap = sim.snapshot();
+  writer.writeFrame(snap);
+  RunResult total;
+  const std::int64_t every = std::max<std::int64_t>(1, frameSteps);
+  while (total.steps < steps) {
+    RunControl c = control;
+    const std::int64_t base = total.steps;
+    if (control.progress) c.progress = [&](std::int64_t done, std::int64_t) { control.progress(base + done, steps); };
+    const RunResult r = sim.run(std::min(every, steps - total.steps), c);
+    total.steps += r.steps;
+    if (r.cancelled) {
+      total.cancelled = true;
+      break;
+    }
+    sim.snapshotInto(snap);
+    writer.writeFrame(snap);
+  }
+  return total;
 }
 
 std::string trajectoryXdmf(const std::string& h5, std::size_t n, const std::vector<double>& times) {

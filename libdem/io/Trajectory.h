@@ -44,6 +44,15 @@ class TrajectoryWriter {
   std::vector<double> wallForce_, wallTorque_;
 };
 
+// The header of a trajectory of sim: the run's parameters (text), its seed, time step and walls.
+TrajectoryInfo trajectoryInfo(const Simulation& sim, std::string parameters, std::uint64_t seed);
+
+// Writes sim's present state as a frame, then runs `steps` steps, writing a frame after every
+// frameSteps of them and after the last. control.progress sees the steps done out of `steps`.
+// A cancelled run returns at once; the frames written so far stay in the writer.
+RunResult recordTrajectory(Simulation& sim, TrajectoryWriter& writer, std::int64_t steps, std::int64_t frameSteps,
+                           const RunControl& control);
+
 // XDMF 3 text for frames 0..frameTimes.size()-1 of h5Name (a path relative to the XDMF file).
 std::string trajectoryXdmf(const std::string& h5Name, std::size_t particles, const std::vector<double>& frameTimes);
 

@@ -216,34 +216,22 @@ void runSimDrum(SimDrumOptions o, const CLI::App& cmd) {
   const auto totalSteps = static_cast<std::int64_t>(std::llround(o.seconds / dt));
   const auto frameSteps = std::max<std::int64_t>(1, std::llround(o.frameInterval / dt));
   const json params = parametersJson(o);
-  dem::TrajectoryInfo info;
-  info.parameters = params.dump();
-  info.seed = o.p.seed;
-  info.timeStep = dt;
-  for (int w = 0; w < scene.sim.wallCount(); ++w) info.wallNames.push_back(scene.sim.wall(w).name);
+  const dem::TrajectoryInfo info = dem::trajectoryInfo(scene.sim, params.dump(), o.p.seed);
 
   const fs::path out(o.out);
   std::vector<double> frameTimes;
   std::int64_t stepsRun = 0;
   const auto t0 = std::chrono::steady_clock::now();
   writeAtomically(out, [&](const fs::path& tmp) {
-    dem::Snapshot snap = scene.sim.snapshot();
-    dem::TrajectoryWriter writer(tmp, info, snap);
-    writer.writeFrame(snap);
-    while (stepsRun < totalSteps) {
-      const std::int64_t now = std::min(frameSteps, totalSteps - stepsRun);
-      dem::RunControl c = control;
-      const std::int64_t base = stepsRun;
-      c.progress = [&](std::int64_t done, std::int64_t) {
-        bar.show("running", static_cast<double>(base + done) / static_cast<double>(totalSteps));
-      };
-      c.progressInterval = 200;
-      const dem::RunResult r = scene.sim.run(now, c);
-      stepsRun += r.steps;
-      if (r.cancelled) throw std::runtime_error("interrupted: nothing written");
-      scene.sim.snapshotInto(snap);
-      writer.writeFrame(snap);
-    }
+    dem::TrajectoryWriter writer(tmp, info, scene.sim.snapshot());
+    dem::RunControl c = control;
+    c.progress = [&](std::int64_t done, std::int64_t total) {
+      bar.show("running", static_cast<double>(done) / static_cast<double>(total));
+    };
+    c.progressInterval = 200;
+    const dem::RunResult r = dem::recordTrajectory(scene.sim, writer, totalSteps, frameSteps, c);
+    stepsRun = r.steps;
+    if (r.cancelled) throw std::runtime_error("interrupted: nothing written");
     writer.close();
     frameTimes = writer.frameTimes();
   });
