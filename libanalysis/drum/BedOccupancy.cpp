@@ -55,8 +55,8 @@ void BedOccupancy::scaledCounts(float scale, cv::Mat& out) const {
     for (std::size_t k = 0; k < planes_.size(); ++k) {
       const std::int32_t weight = static_cast<std::int32_t>(1) << k;
       const std::uint64_t* w = planes_[k].data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(words_);
-      for (int x = 0; x < cols_; ++x)
-        if ((w[x >> 6] >> (x & 63)) & 1U) row[static_cast<std::size_t>(x)] += weight;
+      for (int x = 0; x < cols_; ++x)  // without a branch: the bits are as good as random
+        row[static_cast<std::size_t>(x)] += static_cast<std::int32_t>((w[x >> 6] >> (x & 63)) & 1U) * weight;
     }
     float* o = out.ptr<float>(y);
     for (int x = 0; x < cols_; ++x) o[x] = static_cast<float>(row[static_cast<std::size_t>(x)]) * scale;

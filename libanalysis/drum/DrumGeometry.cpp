@@ -101,9 +101,12 @@ DrumGeometry findDrum(const cv::Mat& gray, const std::string& source) {
   // the strongest edge of that sign near the guessed radius is located to a sub-sample.
   // Smoothing and band widths scale with the image's size in units of about 400 px.
   const double detail = std::max(1.0, std::max(gray.cols, gray.rows) / 400.0);
+  // Smoothed in float straight from the 8-bit frame: the kernel and the filter of
+  // cv::GaussianBlur on a float copy (getGaussianKernel, 4 sigma each side), one image less.
+  const double sigma = std::max(1.0, 0.5 * detail);
+  const cv::Mat kernel = cv::getGaussianKernel(cvRound(sigma * 4 * 2 + 1) | 1, sigma, CV_32F);
   cv::Mat f;
-  gray.convertTo(f, CV_32F);
-  cv::GaussianBlur(f, f, cv::Size(0, 0), std::max(1.0, 0.5 * detail));
+  cv::sepFilter2D(gray, f, CV_32F, kernel, kernel);
   const int rays = 720;
   // The Hough circle may be the wall's outer edge: search mostly inward of it.
   const double band = std::max(4.0, 0.12 * guess.r) + 2.0 * detail, stepR = 0.5;
@@ -145,14 +148,26 @@ DrumGeometry findDrum(const cv::Mat& gray, const std::string& source) {
     }
     return true;
   };
+  // Only the upper rays' edges are used below; of the others it only matters whether they stay
+  // inside the image, which their two ends tell (the valid sample positions form a rectangle).
+  int inside = 0;
   for (int k = 0; k < rays; ++k) {
     const double th = 2 * CV_PI * k / rays;
     RayEdge e;
     e.ux = std::cos(th);
     e.uy = std::sin(th);
-    if (edgesOnRay(searchCentre, band, e.ux, e.uy, e)) rayEdges.push_back(e);
+    if (e.uy < -0.5) {
+      if (!edgesOnRay(searchCentre, band, e.ux, e.uy, e)) continue;
+      rayEdges.push_back(e);
+    } else {
+      const double rLo = searchCentre - band, rHi = searchCentre - band + (n - 1) * stepR;
+      if (sampleBilinear(f, guess.cx + rLo * e.ux, guess.cy + rLo * e.uy) < 0 ||
+          sampleBilinear(f, guess.cx + rHi * e.ux, guess.cy + rHi * e.uy) < 0)
+        continue;
+    }
+    ++inside;
   }
-  if (rayEdges.size() < 40) return guess;
+  if (inside < 40) return guess;
   auto percentile = [](std::vector<double> v, double q) {
     std::sort(v.begin(), v.end());
     return v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1))];
