@@ -6,7 +6,8 @@
 # usage: tools/bench/drum_vs_reference.sh [BUILD_DIR] [LENGTH=0.12] [STEPS=5000]
 # env:   WORK=folder for logs (default a fresh temporary folder), SKIP_REFERENCE=1 to time
 #        only PowderTwin, REPEATS=N to run every engine N times (alternating) and report the
-#        median (default 1; this machine's run-to-run noise is about 10 %).
+#        median and every run (default 1; this machine's speed drifts by 10-40 % between
+#        minutes, so the 2-core/1-core ratio of runs made next to each other is printed too).
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 build="$(cd "${1:-$here/../../build}" && pwd)"
