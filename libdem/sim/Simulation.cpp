@@ -251,8 +251,13 @@ constexpr double kWallCost = 3.0;
 // that more threads than cores still make progress.
 void awaitPass(const std::uint64_t& flag, std::uint64_t pass) {
   for (int spins = 0; std::atomic_ref<const std::uint64_t>(flag).load(std::memory_order_acquire) != pass; ++spins) {
-    if (spins % 256 == 255) std::this_thread::yield();
-    else __builtin_ia32_pause();
+    if (spins % 256 == 255) {
+      std::this_thread::yield();
+    } else {
+#if defined(__x86_64__) || defined(__i386__)
+      __builtin_ia32_pause();  // lets the core's other thread run while this one spins
+#endif
+    }
   }
 }
 
