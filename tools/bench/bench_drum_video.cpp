@@ -2,12 +2,16 @@
 // next to the pure decode rate of the same H.264 file, for a 400x400 and a 1920x1080 video made
 // in a temporary folder by the virtual camera. Target: analysis adds at most 25 % to decoding.
 // Both sides decode with OpenCV's defaults (FFmpeg with as many threads as cores); a third
-// row analyses with the drum circle given (--drum / --calibration), without the one-off search.
+// row analyses with the drum circle given (--drum / --calibration), without the one-off search,
+// and the paired rows time the two passes back to back (median of the per-pair ratios).
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <string>
 #include <unistd.h>
@@ -86,6 +90,39 @@ void analyse(benchmark::State& state, const std::string& path, bool drumGiven) {
   state.counters["fps"] = benchmark::Counter(static_cast<double>(frames), benchmark::Counter::kIsRate);
 }
 
+// Decoding alone and decoding + analysis of the same file, one after the other in every
+// iteration; the overhead is the median over iterations of the ratio of the two passes. The
+// machine's speed drifts between seconds, which moves two separately timed benchmarks apart
+// more than two passes made back to back.
+std::map<std::string, double> gPairedOverhead;
+std::map<std::string, long> gPairedPasses;
+
+double secondsOf(const std::function<void()>& f) {
+  const auto t0 = std::chrono::steady_clock::now();
+  f();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void paired(benchmark::State& state, const std::string& label, const std::string& path) {
+  std::vector<double> ratios;
+  for (auto _ : state) {
+    const double decode = secondsOf([&] {
+      cv::VideoCapture cap(path, cv::CAP_FFMPEG);
+      cv::Mat f;
+      while (cap.read(f)) benchmark::DoNotOptimize(f.data);
+    });
+    const double analyse = secondsOf([&] { benchmark::DoNotOptimize(analyzeDrum(path, {}).centroidPx); });
+    state.SetIterationTime(decode + analyse);
+    ratios.push_back(analyse / decode);
+  }
+  std::sort(ratios.begin(), ratios.end());
+  const double median = ratios.empty() ? 0.0 : ratios.size() % 2 ? ratios[ratios.size() / 2]
+                                                                  : 0.5 * (ratios[ratios.size() / 2 - 1] + ratios[ratios.size() / 2]);
+  gPairedOverhead[label] = (median - 1.0) * 100.0;
+  gPairedPasses[label] = static_cast<long>(ratios.size());
+  state.counters["overhead_pct"] = gPairedOverhead[label];
+}
+
 // Collects the fps counters to print the overhead at the end.
 class Collect : public benchmark::ConsoleReporter {
  public:
@@ -117,6 +154,11 @@ int main(int argc, char** argv) {
     benchmark::RegisterBenchmark(("analyse/" + label).c_str(), analyse, path, false)->Unit(benchmark::kMillisecond)->UseRealTime();
     benchmark::RegisterBenchmark(("given/" + label).c_str(), analyse, path, true)->Unit(benchmark::kMillisecond)->UseRealTime();
   }
+  for (const auto& [label, path] : videos)
+    benchmark::RegisterBenchmark(("paired/" + label).c_str(), paired, label, path)
+        ->Unit(benchmark::kMillisecond)
+        ->UseManualTime()
+        ->Iterations(label == "400x400" ? 21 : 7);
   benchmark::Initialize(&argc, argv);
   Collect reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
@@ -131,6 +173,10 @@ int main(int argc, char** argv) {
     if (d > 0 && g > 0)
       std::printf("%-10s %12.1f %12.1f %15.1f%%   (drum circle given)\n", label.c_str(), d, g, (d / g - 1.0) * 100.0);
   }
+  for (const auto& [label, path] : videos)
+    if (gPairedPasses.count(label))
+      std::printf("%-10s analysis adds %.1f %% (median of %ld back-to-back decode / decode+analysis pairs)\n",
+                  label.c_str(), gPairedOverhead[label], gPairedPasses[label]);
   benchmark::Shutdown();
   fs::remove_all(dir);
   return 0;
