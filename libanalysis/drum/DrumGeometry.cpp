@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
@@ -53,6 +54,91 @@ double sampleBilinear(const cv::Mat& g, double x, double y) {
   const float* r0 = g.ptr<float>(y0);
   const float* r1 = g.ptr<float>(y0 + 1);
   return (1 - fy) * ((1 - fx) * r0[x0] + fx * r0[x0 + 1]) + fy * ((1 - fx) * r1[x0] + fx * r1[x0 + 1]);
+}
+
+// An edge concentric with `outer` and a rim width inside it, on the upper arc (where the drum
+// is empty). Along each ray from outer's centre, outer's edge is located (the strongest slope
+// within `gap` of it: the reference may be a Hough guess a pixel or two off), then the
+// strongest local peak of the slope, of either sign, between `gap` inward of that and `depth`
+// inward of outer. It counts when a third of the rays or more agree on its sign, their peaks lie
+// on a circle concentric with outer (to a few per cent of the radius) and each is at least a
+// fifth as strong as outer's edge (noise peaks are weaker).
+struct InnerEdge {
+  DrumGeometry circle;
+  int sign = 0;  // 0: falling outward, 1: rising outward
+  double strength = 0;
+};
+
+// Least distance between the two edges of the ring: about three blur widths of the edge.
+double innerEdgeGap(double detail) { return 3.0 + 2.0 * detail; }
+
+std::optional<InnerEdge> innerConcentricEdge(const cv::Mat& f, const DrumGeometry& outer, double outerStrength,
+                                             double detail) {
+  // Whole-pixel steps (the refinement that follows locates the edge finely); the slope at a
+  // peak is then measured over one pixel, as the refinement measures it.
+  const double stepR = 1.0, gap = innerEdgeGap(detail), depth = std::max(gap + 6.0, 0.15 * outer.r);
+  const double minStrength = 0.2 * outerStrength;
+  const double r0 = outer.r - depth;  // prof[i] at r0 + i stepR, up to gap beyond outer
+  const int m = static_cast<int>((depth + gap) / stepR) + 1;
+  const int iOuterLo = static_cast<int>((depth - gap) / stepR), iOuterHi = m - 2;
+  const int rays = 240;  // a third of the refinement's: this only has to tell whether there is such an edge
+  std::vector<double> prof(static_cast<std::size_t>(m));
+  std::vector<cv::Point2d> pts[2];
+  std::vector<double> strengths[2];
+  int upper = 0;
+  // Rays in four interleaved rounds: after the first, a drum without such an edge (nearly every
+  // frame: inward of the rim lies only the empty drum's gentle shading) is told by the few peaks.
+  for (int j = 0; j < rays; ++j) {
+    const int k = 4 * (j % (rays / 4)) + j / (rays / 4);
+    if (j == rays / 4 && 8 * (pts[0].size() + pts[1].size()) < static_cast<std::size_t>(upper)) return std::nullopt;
+    const double th = 2 * CV_PI * k / rays, ux = std::cos(th), uy = std::sin(th);
+    if (uy >= -0.5) continue;
+    bool ok = true;
+    for (int i = 0; i < m && ok; ++i) {
+      const double rr = r0 + i * stepR;
+      prof[static_cast<std::size_t>(i)] = sampleBilinear(f, outer.cx + rr * ux, outer.cy + rr * uy);
+      ok = prof[static_cast<std::size_t>(i)] >= 0;
+    }
+    if (!ok) continue;
+    ++upper;
+    auto g = [&](int i) {
+      return std::abs(prof[static_cast<std::size_t>(i + 1)] - prof[static_cast<std::size_t>(i - 1)]);
+    };
+    int iOuter = iOuterLo;
+    for (int i = iOuterLo + 1; i <= iOuterHi; ++i)
+      if (g(i) > g(iOuter)) iOuter = i;
+    const int last = iOuter - static_cast<int>(gap / stepR);
+    int best = -1;
+    double bestG = minStrength;
+    for (int i = 2; i <= last; ++i) {
+      const double gi = g(i);
+      if (gi > bestG && gi >= g(i - 1) && gi >= g(i + 1)) {
+        bestG = gi;
+        best = i;
+      }
+    }
+    if (best < 0) continue;
+    const double gm = g(best - 1), g0 = g(best), gp = g(best + 1), den = gm - 2 * g0 + gp;
+    const double off = std::abs(den) > 1e-9 ? std::clamp(0.5 * (gm - gp) / den, -0.5, 0.5) : 0.0;
+    const double rr = r0 + (best + off) * stepR;
+    const double slope = sampleBilinear(f, outer.cx + (rr + 0.5) * ux, outer.cy + (rr + 0.5) * uy) -
+                         sampleBilinear(f, outer.cx + (rr - 0.5) * ux, outer.cy + (rr - 0.5) * uy);
+    if (std::abs(slope) < minStrength) continue;
+    const int s = slope > 0 ? 1 : 0;
+    pts[s].emplace_back(outer.cx + rr * ux, outer.cy + rr * uy);
+    strengths[s].push_back(std::abs(slope));
+  }
+  const int s = pts[1].size() > pts[0].size() ? 1 : 0;
+  if (pts[s].size() < 20 || 3 * pts[s].size() < static_cast<std::size_t>(upper)) return std::nullopt;
+  const DrumGeometry c = fitCircle(pts[s]);
+  if (!c.valid() || std::hypot(c.cx - outer.cx, c.cy - outer.cy) > 0.03 * outer.r || c.r > outer.r - 2.0 ||
+      c.r < outer.r - depth - 1.0)
+    return std::nullopt;
+  // most of the rays' peaks on that circle (not scattered noise or a bed surface)
+  std::size_t on = 0;
+  for (const auto& p : pts[s]) on += std::abs(std::hypot(p.x - c.cx, p.y - c.cy) - c.r) <= 1.0 + detail ? 1 : 0;
+  if (2 * on < pts[s].size()) return std::nullopt;
+  return InnerEdge{c, s, median(strengths[s])};
 }
 
 }  // namespace
@@ -182,17 +268,37 @@ DrumGeometry findDrum(const cv::Mat& gray, const std::string& source) {
     }
   if (s0.size() < 20) return guess;
   const double p0 = percentile(s0, 0.5), p1 = percentile(s1, 0.5);
-  const int sgn = p0 >= p1 ? 0 : 1;  // 0: interior brighter than the wall
-  const double keep = 0.7 * std::max(p0, p1);
+  int sgn = p0 >= p1 ? 0 : 1;  // 0: interior brighter than the wall
+  double keep = 0.7 * std::max(p0, p1);
   std::vector<cv::Point2d> pts;
   for (const auto& e : rayEdges)
     if (e.uy < -0.5 && e.strength[sgn] >= keep)  // first fit: the empty upper arc only
       pts.emplace_back(guess.cx + e.pos[sgn] * e.ux, guess.cy + e.pos[sgn] * e.uy);
-  if (pts.size() < 20) return guess;
-  DrumGeometry fit = fitCircle(pts);
-  if (!fit.valid() || std::hypot(fit.cx - guess.cx, fit.cy - guess.cy) > 0.1 * guess.r ||
-      std::abs(fit.r - guess.r) > 0.2 * guess.r)
+  DrumGeometry fit = pts.size() >= 20 ? fitCircle(pts) : DrumGeometry{};
+  const bool fitted = fit.valid() && std::hypot(fit.cx - guess.cx, fit.cy - guess.cy) <= 0.1 * guess.r &&
+                      std::abs(fit.r - guess.r) <= 0.2 * guess.r;
+  // The wall seen edge-on is a ring with two circular edges. When the empty drum is barely
+  // lighter or darker than the wall, the outer edge (wall to surroundings) is the stronger and
+  // the circle so far lies on it; the inner circle is then a second concentric edge, of either
+  // sign, a rim width inward on the empty upper arc. Where there is none (the usual case: only
+  // the empty drum's gentle shading inward of the rim), nothing changes.
+  // A bed reaching the upper arc can pull the first fit off both edges; the Hough guess is then
+  // the second reference to look inward of, unless it is the outer edge of the fit's own ring
+  // (concentric, a rim width or more outside it: the fit then already holds the inner edge).
+  std::optional<InnerEdge> inner;
+  if (fitted) inner = innerConcentricEdge(f, fit, std::max(p0, p1), detail);
+  const bool fitInsideGuess = fitted && std::hypot(fit.cx - guess.cx, fit.cy - guess.cy) <= 0.03 * guess.r &&
+                              fit.r <= guess.r - innerEdgeGap(detail);
+  const bool sameCircle =
+      fitted && std::hypot(fit.cx - guess.cx, fit.cy - guess.cy) + std::abs(fit.r - guess.r) <= 2.0;
+  if (!inner && !fitInsideGuess && !sameCircle) inner = innerConcentricEdge(f, guess, std::max(p0, p1), detail);
+  if (inner) {
+    fit = inner->circle;
+    sgn = inner->sign;
+    keep = 0.7 * inner->strength;
+  } else if (!fitted) {
     return guess;
+  }
   // Then all the way round, in a narrow band about the last fit (the wall's outer edge and the
   // bed surface lie outside it).
   for (int pass = 0; pass < 2; ++pass) {

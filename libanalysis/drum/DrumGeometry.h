@@ -20,8 +20,10 @@ struct DrumGeometry {
 
 // Finds the inner circle of the drum in a gray frame: a Hough search on a reduced copy gives a
 // first guess, then the rim edge is located along 720 rays and a circle fitted to it with
-// outliers (rays where bed and wall have the same brightness) rejected. Throws InputError
-// (naming `source`) when no circle is found.
+// outliers (rays where bed and wall have the same brightness) rejected. Of the wall ring's two
+// concentric edges the inner one is taken, also where the outer one (wall to surroundings) is
+// the stronger, as when the empty drum is about as dark as the wall. Throws InputError (naming
+// `source`) when no circle is found.
 DrumGeometry findDrum(const cv::Mat& gray, const std::string& source = "<image>");
 
 // Least-squares circle through points (algebraic fit, then iteratively trimmed at 3 MADs).
