@@ -368,8 +368,10 @@ void Simulation::forcesImpl() {
     std::int64_t firstBad = -1;
     auto finish = [&](std::size_t i) {
       Vec3 f = P.force[i], m = P.torque[i];
+      // Buffers of thread s hold entries below reach_[s] only (and this thread's particles all
+      // lie at or above chunk_[s] for s <= t).
       for (std::size_t s = 1; s <= tu; ++s) {
-        if (chunk_[s] <= i && i < reach_[s]) {
+        if (i < reach_[s]) {
           Vec3& bf = bufForce_[s][i];
           Vec3& bm = bufTorque_[s][i];
           f += bf;
