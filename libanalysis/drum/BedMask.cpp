@@ -204,11 +204,7 @@ cv::Mat workingImage(const cv::Mat& gray, const BedModel& m) {
 }
 
 void segmentBed(const cv::Mat& gray, const BedModel& m, BedWorkspace& ws, BitMask& bed) {
-  segmentCrop(cropOf(gray, m), m, ws, bed);
-}
-
-void segmentCrop(const cv::Mat& crop, const BedModel& m, BedWorkspace& ws, BitMask& bed) {
-  workingImageOfCrop(crop, m, ws.work, ws.reduced);
+  workingImageOfCrop(cropOf(gray, m), m, ws.work, ws.reduced);
   const int rows = ws.work.rows, cols = ws.work.cols;
   const BitMask* inside = &m.insideBits;
   if (inside->rows != rows || inside->cols != cols) {  // a model not made by calibrateBed

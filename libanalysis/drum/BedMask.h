@@ -68,9 +68,6 @@ struct BedWorkspace {
 };
 // Same result as segmentBed, packed 64 pixels a word (what the per-frame measurements read).
 void segmentBed(const cv::Mat& gray, const BedModel& model, BedWorkspace& ws, BitMask& bed);
-// The same from the frame's drum crop alone (gray(model.roi), e.g. when only the crop was
-// converted to gray).
-void segmentCrop(const cv::Mat& crop, const BedModel& model, BedWorkspace& ws, BitMask& bed);
 // Same result as segmentBed, written into bed (reused when it already has the working size).
 void segmentBed(const cv::Mat& gray, const BedModel& model, BedWorkspace& ws, cv::Mat& bed);
 

@@ -6,7 +6,6 @@
 #include <deque>
 #include <exception>
 #include <mutex>
-#include <optional>
 #include <thread>
 #include <utility>
 
@@ -86,7 +85,7 @@ class PrefetchedFrames {
           }
           if (first) {
             const std::size_t bytes = std::max<std::size_t>(1, buffer.total() * buffer.elemSize());
-            if (pulled_ < 2) depth_ = std::clamp<std::size_t>(kStartBytes / bytes, kDepth, kStartDepth);
+            depth_ = std::clamp<std::size_t>(kStartBytes / bytes, kDepth, kStartDepth);  // nothing pulled yet
             first = false;
           }
           ready_.push_back(std::move(buffer));
@@ -113,17 +112,6 @@ class PrefetchedFrames {
   std::thread worker_;  // last: starts once everything above exists
 };
 
-// f() with OpenCV's own parallel loops run on the calling thread: OpenCV does not split a loop
-// nested in another one, and a loop over one item runs directly. Finding the drum (Hough
-// circles) gains no time from OpenCV's pool while the decoder, running ahead, keeps the other
-// core busy; on one thread the Hough candidates are also merged in a fixed order.
-template <class F>
-auto onThisThread(F&& f) {
-  std::optional<decltype(f())> out;
-  cv::parallel_for_(cv::Range(0, 1), [&](const cv::Range&) { out = f(); });
-  return *out;
-}
-
 // Streams frames through the analysis; `pull` yields the next frame in 8-bit gray or false.
 DrumAnalysis runAnalysis(const std::function<bool(cv::Mat&)>& pull, long declared, const DrumAnalysisOptions& opt,
                          const std::string& source) {
@@ -145,7 +133,7 @@ DrumAnalysis runAnalysis(const std::function<bool(cv::Mat&)>& pull, long declare
       const cv::Mat& gray = frame;
       a.imageSize = gray.size();
       a.firstFrame = gray.clone();
-      a.drum = opt.drum ? *opt.drum : onThisThread([&] { return findDrum(gray, source); });
+      a.drum = opt.drum ? *opt.drum : findDrum(gray, source);
       if (!a.drum.valid() || !std::isfinite(a.drum.cx) || !std::isfinite(a.drum.cy) || !std::isfinite(a.drum.r))
         throw InputError(source, "drum geometry must have finite centre and a radius > 0");
       if (a.drum.cx + a.drum.r < 0 || a.drum.cy + a.drum.r < 0 || a.drum.cx - a.drum.r > gray.cols ||
@@ -161,9 +149,9 @@ DrumAnalysis runAnalysis(const std::function<bool(cv::Mat&)>& pull, long declare
     } else if (frame.size() != a.imageSize) {
       throw InputError(source, "frame " + std::to_string(a.frames) + " has a different size than frame 0");
     }
-    // A view for this call only: once the frame's buffer goes back to the decoding thread nothing
-    // else may share it, or that thread would have to allocate a new one.
-    segmentCrop(frame(model.roi), model, ws, mask);
+    // No view of the frame outlives this call: once its buffer goes back to the decoding thread
+    // nothing else may share it, or that thread would have to allocate a new one.
+    segmentBed(frame, model, ws, mask);
     occupancy.add(mask);
     FrameMeasurement fm;
     fm.index = a.frames;

@@ -47,6 +47,13 @@ double median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
+// Offset (within half a sample) of the vertex of the parabola through a peak sample g0 and its
+// neighbours gm, gp.
+double peakOffset(double gm, double g0, double gp) {
+  const double den = gm - 2 * g0 + gp;
+  return std::abs(den) > 1e-9 ? std::clamp(0.5 * (gm - gp) / den, -0.5, 0.5) : 0.0;
+}
+
 double sampleBilinear(const cv::Mat& g, double x, double y) {
   const int x0 = static_cast<int>(std::floor(x)), y0 = static_cast<int>(std::floor(y));
   if (x0 < 0 || y0 < 0 || x0 + 1 >= g.cols || y0 + 1 >= g.rows) return -1.0;
@@ -118,8 +125,7 @@ std::optional<InnerEdge> innerConcentricEdge(const cv::Mat& f, const DrumGeometr
       }
     }
     if (best < 0) continue;
-    const double gm = g(best - 1), g0 = g(best), gp = g(best + 1), den = gm - 2 * g0 + gp;
-    const double off = std::abs(den) > 1e-9 ? std::clamp(0.5 * (gm - gp) / den, -0.5, 0.5) : 0.0;
+    const double off = peakOffset(g(best - 1), g(best), g(best + 1));
     const double rr = r0 + (best + off) * stepR;
     const double slope = sampleBilinear(f, outer.cx + (rr + 0.5) * ux, outer.cy + (rr + 0.5) * uy) -
                          sampleBilinear(f, outer.cx + (rr - 0.5) * ux, outer.cy + (rr - 0.5) * uy);
@@ -162,8 +168,9 @@ DrumGeometry fitCircle(const std::vector<cv::Point2d>& points) {
   return c;
 }
 
-DrumGeometry findDrum(const cv::Mat& gray, const std::string& source) {
-  if (gray.empty() || gray.type() != CV_8UC1) throw InputError(source, "empty frame, cannot find the drum");
+namespace {
+
+DrumGeometry searchDrum(const cv::Mat& gray, const std::string& source) {
   // Hough on a copy about 200 px across: the guess only has to fall within the refinement's
   // band (several per cent of the radius), and the search costs about the square of the size.
   const double shrink = std::max(1.0, std::max(gray.cols, gray.rows) / 200.0);
@@ -226,9 +233,7 @@ DrumGeometry findDrum(const cv::Mat& gray, const std::string& source) {
       }
       if (best < 2 || best > m - 3) continue;
       auto gAt = [&](int i) { return sgn == 0 ? -d(i) : d(i); };
-      const double gm = gAt(best - 1), g0 = gAt(best), gp = gAt(best + 1);
-      const double den = gm - 2 * g0 + gp;
-      const double off = std::abs(den) > 1e-9 ? std::clamp(0.5 * (gm - gp) / den, -0.5, 0.5) : 0.0;
+      const double off = peakOffset(gAt(best - 1), gAt(best), gAt(best + 1));
       e.pos[sgn] = r0 - halfBand + (best + off) * stepR;
       e.strength[sgn] = bestG;
     }
@@ -321,6 +326,19 @@ DrumGeometry findDrum(const cv::Mat& gray, const std::string& source) {
     }
   }
   return fit;
+}
+
+}  // namespace
+
+DrumGeometry findDrum(const cv::Mat& gray, const std::string& source) {
+  if (gray.empty() || gray.type() != CV_8UC1) throw InputError(source, "empty frame, cannot find the drum");
+  // OpenCV's own parallel loops run on the calling thread (OpenCV does not split a loop nested in
+  // another, and runs a loop over one item directly): the search gains nothing from OpenCV's pool
+  // while a decoder keeps the other core busy, and on one thread the Hough candidates are merged
+  // in a fixed order, so the circle is the same from run to run.
+  DrumGeometry found;
+  cv::parallel_for_(cv::Range(0, 1), [&](const cv::Range&) { found = searchDrum(gray, source); });
+  return found;
 }
 
 DrumGeometry loadDrumCalibration(const std::filesystem::path& file) {
