@@ -11,7 +11,7 @@ shear_lid.stl:    the lid in its own frame: the annulus z = 0 between RI + gap a
 Every face's normal points into the bulk side (the side the particles are on). Bars are boxes
 of constant tangential width from the inner to the outer radius.
 
-usage: shear_meshes.py OUTDIR [--bars N] [--around N] [--ri M] [--ro M] [--wall-height M]
+usage: shear_meshes.py OUTDIR [--bars N] [--around N] [--facet M] [--ri M] [--ro M] [--wall-height M]
                               [--bar-width M] [--bar-height M] [--gap M] [--open-bars]
 """
 import argparse
@@ -58,9 +58,9 @@ def polar(r, angle, z):
     return (r * math.cos(angle), r * math.sin(angle), z)
 
 
-def annulus(stl, r_in, r_out, z, around, want):
-    """Flat annulus at height z, `around` sectors, one ring of facets per ~6 mm of width."""
-    rings = max(1, round((r_out - r_in) / 0.006))
+def annulus(stl, r_in, r_out, z, around, want, facet):
+    """Flat annulus at height z, `around` sectors, one ring of facets per `facet` of width."""
+    rings = max(1, round((r_out - r_in) / facet))
     for i in range(rings):
         ra = r_in + (r_out - r_in) * i / rings
         rb = r_in + (r_out - r_in) * (i + 1) / rings
@@ -69,9 +69,10 @@ def annulus(stl, r_in, r_out, z, around, want):
             stl.quad(polar(ra, a, z), polar(rb, a, z), polar(rb, b, z), polar(ra, b, z), want)
 
 
-def mantle(stl, radius, z0, z1, around, inward):
-    """Cylinder wall of `radius` from z0 to z1; normals towards the axis when `inward`."""
-    rings = max(1, round((z1 - z0) / 0.006))
+def mantle(stl, radius, z0, z1, around, inward, facet):
+    """Cylinder wall of `radius` from z0 to z1, one ring of facets per `facet` of height;
+    normals towards the axis when `inward`."""
+    rings = max(1, round((z1 - z0) / facet))
     for i in range(rings):
         za = z0 + (z1 - z0) * i / rings
         zb = z0 + (z1 - z0) * (i + 1) / rings
@@ -113,7 +114,9 @@ def main():
     parser = argparse.ArgumentParser(description="STL meshes of the ring shear cell (trough and lid).")
     parser.add_argument("outdir")
     parser.add_argument("--bars", type=int, default=16, help="bars on the floor and on the lid (16)")
-    parser.add_argument("--around", type=int, default=128, help="facets around the circumference (128)")
+    parser.add_argument("--around", type=int, default=64, help="facets around the circumference (64)")
+    parser.add_argument("--facet", type=float, default=0.032,
+                        help="longest radial (floor, lid) or vertical (walls) facet edge [m] (0.032: one ring)")
     parser.add_argument("--ri", type=float, default=0.016, help="inner radius [m] (0.016)")
     parser.add_argument("--ro", type=float, default=0.032, help="outer radius [m] (0.032)")
     parser.add_argument("--wall-height", type=float, default=0.030, help="side wall height [m] (0.030)")
@@ -130,9 +133,9 @@ def main():
     all_faces = {"bottom", "top", "side-", "side+", "inner", "outer"}
 
     trough = StlWriter(os.path.join(a.outdir, "shear_trough.stl"), "shear_trough")
-    annulus(trough, a.ri, a.ro, 0.0, a.around, (0, 0, 1))
-    mantle(trough, a.ri, 0.0, a.wall_height, a.around, inward=False)
-    mantle(trough, a.ro, 0.0, a.wall_height, a.around, inward=True)
+    annulus(trough, a.ri, a.ro, 0.0, a.around, (0, 0, 1), a.facet)
+    mantle(trough, a.ri, 0.0, a.wall_height, a.around, False, a.facet)
+    mantle(trough, a.ro, 0.0, a.wall_height, a.around, True, a.facet)
     faces = all_faces - ({"bottom"} if a.open_bars else set())
     for k in range(a.bars):
         bar(trough, 2 * math.pi * k / a.bars, a.ri, a.ro, half, 0.0, a.bar_height, faces)
@@ -140,7 +143,7 @@ def main():
 
     lid = StlWriter(os.path.join(a.outdir, "shear_lid.stl"), "shear_lid")
     r_in, r_out = a.ri + a.gap, a.ro - a.gap
-    annulus(lid, r_in, r_out, 0.0, a.around, (0, 0, -1))
+    annulus(lid, r_in, r_out, 0.0, a.around, (0, 0, -1), a.facet)
     faces = all_faces - ({"top"} if a.open_bars else set())
     for k in range(a.bars):
         bar(lid, 2 * math.pi * (k + 0.5) / a.bars, r_in, r_out, half, -a.bar_height, 0.0, faces)
