@@ -127,7 +127,7 @@ void writeMetadata(Writer& w, const ShearMetadata& md, const ExportStyle& s, boo
 
 std::string writeShearSeries(const ShearSeries& series, const ExportStyle& s) {
   Writer w(s);
-  writeMetadata(w, series.metadata, s, s.forces);
+  writeMetadata(w, series.metadata, s, s.forces || (s.shearArea && series.metadata.shearArea));
   const bool de = w.german();
   const double tf = s.timeUnit == "min" ? 60.0 : 1.0;
   const double sf = stressFactor(s.stressUnit);

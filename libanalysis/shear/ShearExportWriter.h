@@ -26,6 +26,7 @@ struct ExportStyle {
   bool lidHeight = false;            // a lid height column [mm]
   bool phaseColumn = false;          // the phase label column (when the series has labels)
   bool metadata = true;              // key/value block before the header
+  bool shearArea = false;            // the shear area in the metadata even without force columns
 };
 
 // German RST-CONTROL style: semicolon, decimal comma, Latin-1, CRLF, Pa, lid height.

@@ -91,6 +91,17 @@ void check(bool ok, const std::string& what) {
 }
 }  // namespace
 
+void validate(const PairProperties& p, const std::string& who) {
+  check(std::isfinite(p.restitution) && p.restitution > 0.0 && p.restitution <= 1.0,
+        who + "restitution must lie in (0, 1]");
+  check(std::isfinite(p.staticFriction) && p.staticFriction >= 0.0, who + "static friction must be >= 0");
+  check(std::isfinite(p.dynamicFriction) && p.dynamicFriction >= 0.0, who + "dynamic friction must be >= 0");
+  check(p.dynamicFriction <= p.staticFriction, who + "dynamic friction must not exceed static friction");
+  check(std::isfinite(p.rollingFriction) && p.rollingFriction >= 0.0, who + "rolling friction must be >= 0");
+  check(std::isfinite(p.cohesionEnergyDensity) && p.cohesionEnergyDensity >= 0.0,
+        who + "cohesion energy density must be >= 0 (J/m^3)");
+}
+
 std::vector<PairCoefficients> MaterialTable::resolve() const {
   for (const auto& m : materials_) {
     const std::string who = "material '" + m.name + "': ";
@@ -107,15 +118,7 @@ std::vector<PairCoefficients> MaterialTable::resolve() const {
       const std::string who = "material pair '" + material(a).name + "'-'" + material(b).name + "': ";
       check(hasPair(a, b), who + "no contact properties given");
       const PairProperties& p = pair(a, b);
-      check(std::isfinite(p.restitution) && p.restitution > 0.0 && p.restitution <= 1.0,
-            who + "restitution must lie in (0, 1]");
-      check(std::isfinite(p.staticFriction) && p.staticFriction >= 0.0, who + "static friction must be >= 0");
-      check(std::isfinite(p.dynamicFriction) && p.dynamicFriction >= 0.0, who + "dynamic friction must be >= 0");
-      check(p.dynamicFriction <= p.staticFriction,
-            who + "dynamic friction must not exceed static friction");
-      check(std::isfinite(p.rollingFriction) && p.rollingFriction >= 0.0, who + "rolling friction must be >= 0");
-      check(std::isfinite(p.cohesionEnergyDensity) && p.cohesionEnergyDensity >= 0.0,
-            who + "cohesion energy density must be >= 0 (J/m^3)");
+      validate(p, who);
       out[static_cast<std::size_t>(a) * n + static_cast<std::size_t>(b)] =
           resolvePair(material(a), material(b), p);
     }

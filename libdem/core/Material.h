@@ -27,6 +27,10 @@ struct PairProperties {
   double cohesionEnergyDensity = 0.0;  // J/m^3, simplified JKR (0 = off)
 };
 
+// Throws ParameterError when a value is out of range; messages start with `who` ("drum:
+// particle-particle ").
+void validate(const PairProperties& p, const std::string& who);
+
 // Everything the contact laws need for one material pair, computed once.
 struct PairCoefficients {
   double effectiveYoung = 0.0;  // Y*, eq. 11

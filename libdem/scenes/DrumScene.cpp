@@ -7,6 +7,7 @@
 #include <string>
 
 #include "libdem/core/Errors.h"
+#include "libdem/scenes/SizeClasses.h"
 
 namespace powdertwin::dem {
 
@@ -16,10 +17,7 @@ double drumMeanParticleVolume(const DrumParameters& p) {
     const double d = p.particleDiameter;
     return pi / 6.0 * d * d * d;
   }
-  // Mass fractions at one density are volume fractions; class k has f_k / v_k of the count.
-  double inverse = 0.0;
-  for (const auto& [d, f] : p.sizeClasses) inverse += f / (pi / 6.0 * d * d * d);
-  return 1.0 / inverse;
+  return meanClassVolume(p.sizeClasses);
 }
 
 std::int64_t drumParticleCount(const DrumParameters& p) {
@@ -32,17 +30,6 @@ void need(bool ok, const std::string& what) {
   if (!ok) throw ParameterError("drum: " + what);
 }
 bool positive(double v) { return std::isfinite(v) && v > 0.0; }
-
-void validatePair(const PairProperties& c, const std::string& who) {
-  need(std::isfinite(c.restitution) && c.restitution > 0.0 && c.restitution <= 1.0,
-       who + " restitution must lie in (0, 1]");
-  need(std::isfinite(c.staticFriction) && c.staticFriction >= 0.0, who + " static friction must be >= 0");
-  need(std::isfinite(c.dynamicFriction) && c.dynamicFriction >= 0.0, who + " dynamic friction must be >= 0");
-  need(c.dynamicFriction <= c.staticFriction, who + " dynamic friction must not exceed static friction");
-  need(std::isfinite(c.rollingFriction) && c.rollingFriction >= 0.0, who + " rolling friction must be >= 0");
-  need(std::isfinite(c.cohesionEnergyDensity) && c.cohesionEnergyDensity >= 0.0,
-       who + " cohesion energy density must be >= 0 (J/m^3)");
-}
 
 double largestDiameter(const DrumParameters& p) {
   if (p.sizeClasses.empty()) return p.particleDiameter * (1.0 + p.diameterSpread);
@@ -71,9 +58,9 @@ void validate(const DrumParameters& p) {
   need(positive(p.youngsModulus), "Young's modulus must be positive (Pa)");
   need(std::isfinite(p.poissonRatio) && p.poissonRatio > -1.0 && p.poissonRatio < 0.5,
        "Poisson ratio must lie in (-1, 0.5)");
-  validatePair(p.particle, "particle-particle");
-  validatePair(p.cylinder, "particle-cylinder");
-  validatePair(p.endWalls, "particle-end-wall");
+  validate(p.particle, "drum: particle-particle ");
+  validate(p.cylinder, "drum: particle-cylinder ");
+  validate(p.endWalls, "drum: particle-end-wall ");
   need(std::isfinite(p.fill) && p.fill > 0.0 && p.fill <= 0.9, "fill must lie in (0, 0.9]");
   need(std::isfinite(p.packingFraction) && p.packingFraction > 0.0 && p.packingFraction <= 0.74,
        "packing fraction must lie in (0, 0.74]");
@@ -155,26 +142,7 @@ DrumScene buildDrum(const DrumParameters& p) {
   // Draws from the engine's raw output so the stream is the same on every standard library.
   const auto uniform = [&rng]() { return static_cast<double>(rng() >> 11) * 0x1.0p-53; };
   const double jitter = 0.25 * (spacing - 2.0 * rmax);
-  // A discrete distribution: counts by class from the mass fractions, then the classes shuffled
-  // over the sites (a seeded Fisher-Yates on the raw stream) so the bed starts mixed.
-  std::vector<double> classRadius;
-  if (!p.sizeClasses.empty()) {
-    const double vMean = drumMeanParticleVolume(p);
-    double carried = 0.0;
-    for (const auto& [d, f] : p.sizeClasses) {
-      const double v = std::numbers::pi / 6.0 * d * d * d;
-      const double exact = f * vMean / v * static_cast<double>(n) + carried;
-      const auto count = static_cast<std::int64_t>(std::llround(exact));
-      carried = exact - static_cast<double>(count);
-      for (std::int64_t k = 0; k < count && static_cast<std::int64_t>(classRadius.size()) < n; ++k)
-        classRadius.push_back(0.5 * d);
-    }
-    while (static_cast<std::int64_t>(classRadius.size()) < n) classRadius.push_back(0.5 * p.sizeClasses.back().first);
-    for (std::size_t k = classRadius.size() - 1; k > 0; --k) {
-      const auto j = static_cast<std::size_t>(uniform() * static_cast<double>(k + 1));
-      std::swap(classRadius[k], classRadius[std::min(j, k)]);
-    }
-  }
+  const std::vector<double> classRadius = drawClassRadii(n, p.sizeClasses, uniform);
   for (std::int64_t k = 0; k < n; ++k) {
     const Site& st = sites[static_cast<std::size_t>(k)];
     const double r = classRadius.empty()

@@ -98,6 +98,31 @@ void Simulation::setWallControl(int index, const ForceControl& control) {
   w.control = control;
 }
 
+namespace {
+// Moves a wall's geometry and its motion origin by d (a mesh keeps its frame and only changes pose).
+void shiftGeometry(Wall& w, const Vec3& d) {
+  w.motion.origin += d;
+  std::visit(
+      [&](auto& geo) {
+        using G = std::decay_t<decltype(geo)>;
+        if constexpr (std::is_same_v<G, PlaneWall>) geo.point += d;
+        else if constexpr (std::is_same_v<G, CylinderWall>) geo.axisPoint += d;
+        else geo.pose.shift(d);
+      },
+      w.geometry);
+}
+}  // namespace
+
+void Simulation::shiftWall(int index, const Vec3& d) {
+  if (!d.allFinite()) throw ParameterError("shiftWall: the displacement must be finite");
+  Wall& w = walls_.at(static_cast<std::size_t>(index));
+  shiftGeometry(w, d);
+  resetWallHistory(index);
+  wallSweep_[static_cast<std::size_t>(index)] = -1.0;
+  needRebuild_ = true;
+  ready_ = false;  // forces and loads of the new position before the next step
+}
+
 void Simulation::resetWallHistory(int index) {
   WallContacts& c = wallContacts_.at(static_cast<std::size_t>(index));
   std::fill(c.tangential.begin(), c.tangential.end(), Vec3::Zero());
@@ -642,15 +667,7 @@ void Simulation::moveWalls(double& travel) {
       moved += spin * dt * wallSweep_[k];
     }
     if (k < wallTravel_.size()) travel = std::max(travel, wallTravel_[k] += moved);
-    w.motion.origin += dx;
-    std::visit(
-        [&](auto& geo) {
-          using G = std::decay_t<decltype(geo)>;
-          if constexpr (std::is_same_v<G, PlaneWall>) geo.point += dx;
-          else if constexpr (std::is_same_v<G, CylinderWall>) geo.axisPoint += dx;
-          else geo.pose.shift(dx);
-        },
-        w.geometry);
+    shiftGeometry(w, dx);
   }
 }
 

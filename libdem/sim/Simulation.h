@@ -89,6 +89,10 @@ class Simulation {
   void setWallControl(int index, const ForceControl& control);
   // Forgets the tangential and rolling springs of every particle-wall contact of a wall.
   void resetWallHistory(int index);
+  // Moves a wall by d at once (its geometry and its motion origin), between runs: a lid put
+  // down just above a settled bed. Its contact springs are forgotten and the neighbour search
+  // starts afresh.
+  void shiftWall(int index, const Vec3& d);
   // Live contacts between a particle (by id) and a wall: 0 or 1 for a plane or cylinder, up to
   // kMaxMeshContacts for a mesh (one per face, edge or vertex touched).
   int wallContactCount(int index, std::int64_t id) const;

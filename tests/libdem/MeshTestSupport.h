@@ -1,63 +1,19 @@
 #pragma once
-// Triangle meshes built in code for the mesh-wall tests: quads, closed boxes, an annular floor
-// with radial bars (a ring shear cell's trough and lid in miniature).
+// The mesh-wall tests' ring shear cell in miniature, from the shapes of libdem/walls/MeshShapes.h.
 #include <cmath>
 #include <numbers>
 
 #include "libdem/sim/Simulation.h"
+#include "libdem/walls/MeshShapes.h"
 #include "libdem/walls/TriangleMesh.h"
 
 namespace powdertwin::dem::testing {
 
-// Two triangles a-b-c and a-c-d; the normal (b - a) x (c - a) points to the particles' side.
-inline void addQuad(TriangleMesh& m, const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
-  m.triangles.push_back({a, b, c});
-  m.triangles.push_back({a, c, d});
-}
-
-// A closed box with outward normals (a bar): one-sided facets.
-inline void addBox(TriangleMesh& m, const Vec3& lo, const Vec3& hi) {
-  const auto p = [&](int x, int y, int z) {
-    return Vec3(x ? hi.x() : lo.x(), y ? hi.y() : lo.y(), z ? hi.z() : lo.z());
-  };
-  addQuad(m, p(0, 0, 0), p(0, 1, 0), p(1, 1, 0), p(1, 0, 0));  // bottom, -z
-  addQuad(m, p(0, 0, 1), p(1, 0, 1), p(1, 1, 1), p(0, 1, 1));  // top, +z
-  addQuad(m, p(0, 0, 0), p(1, 0, 0), p(1, 0, 1), p(0, 0, 1));  // -y
-  addQuad(m, p(0, 1, 0), p(0, 1, 1), p(1, 1, 1), p(1, 1, 0));  // +y
-  addQuad(m, p(0, 0, 0), p(0, 0, 1), p(0, 1, 1), p(0, 1, 0));  // -x
-  addQuad(m, p(1, 0, 0), p(1, 1, 0), p(1, 1, 1), p(1, 0, 1));  // +x
-}
-
-// A box-shaped bar turned by angle about +z (through the origin), extending radially from rIn to
-// rOut, width w (tangential), from z0 to z1.
-inline void addRadialBar(TriangleMesh& m, double angle, double rIn, double rOut, double w, double z0, double z1) {
-  TriangleMesh bar;
-  addBox(bar, Vec3(rIn, -0.5 * w, z0), Vec3(rOut, 0.5 * w, z1));
-  const Eigen::Matrix3d rot = Eigen::AngleAxisd(angle, Vec3::UnitZ()).toRotationMatrix();
-  for (Triangle t : bar.triangles) m.triangles.push_back({rot * t.a, rot * t.b, rot * t.c});
-}
-
-// An annulus rIn..rOut in the plane z, `segments` around, normal +z (up) or -z (down).
-inline void addAnnulus(TriangleMesh& m, double rIn, double rOut, double z, int segments, bool up) {
-  for (int k = 0; k < segments; ++k) {
-    const double t0 = 2 * std::numbers::pi * k / segments, t1 = 2 * std::numbers::pi * (k + 1) / segments;
-    const Vec3 a(rIn * std::cos(t0), rIn * std::sin(t0), z), b(rOut * std::cos(t0), rOut * std::sin(t0), z);
-    const Vec3 c(rOut * std::cos(t1), rOut * std::sin(t1), z), d(rIn * std::cos(t1), rIn * std::sin(t1), z);
-    if (up) addQuad(m, a, b, c, d);
-    else addQuad(m, a, d, c, b);
-  }
-}
-
-// A faceted cylinder of radius r from z0 to z1, normals towards the axis (inward) or away.
-inline void addTube(TriangleMesh& m, double r, double z0, double z1, int segments, bool inward) {
-  for (int k = 0; k < segments; ++k) {
-    const double t0 = 2 * std::numbers::pi * k / segments, t1 = 2 * std::numbers::pi * (k + 1) / segments;
-    const Vec3 a(r * std::cos(t0), r * std::sin(t0), z0), b(r * std::cos(t1), r * std::sin(t1), z0);
-    const Vec3 c(r * std::cos(t1), r * std::sin(t1), z1), d(r * std::cos(t0), r * std::sin(t0), z1);
-    if (inward) addQuad(m, a, d, c, b);
-    else addQuad(m, a, b, c, d);
-  }
-}
+using dem::addAnnulus;
+using dem::addBox;
+using dem::addQuad;
+using dem::addRadialBar;
+using dem::addTube;
 
 // A ring shear cell in miniature, axis +z: a trough (annular floor between radii rIn and rOut,
 // inner and outer walls, `bars` radial bars on the floor) as one mesh, and a lid (an annulus

@@ -4,20 +4,30 @@
 // that to exit 2, any other exception to exit 1.
 #include <CLI/CLI.hpp>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
+
+namespace powdertwin::shear {
+struct EvaluatedLocus;
+}
 
 namespace powdertwin::cli {
 
 void addShearCommands(CLI::App& app);  // ShearCommand.cpp
 void addDrumCommands(CLI::App& app);   // DrumCommand.cpp
 void addSimCommands(CLI::App& app);    // SimCommand.cpp
+void addSimShearCommand(CLI::App& simGroup);  // SimShearCommand.cpp, under `sim`
 void addBenchCommands(CLI::App& app);  // BenchCommand.cpp
 void addParamsCommands(CLI::App& app); // ParamsCommand.cpp
 void addCalibrateCommands(CLI::App& app);  // CalibrateCommand.cpp
+void addDiagnoseCommands(CLI::App& app);   // DiagnoseCommand.cpp
 
 // Shear exports named on a command line: folders stand for the exports they hold, in name
 // order; documentation files a glob brings along are skipped with a note (ShearCommand.cpp).
 std::vector<std::filesystem::path> expandShearInputs(const std::vector<std::string>& inputs);
+
+// One evaluated locus as `shear analyze --json` prints it (ShearCommand.cpp).
+nlohmann::json locusJson(const shear::EvaluatedLocus& locus);
 
 }  // namespace powdertwin::cli

@@ -110,6 +110,81 @@ json preshearSteadyJson(const ShearPoints& p) {
   return tested ? json(p.unsteadyPreshears() == 0) : json(nullptr);
 }
 
+}  // namespace
+
+json locusJson(const EvaluatedLocus& l) {
+  const auto& r = l.result;
+  json points = json::array(), steady = json::array(), pre = json::array(), friction = json::array();
+  for (const auto& p : r.points.points) {
+    points.push_back({p.sigma, p.tauPeak});
+    if (p.hasSteady) steady.push_back({p.sigma, p.tauSteady});
+  }
+  for (const auto& p : r.points.preshears) pre.push_back({p.sigma, p.tau});
+  json checks = json::array(), shears = json::array(), measured = json::array();
+  for (std::size_t k = 0; k < r.points.preshears.size(); ++k) {
+    const SteadyStateCheck c = k < r.points.preshearChecks.size() ? r.points.preshearChecks[k] : SteadyStateCheck{};
+    checks.push_back({{"sigma", r.points.preshears[k].sigma},
+                      {"tau", r.points.preshears[k].tau},
+                      {"time", k < r.points.preshearTimes.size() ? num(r.points.preshearTimes[k]) : json(nullptr)},
+                      {"steady_state", steadyJson(c)}});
+  }
+  for (std::size_t k = 0; k < r.points.points.size(); ++k) {
+    const auto& p = r.points.points[k];
+    shears.push_back({{"sigma", p.sigma},
+                      {"tau_peak", p.tauPeak},
+                      {"time_peak", num(p.timePeak)},
+                      {"tau_steady", p.hasSteady ? num(p.tauSteady) : json(nullptr)},
+                      {"steady_state", steadyJson(p.steadyCheck)},
+                      {"preshear", {p.preshear.sigma, p.preshear.tau}},
+                      {"scale_factor", k < r.scaleFactors.size() ? num(r.scaleFactors[k]) : json(nullptr)}});
+  }
+  for (const auto& p : r.measured.points) measured.push_back({p.sigma, p.tauPeak});
+  for (const auto& f : r.friction.points)
+    friction.push_back({{"sigma", f.sigma}, {"static", num(f.staticCoefficient)}, {"dynamic", num(f.dynamicCoefficient)}});
+  return {{"file", l.source},
+         {"sample", l.sample},
+         {"locus", l.index + 1},
+         {"nominal_sigma_pre", l.nominalPreshear},
+         {"sigma_pre", r.points.preshear.sigma},
+         {"tau_pre", r.points.preshear.tau},
+         {"preshear_points", pre},
+         {"points", points},
+         {"steady_points", steady},
+         {"valid", r.valid()},
+         {"problem", r.valid() ? json(nullptr) : json(r.problem)},
+         {"sigma1", num(r.sigma1)},
+         {"sigma2", num(r.sigma2)},
+         {"sigma_c", num(r.sigmaC)},
+         {"ffc", num(r.ffc)},
+         {"ffc_class", r.valid() ? json(flowabilityClassName(r.ffcClass)) : json(nullptr)},
+         {"phi_e_deg", num(r.phiE * kDeg)},
+         {"phi_lin_deg", num(r.phiLin * kDeg)},
+         {"phi_sf_deg", num(r.phiSf * kDeg)},
+         {"tau_c", num(r.tauC)},
+         {"sigma_t", num(r.sigmaT)},
+         {"r_squared", num(r.locus.rSquared)},
+         {"tau_c_std_error", num(r.locus.interceptError)},
+         {"phi_lin_std_error_deg", num(r.locus.slopeError / (1 + r.locus.slope * r.locus.slope) * kDeg)},
+         {"cohesionless", r.cohesionless},
+         {"preshear_steady_state", preshearSteadyJson(r.points)},
+         {"preshear_checks", checks},
+         {"shear_points", shears},
+         {"measured_points", measured},
+         {"preshear_scaled", r.preshearScaled},
+         {"preshear_above_locus", num(r.preshearAboveLocus)},
+         {"preshear_above_locus_tolerance", num(r.aboveLocusTolerance)},
+         {"warnings", r.warnings},
+         {"friction",
+          {{"static_mean", num(r.friction.staticMean)},
+           {"dynamic_mean", num(r.friction.dynamicMean)},
+           {"preshear", num(r.friction.preshear)},
+           {"static_locus_slope", num(r.locus.slope)},
+           {"dynamic_locus_slope", r.steadyLocus ? num(r.steadyLocus->slope) : json(nullptr)},
+           {"points", friction}}}};
+}
+
+namespace {
+
 json toJson(const Analysis& a, const std::vector<RepeatSummary>& repeats, const std::vector<FlowFunction>& flow,
             const ReadFlags& read, const EvaluationOptions& evaluation) {
   json out;
@@ -136,77 +211,7 @@ json toJson(const Analysis& a, const std::vector<RepeatSummary>& repeats, const 
   }
   out["files"] = files;
   json loci = json::array();
-  for (const auto& l : a.loci) {
-    const auto& r = l.result;
-    json points = json::array(), steady = json::array(), pre = json::array(), friction = json::array();
-    for (const auto& p : r.points.points) {
-      points.push_back({p.sigma, p.tauPeak});
-      if (p.hasSteady) steady.push_back({p.sigma, p.tauSteady});
-    }
-    for (const auto& p : r.points.preshears) pre.push_back({p.sigma, p.tau});
-    json checks = json::array(), shears = json::array(), measured = json::array();
-    for (std::size_t k = 0; k < r.points.preshears.size(); ++k) {
-      const SteadyStateCheck c = k < r.points.preshearChecks.size() ? r.points.preshearChecks[k] : SteadyStateCheck{};
-      checks.push_back({{"sigma", r.points.preshears[k].sigma},
-                        {"tau", r.points.preshears[k].tau},
-                        {"time", k < r.points.preshearTimes.size() ? num(r.points.preshearTimes[k]) : json(nullptr)},
-                        {"steady_state", steadyJson(c)}});
-    }
-    for (std::size_t k = 0; k < r.points.points.size(); ++k) {
-      const auto& p = r.points.points[k];
-      shears.push_back({{"sigma", p.sigma},
-                        {"tau_peak", p.tauPeak},
-                        {"time_peak", num(p.timePeak)},
-                        {"tau_steady", p.hasSteady ? num(p.tauSteady) : json(nullptr)},
-                        {"steady_state", steadyJson(p.steadyCheck)},
-                        {"preshear", {p.preshear.sigma, p.preshear.tau}},
-                        {"scale_factor", k < r.scaleFactors.size() ? num(r.scaleFactors[k]) : json(nullptr)}});
-    }
-    for (const auto& p : r.measured.points) measured.push_back({p.sigma, p.tauPeak});
-    for (const auto& f : r.friction.points)
-      friction.push_back({{"sigma", f.sigma}, {"static", num(f.staticCoefficient)}, {"dynamic", num(f.dynamicCoefficient)}});
-    json j{{"file", l.source},
-           {"sample", l.sample},
-           {"locus", l.index + 1},
-           {"nominal_sigma_pre", l.nominalPreshear},
-           {"sigma_pre", r.points.preshear.sigma},
-           {"tau_pre", r.points.preshear.tau},
-           {"preshear_points", pre},
-           {"points", points},
-           {"steady_points", steady},
-           {"valid", r.valid()},
-           {"problem", r.valid() ? json(nullptr) : json(r.problem)},
-           {"sigma1", num(r.sigma1)},
-           {"sigma2", num(r.sigma2)},
-           {"sigma_c", num(r.sigmaC)},
-           {"ffc", num(r.ffc)},
-           {"ffc_class", r.valid() ? json(flowabilityClassName(r.ffcClass)) : json(nullptr)},
-           {"phi_e_deg", num(r.phiE * kDeg)},
-           {"phi_lin_deg", num(r.phiLin * kDeg)},
-           {"phi_sf_deg", num(r.phiSf * kDeg)},
-           {"tau_c", num(r.tauC)},
-           {"sigma_t", num(r.sigmaT)},
-           {"r_squared", num(r.locus.rSquared)},
-           {"tau_c_std_error", num(r.locus.interceptError)},
-           {"phi_lin_std_error_deg", num(r.locus.slopeError / (1 + r.locus.slope * r.locus.slope) * kDeg)},
-           {"cohesionless", r.cohesionless},
-           {"preshear_steady_state", preshearSteadyJson(r.points)},
-           {"preshear_checks", checks},
-           {"shear_points", shears},
-           {"measured_points", measured},
-           {"preshear_scaled", r.preshearScaled},
-           {"preshear_above_locus", num(r.preshearAboveLocus)},
-           {"preshear_above_locus_tolerance", num(r.aboveLocusTolerance)},
-           {"warnings", r.warnings},
-           {"friction",
-            {{"static_mean", num(r.friction.staticMean)},
-             {"dynamic_mean", num(r.friction.dynamicMean)},
-             {"preshear", num(r.friction.preshear)},
-             {"static_locus_slope", num(r.locus.slope)},
-             {"dynamic_locus_slope", r.steadyLocus ? num(r.steadyLocus->slope) : json(nullptr)},
-             {"points", friction}}}};
-    loci.push_back(j);
-  }
+  for (const auto& l : a.loci) loci.push_back(locusJson(l));
   out["loci"] = loci;
   json rep = json::array(), fric = json::array();
   for (const auto& s : repeats) {

@@ -254,6 +254,7 @@ void addSimCommands(CLI::App& app) {
       throw InputError("parameters", e.what());
     }
   });
+  addSimShearCommand(*group);
 }
 
 }  // namespace powdertwin::cli

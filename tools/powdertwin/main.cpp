@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   powdertwin::cli::addBenchCommands(app);
   powdertwin::cli::addParamsCommands(app);
   powdertwin::cli::addCalibrateCommands(app);
+  powdertwin::cli::addDiagnoseCommands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,0 +1,99 @@
+// powdertwin sim shear from the outside: the export that shear analyze reads, the JSON, the
+// trajectory, and bad input refused with exit 2 and the parameter named.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Result {
+  int code;
+  std::string out;
+};
+
+Result run(const std::string& args, bool withStderr = true) {
+  const std::string cmd = std::string(POWDERTWIN_CLI) + " " + args + (withStderr ? " 2>&1" : " 2>/dev/null");
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf{};
+  while (p && fgets(buf.data(), buf.size(), p)) out += buf.data();
+  const int status = p ? pclose(p) : -1;
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+fs::path scratch(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("powdertwin-cli-simshear-" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+// A small cell on a short protocol (two shear points): about ten seconds.
+const std::string kSmall =
+    "--inner-radius 0.010 --outer-radius 0.020 --wall-height 0.024 --floor-bars 8 --lid-bars 8 --bar-height 0.002 "
+    "--particles 1000 --sigma-pre 3000 --fractions 0.4,0.8 --shear-speed 0.8 --preshear-max 0.6 --shear-max 0.5 "
+    "--threads 2 --quiet";
+
+}  // namespace
+
+TEST(SimShearCli, ExportIsReadByShearAnalyzeAndJsonNamesTheRun) {
+  const fs::path dir = scratch("ok");
+  const Result a = run("sim shear " + kSmall + " --seed 7 --static-friction 0.5 --export " + (dir / "twin.txt").string() +
+                           " --out " + (dir / "run.h5").string() + " --frame-interval 0.2 --json",
+                       false);
+  ASSERT_EQ(a.code, 0) << a.out;
+  const auto j = nlohmann::json::parse(a.out);
+  EXPECT_EQ(j["particles"], 1000);
+  EXPECT_EQ(j["parameters"]["seed"], 7);
+  EXPECT_EQ(j["parameters"]["parameter_set"]["contacts"]["particle_particle"]["static_friction"], 0.5);
+  EXPECT_EQ(j["parameters"]["setup"]["fractions"], nlohmann::json::array({0.4, 0.8}));
+  EXPECT_EQ(j["preshears"].size(), 3u);
+  ASSERT_EQ(j["loci"].size(), 1u);
+  EXPECT_EQ(j["loci"][0]["points"].size(), 2u);
+  EXPECT_GT(j["samples"].get<int>(), 50);
+  EXPECT_NEAR(j["shear_area"].get<double>(), 3.14159265 * (0.02 * 0.02 - 0.01 * 0.01), 1e-9);
+  EXPECT_TRUE(fs::exists(dir / "run.h5"));
+  EXPECT_TRUE(fs::exists(dir / "run.xdmf"));
+  EXPECT_GT(j["trajectory_frames"].get<int>(), 3);
+
+  // The measurement's evaluation reads the twin's export to the same points.
+  const Result b = run("shear analyze --json " + (dir / "twin.txt").string(), false);
+  ASSERT_EQ(b.code, 0) << b.out;
+  const auto k = nlohmann::json::parse(b.out);
+  EXPECT_EQ(k["files"][0]["kind"], "time_series");
+  ASSERT_EQ(k["loci"].size(), 1u);
+  ASSERT_EQ(k["loci"][0]["points"].size(), 2u);
+  for (int p = 0; p < 2; ++p)
+    for (int c = 0; c < 2; ++c)
+      EXPECT_NEAR(k["loci"][0]["points"][p][c].get<double>(), j["loci"][0]["points"][p][c].get<double>(), 1.0);
+}
+
+TEST(SimShearCli, BadInputIsRefusedNamingTheParameter) {
+  const Result fraction = run("sim shear " + kSmall + " --fractions 0.5,1.5 --json");
+  EXPECT_EQ(fraction.code, 2) << fraction.out;
+  EXPECT_NE(fraction.out.find("fraction"), std::string::npos) << fraction.out;
+  const Result dt = run("sim shear " + kSmall + " --dt 0.001 --json");
+  EXPECT_EQ(dt.code, 2) << dt.out;
+  EXPECT_NE(dt.out.find("time step"), std::string::npos) << dt.out;
+  const Result radii = run("sim shear " + kSmall + " --outer-radius 0.005 --json");
+  EXPECT_EQ(radii.code, 2) << radii.out;
+  EXPECT_NE(radii.out.find("outer radius"), std::string::npos) << radii.out;
+  const Result nothing = run("sim shear " + kSmall);
+  EXPECT_EQ(nothing.code, 2) << nothing.out;
+  EXPECT_NE(nothing.out.find("nothing to write"), std::string::npos) << nothing.out;
+  const Result help = run("sim shear --help");
+  EXPECT_EQ(help.code, 0);
+  for (const char* flag : {"--inner-radius", "--outer-radius", "--floor-bars", "--lid-bars", "--bar-height", "--bar-width",
+                           "--particles", "--diameters", "--density", "--youngs-modulus", "--poisson-ratio",
+                           "--restitution", "--static-friction", "--dynamic-friction", "--wall-friction",
+                           "--rolling-friction", "--rolling-model", "--cohesion", "--shear-speed", "--seed", "--threads",
+                           "--params", "--quiet", "--json", "--sigma-pre", "--fractions", "--export", "--out"})
+    EXPECT_NE(help.out.find(flag), std::string::npos) << flag;
+}

@@ -1,0 +1,138 @@
+// powdertwin diagnose CONFIG.json: the closed loop. The measured conditions are simulated with
+// the starting model, the residual is traced to the effect the model lacks (or to none), that
+// effect is calibrated in, and the error before and after is reported per condition.
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "libanalysis/calibration/CalibrationConfig.h"
+#include "libanalysis/common/InputError.h"
+#include "libanalysis/diagnosis/Diagnosis.h"
+#include "libanalysis/params/ParameterSetJson.h"
+#include "libdem/io/AtomicFile.h"
+#include "powdertwin/Version.h"
+#include "tools/powdertwin/Commands.h"
+
+namespace powdertwin::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+std::atomic<bool> gDiagnoseStop{false};
+extern "C" void onDiagnoseStop(int) { gDiagnoseStop.store(true); }
+
+struct DiagnoseFlags {
+  std::string config, out;
+  std::vector<std::string> effects;
+  bool json = false, quiet = false;
+  int parallel = 0;
+};
+
+void printReport(const diagnosis::DiagnosisResult& r) {
+  std::printf("residual of the starting model (simulated - measured, in units of the measurement noise):\n");
+  for (const auto& f : r.residual)
+    std::printf("  %-18s %-14s measured %9.4f  simulated %9.4f  noise %7.4f  z %+6.1f\n", f.condition.c_str(),
+                f.name.c_str(), f.measured, f.simulated, f.noise, f.z());
+  std::printf("objective: %.3g at the start, %d observations, within the noise below %.3g\n", r.startObjective,
+              r.observations, r.noiseBand);
+  std::printf("candidates (objective after calibrating each; share of the residual removed):\n");
+  const auto row = [](const diagnosis::CandidateScore& c) {
+    std::printf("  %-22s objective %9.3g  removed %5.1f %%", c.effect.c_str(), c.objective, 100.0 * c.removed);
+    for (const auto& e : c.estimates)
+      std::printf("  %s %.4g [%.4g, %.4g]", e.name.c_str(), e.value, e.low, e.high);
+    std::printf("\n");
+  };
+  row(r.existing);
+  for (const auto& c : r.candidates) row(c);
+  std::printf("effect: %s\n  %s\n", r.effect.c_str(), r.verdict.c_str());
+  std::printf("centroid deviation per condition (%% of the drum radius; x, y), before -> after:\n");
+  for (const auto& e : r.perCondition)
+    std::printf("  %-18s %6.1f rpm   x %6.2f -> %6.2f   y %6.2f -> %6.2f   angle %+5.1f -> %+5.1f deg\n",
+                e.label.c_str(), e.speed, e.dxBefore, e.dxAfter, e.dyBefore, e.dyAfter, e.angleBefore, e.angleAfter);
+  std::printf("error (RMS centroid shift, %% of R): %.2f before, %.2f after\n", r.errorBefore, r.errorAfter);
+  std::printf("%d simulations in %.1f s\n", r.simulations, r.wallSeconds);
+}
+
+void runDiagnose(const DiagnoseFlags& f) {
+  calibration::CalibrationConfig config = calibration::readCalibrationConfig(f.config, false);
+  if (f.parallel > 0) config.parallel = f.parallel;
+  const fs::path out = f.out.empty() ? fs::path(f.config).parent_path() / "diagnosis" : fs::path(f.out);
+  if (!f.quiet && !f.json)
+    std::fprintf(stderr, "analysing %zu measurement(s)...\n", config.videos.size() + config.exports.size());
+  calibration::CalibrationProblem problem;
+  try {
+    problem = calibration::problemOf(config);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(f.config, e.what());
+  }
+  diagnosis::DiagnosisOptions options;
+  options.parallel = config.parallel;
+  options.cancel = &gDiagnoseStop;
+  for (const auto& name : f.effects) {
+    if (!diagnosis::findEffect(name)) {
+      std::string names;
+      for (const auto& e : diagnosis::effectLibrary()) names += (names.empty() ? "" : ", ") + e.name;
+      throw InputError("--effects", "unknown effect '" + name + "' (the library has: " + names + ")");
+    }
+  }
+  options.effects = f.effects;
+  if (!f.quiet) options.log = [](const std::string& s) { std::fprintf(stderr, "%s\n", s.c_str()); };
+  fs::create_directories(out);
+  std::signal(SIGINT, onDiagnoseStop);
+  std::signal(SIGTERM, onDiagnoseStop);
+  diagnosis::DiagnosisResult r = diagnosis::diagnose(problem, options);
+  if (r.cancelled) throw std::runtime_error("interrupted: nothing written");
+
+  r.parameters.name = (config.start.name.empty() ? std::string("diagnosed") : config.start.name + ", diagnosed");
+  auto& prov = r.parameters.provenance;
+  prov.measurements.clear();
+  for (const auto& v : config.videos) prov.measurements.push_back(v.file.string());
+  for (const auto& e : config.exports) prov.measurements.push_back(e.string());
+  prov.objective = "diagnose " + fs::path(f.config).filename().string() + ": effect " + r.effect;
+  prov.program = std::string(kProgramName) + " " + kVersion;
+  prov.seed = config.drum.seed;
+  {
+    const std::time_t t = std::time(nullptr);
+    char buf[32];
+    std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
+    prov.date = buf;
+  }
+  json result = diagnosis::toJson(r);
+  result["config"] = f.config;
+  result["out"] = out.string();
+  params::writeParameterSet(out / "diagnosed.json", r.parameters);
+  writeTextAtomically(out / "diagnosis.json", result.dump(2) + "\n");
+  if (f.json) {
+    std::cout << result.dump(2) << "\n";
+  } else {
+    printReport(r);
+    std::printf("wrote %s, %s\n", (out / "diagnosed.json").c_str(), (out / "diagnosis.json").c_str());
+  }
+}
+
+}  // namespace
+
+void addDiagnoseCommands(CLI::App& app) {
+  auto f = std::make_shared<DiagnoseFlags>();
+  auto* cmd = app.add_subcommand("diagnose",
+                                 "Trace the residual between measurements and the model to a missing effect, add it, "
+                                 "report the error before and after");
+  cmd->add_option("config", f->config, "config CONFIG.json, the format of calibrate (docs/diagnosis.md)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--out", f->out, "folder for the results (default: diagnosis/ beside the config)");
+  cmd->add_option("--effects", f->effects, "only these effects of the library (default: all)")->delimiter(',');
+  cmd->add_option("--parallel", f->parallel, "simulations at once (default: the config's, else one per core)");
+  cmd->add_flag("--json", f->json, "print the result as JSON");
+  cmd->add_flag("--quiet", f->quiet, "no progress lines");
+  cmd->callback([f] { runDiagnose(*f); });
+}
+
+}  // namespace powdertwin::cli
