@@ -43,6 +43,12 @@ powdertwin_test_suite(calibration libanalysis/calibration LIBS powdertwin_analys
 powdertwin_test_suite(cli tools LIBS powdertwin_analysis)
 powdertwin_test_suite(gui gui LIBS powdertwin_gui_app Qt6::Test
                       ENV "QT_QPA_PLATFORM=offscreen")  # screenshots go to build/screenshots
+# The desktop program refuses a view that does not exist (exit 2, the views named).
+add_test(NAME gui.UnknownTabIsRefused
+         COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:powdertwin-gui> "-DARGS=--tab nosuch"
+                 -DEXPECT_CODE=2 "-DEXPECT_TEXT=--tab nosuch: no such view (the views are: shear, drum, simulation)"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/ExpectExit.cmake)
+set_tests_properties(gui.UnknownTabIsRefused PROPERTIES LABELS gui ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 # Cross-checks against the reference engines (LIGGGHTS, LAMMPS) run inside the tests. LIGGGHTS
 # settles one bed first (a ctest fixture); each case that turns it is a test process of its own,
 # so ctest runs them side by side (each engine on one thread). A high cost starts them early.
@@ -57,7 +63,9 @@ foreach(_case SettledPackingAndCoordinationAgreeWithin2Percent At44Rpm At98Rpm A
                        LABELS reference FIXTURES_REQUIRED liggghts_bed TIMEOUT 1800 COST 10000)
 endforeach()
 # Every other test of the suite (none needs the bed), in one process.
-add_test(NAME reference.others COMMAND test_reference --gtest_filter=-LiggghtsBed.*:DrumVsLiggghts.*)
+add_test(NAME reference.ShearCellVsLiggghts COMMAND test_reference --gtest_filter=ShearCellVsLiggghts.*)
+set_tests_properties(reference.ShearCellVsLiggghts PROPERTIES LABELS reference TIMEOUT 1200 COST 15000)
+add_test(NAME reference.others COMMAND test_reference --gtest_filter=-LiggghtsBed.*:DrumVsLiggghts.*:ShearCellVsLiggghts.*)
 set_tests_properties(reference.others PROPERTIES LABELS reference TIMEOUT 1200 COST 10000)
 # The installed package: another CMake project finds it and links both libraries.
 add_test(NAME package.find_package

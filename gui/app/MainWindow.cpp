@@ -83,6 +83,12 @@ View* MainWindow::view(const QString& key) const {
   return nullptr;
 }
 
+QStringList MainWindow::viewKeys() const {
+  QStringList keys;
+  for (View* v : views_) keys << v->key();
+  return keys;
+}
+
 bool MainWindow::showView(const QString& key) {
   View* v = view(key);
   if (v) tabs_->setCurrentWidget(v);

@@ -32,6 +32,8 @@ class MainWindow : public QMainWindow {
   View* view(const QString& key) const;
   // Brings the view with this key to the front; false when there is none.
   bool showView(const QString& key);
+  // The keys of the views there are, in tab order (--tab takes one of them).
+  QStringList viewKeys() const;
   BackgroundTask& task() { return *task_; }
 
   // Routes each path to the view that opens it; project files load the project.

@@ -28,7 +28,7 @@ int main(int argc, char** argv) {
   const QCommandLineOption screenshot(
       "screenshot", "Open the files, wait until they are evaluated, save the window as PNG and quit "
                     "(exit 2 when a file could not be opened).", "PNG");
-  const QCommandLineOption tab("tab", "Show this view first: shear, drum or simulation.", "VIEW");
+  const QCommandLineOption tab("tab", "Show this view first: shear, drum or simulation (an unknown view exits 2).", "VIEW");
   parser.addOption(screenshot);
   parser.addOption(tab);
   parser.addPositionalArgument("files", "Shear-test exports, drum videos/images or a .ptproj project to open.",
@@ -37,9 +37,16 @@ int main(int argc, char** argv) {
 
   auto* window = powdertwin::gui::createMainWindow();
   window->setAttribute(Qt::WA_DeleteOnClose);
-  window->show();
   const QStringList files = parser.positionalArguments();
   const QString view = parser.value(tab);
+  // An unknown view is bad input, never silently the default one.
+  if (!view.isEmpty() && !window->viewKeys().contains(view)) {
+    std::fprintf(stderr, "powdertwin-gui: error: --tab %s: no such view (the views are: %s)\n", qPrintable(view),
+                 qPrintable(window->viewKeys().join(", ")));
+    delete window;
+    return 2;
+  }
+  window->show();
   const QString shot = parser.value(screenshot);
   QTimer::singleShot(0, window, [window, files, view, shot] {
     if (!files.isEmpty()) window->openPaths(files);

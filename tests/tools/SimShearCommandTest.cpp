@@ -82,7 +82,9 @@ TEST(SimShearCli, BadInputIsRefusedNamingTheParameter) {
   const Result dt = run("sim shear " + kSmall + " --dt 0.001 --json");
   EXPECT_EQ(dt.code, 2) << dt.out;
   EXPECT_NE(dt.out.find("time step"), std::string::npos) << dt.out;
-  const Result radii = run("sim shear " + kSmall + " --outer-radius 0.005 --json");
+  std::string crossed = kSmall;
+  crossed.replace(crossed.find("--outer-radius 0.020"), 20, "--outer-radius 0.005");
+  const Result radii = run("sim shear " + crossed + " --json");
   EXPECT_EQ(radii.code, 2) << radii.out;
   EXPECT_NE(radii.out.find("outer radius"), std::string::npos) << radii.out;
   const Result nothing = run("sim shear " + kSmall);

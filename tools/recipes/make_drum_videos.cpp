@@ -16,6 +16,7 @@
 
 #include "libanalysis/common/InputError.h"
 #include "libanalysis/drum/DrumCamera.h"
+#include "libanalysis/export/EngineDump.h"
 
 namespace fs = std::filesystem;
 using powdertwin::InputError;
@@ -24,48 +25,15 @@ using powdertwin::drum::DrumParticle;
 
 namespace {
 
-// All snapshots of a LAMMPS/LIGGGHTS text dump.
+// All snapshots of a LAMMPS/LIGGGHTS text dump, as the camera's particles.
 std::vector<std::vector<DrumParticle>> readDump(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, "cannot open dump file");
   std::vector<std::vector<DrumParticle>> snaps;
-  std::string line;
-  std::size_t lineNo = 0;
-  auto next = [&]() {
-    if (!std::getline(in, line)) throw InputError(path, lineNo + 1, 0, "dump ends inside a snapshot");
-    ++lineNo;
-    return line;
-  };
-  while (std::getline(in, line)) {
-    ++lineNo;
-    if (line.rfind("ITEM: NUMBER OF ATOMS", 0) == 0) {
-      const std::string nline = next();
-      const long n = std::strtol(nline.c_str(), nullptr, 10);
-      if (n <= 0 || n > 100000000) throw InputError(path, lineNo, 1, "expected a positive atom count");
-      // box bounds: 4 lines, then ITEM: ATOMS header
-      std::string header;
-      do header = next();
-      while (header.rfind("ITEM: ATOMS", 0) != 0);
-      std::istringstream hs(header.substr(11));
-      std::map<std::string, int> col;
-      std::string name;
-      for (int i = 0; hs >> name; ++i) col[name] = i;
-      for (const char* need : {"x", "y", "z", "radius"})
-        if (!col.count(need)) throw InputError(path, lineNo, 1, std::string("ATOMS header lacks column ") + need);
-      std::vector<DrumParticle> snap;
-      snap.reserve(static_cast<std::size_t>(n));
-      std::vector<double> v(col.size());
-      for (long i = 0; i < n; ++i) {
-        std::istringstream ls(next());
-        for (auto& x : v)
-          if (!(ls >> x)) throw InputError(path, lineNo, 1, "atom line with too few numbers");
-        snap.push_back({v[static_cast<std::size_t>(col["x"])], v[static_cast<std::size_t>(col["y"])],
-                        v[static_cast<std::size_t>(col["z"])], v[static_cast<std::size_t>(col["radius"])]});
-      }
-      snaps.push_back(std::move(snap));
-    }
-  }
-  if (snaps.empty()) throw InputError(path, "no snapshot in dump");
+  powdertwin::exchange::readEngineDump(path, [&](const powdertwin::exchange::DumpSnapshot& s) {
+    std::vector<DrumParticle> snap;
+    snap.reserve(s.atoms.size());
+    for (const auto& a : s.atoms) snap.push_back({a.x, a.y, a.z, a.radius});
+    snaps.push_back(std::move(snap));
+  });
   return snaps;
 }
 

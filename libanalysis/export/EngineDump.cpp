@@ -1,0 +1,131 @@
+#include "libanalysis/export/EngineDump.h"
+
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <istream>
+#include <map>
+#include <sstream>
+
+#include "libanalysis/common/InputError.h"
+
+namespace powdertwin::exchange {
+
+namespace {
+
+class LineReader {
+ public:
+  LineReader(std::istream& in, std::string source) : in_(in), source_(std::move(source)) {}
+  bool next(std::string& line) {
+    if (!std::getline(in_, line)) return false;
+    ++line_;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    return true;
+  }
+  std::string need(const char* what) {
+    std::string line;
+    if (!next(line)) fail(line_ + 1, std::string("the dump ends where ") + what + " was expected (truncated?)");
+    return line;
+  }
+  [[noreturn]] void fail(std::size_t line, const std::string& what) const { throw InputError(source_, line, 0, what); }
+  std::size_t line() const { return line_; }
+
+ private:
+  std::istream& in_;
+  std::string source_;
+  std::size_t line_ = 0;
+};
+
+bool number(const std::string& token, double& out) {
+  const char* b = token.data();
+  const char* e = b + token.size();
+  auto [p, ec] = std::from_chars(b, e, out);
+  return ec == std::errc() && p == e && std::isfinite(out);
+}
+
+std::size_t parse(std::istream& in, const std::string& source, const std::function<void(const DumpSnapshot&)>& on) {
+  LineReader r(in, source);
+  std::size_t count = 0;
+  std::string line;
+  DumpSnapshot snap;
+  while (r.next(line)) {
+    if (line.empty()) continue;
+    if (line.rfind("ITEM: TIMESTEP", 0) != 0)
+      r.fail(r.line(), "expected \"ITEM: TIMESTEP\" at the start of a snapshot, found \"" + line.substr(0, 40) + "\"");
+    double step = 0;
+    std::string s = r.need("the time step");
+    if (!number(s, step)) r.fail(r.line(), "the time step is not a number: \"" + s + "\"");
+    snap.step = static_cast<std::int64_t>(step);
+    if (r.need("ITEM: NUMBER OF ATOMS").rfind("ITEM: NUMBER OF ATOMS", 0) != 0)
+      r.fail(r.line(), "expected \"ITEM: NUMBER OF ATOMS\"");
+    s = r.need("the atom count");
+    double n = 0;
+    if (!number(s, n) || n < 0 || n > 2e9 || n != std::floor(n)) r.fail(r.line(), "the atom count is not a count: \"" + s + "\"");
+    if (r.need("ITEM: BOX BOUNDS").rfind("ITEM: BOX BOUNDS", 0) != 0) r.fail(r.line(), "expected \"ITEM: BOX BOUNDS\"");
+    for (int d = 0; d < 3; ++d) {
+      std::istringstream bs(r.need("a box bounds line"));
+      std::string lo, hi;
+      if (!(bs >> lo >> hi) || !number(lo, snap.box[d][0]) || !number(hi, snap.box[d][1]))
+        r.fail(r.line(), "a box bounds line needs two numbers (low high)");
+    }
+    const std::string header = r.need("ITEM: ATOMS");
+    if (header.rfind("ITEM: ATOMS", 0) != 0) r.fail(r.line(), "expected \"ITEM: ATOMS <columns>\"");
+    std::map<std::string, int> col;
+    {
+      std::istringstream hs(header.substr(11));
+      std::string name;
+      for (int i = 0; hs >> name; ++i) col[name] = i;
+    }
+    for (const char* need : {"x", "y", "z", "radius"})
+      if (!col.count(need)) r.fail(r.line(), std::string("the ATOMS header has no column \"") + need + "\"");
+    const auto at = [&](const char* name) { return col.count(name) ? col[name] : -1; };
+    const int cid = at("id"), ctype = at("type"), cx = at("x"), cy = at("y"), cz = at("z"), cr = at("radius");
+    const int cvx = at("vx"), cvy = at("vy"), cvz = at("vz");
+    snap.hasVelocity = cvx >= 0 && cvy >= 0 && cvz >= 0;
+    const std::size_t columns = col.size();
+    snap.atoms.assign(static_cast<std::size_t>(n), DumpAtom{});
+    std::vector<double> v(columns);
+    for (std::size_t i = 0; i < snap.atoms.size(); ++i) {
+      std::istringstream ls(r.need("an atom line"));
+      std::string token;
+      for (std::size_t c = 0; c < columns; ++c) {
+        if (!(ls >> token))
+          r.fail(r.line(), "an atom line has " + std::to_string(c) + " values, the header names " + std::to_string(columns));
+        if (!number(token, v[c])) r.fail(r.line(), "column " + std::to_string(c + 1) + " is not a number: \"" + token + "\"");
+      }
+      DumpAtom& a = snap.atoms[i];
+      a.id = cid >= 0 ? static_cast<std::int64_t>(v[static_cast<std::size_t>(cid)]) : static_cast<std::int64_t>(i + 1);
+      a.type = ctype >= 0 ? static_cast<int>(v[static_cast<std::size_t>(ctype)]) : 1;
+      a.x = v[static_cast<std::size_t>(cx)];
+      a.y = v[static_cast<std::size_t>(cy)];
+      a.z = v[static_cast<std::size_t>(cz)];
+      a.radius = v[static_cast<std::size_t>(cr)];
+      if (!(a.radius > 0)) r.fail(r.line(), "the radius must be positive");
+      if (snap.hasVelocity) {
+        a.vx = v[static_cast<std::size_t>(cvx)];
+        a.vy = v[static_cast<std::size_t>(cvy)];
+        a.vz = v[static_cast<std::size_t>(cvz)];
+      }
+    }
+    on(snap);
+    ++count;
+  }
+  if (count == 0) throw InputError(source, "no snapshot in the dump (an empty file?)");
+  return count;
+}
+
+}  // namespace
+
+std::size_t readEngineDump(const std::filesystem::path& file, const std::function<void(const DumpSnapshot&)>& on) {
+  std::ifstream in(file);
+  if (!in) throw InputError(file.string(), "cannot open the dump file");
+  return parse(in, file.string(), on);
+}
+
+std::size_t parseEngineDump(const std::string& text, const std::string& source,
+                            const std::function<void(const DumpSnapshot&)>& on) {
+  std::istringstream in(text);
+  return parse(in, source, on);
+}
+
+}  // namespace powdertwin::exchange

@@ -1,0 +1,48 @@
+// The ring shear cell twin against LIGGGHTS 3.8 on the same cell (tools/bench/shear_cell): the
+// default cell at full size, consolidated at 4 kPa and pre-shorn for 0.6 s; the steady pre-shear
+// stress agrees within 10 %. (The yield locus slope needs several beds per code to beat a single
+// bed's scatter: tools/bench/shear_twin_vs_liggghts.sh, figures in docs/shear-twin.md.)
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "libanalysis/twin/ShearTwin.h"
+#include "tests/reference/LiggghtsRun.h"
+
+using namespace powdertwin;
+namespace fs = std::filesystem;
+
+TEST(ShearCellVsLiggghts, SteadyPreshearStressAgrees) {
+  if (reference::liggghtsExecutable().empty()) GTEST_SKIP() << "liggghts is not installed (Debian package liggghts)";
+  if (std::system("command -v python3 > /dev/null 2>&1") != 0) GTEST_SKIP() << "python3 is not installed";
+  const fs::path dir = fs::temp_directory_path() / "powdertwin-shear-vs-liggghts";
+  fs::remove_all(dir);
+  const std::string script = std::string(POWDERTWIN_SOURCE_DIR) + "/tools/bench/shear_cell/shear_cell_liggghts.sh";
+  const std::string cmd = script + " --fractions 0.5 --t-pre1 0.6 --t-shear 0.05 --var final_pre=0 " + dir.string() +
+                          " > " + (dir.string() + ".log") + " 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << "the LIGGGHTS run failed; see " << dir.string() << ".log";
+  std::ifstream in(dir / "summary.json");
+  ASSERT_TRUE(in) << "no summary.json in " << dir;
+  const auto summary = nlohmann::json::parse(in);
+  ASSERT_FALSE(summary["preshears"].empty());
+  const double liggghts = summary["preshears"][0]["tau"].get<double>();
+
+  params::ParameterSet set = params::plainModel();
+  set.particleParticle.staticFriction = set.particleParticle.dynamicFriction = 0.6;
+  set.wall.staticFriction = set.wall.dynamicFriction = 0.5;
+  twin::ShearCellSetup s;  // the default cell, as the deck's
+  s.fractions = {0.5};
+  s.preshearMin = s.preshearMax = 0.6;
+  s.shearMax = 0.05;
+  s.threads = 1;
+  const twin::ShearTwinResult r = twin::runShearTwin(set, s);
+  ASSERT_FALSE(r.preshears.empty());
+  const double ours = r.preshears[0].tau;
+  std::printf("steady pre-shear stress at 4 kPa: twin %.0f Pa, LIGGGHTS %.0f Pa (%+.1f %%)\n", ours, liggghts,
+              100.0 * (ours - liggghts) / liggghts);
+  EXPECT_NEAR(ours / liggghts, 1.0, 0.10);
+}
