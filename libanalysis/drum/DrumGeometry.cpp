@@ -297,6 +297,14 @@ DrumGeometry searchDrum(const cv::Mat& gray, const std::string& source) {
   const bool sameCircle =
       fitted && std::hypot(fit.cx - guess.cx, fit.cy - guess.cy) + std::abs(fit.r - guess.r) <= 2.0;
   if (!inner && !fitInsideGuess && !sameCircle) inner = innerConcentricEdge(f, guess, std::max(p0, p1), detail);
+  // A drum in a mount shows rings within rings (mount, rim, interior): the drum's inner circle
+  // is the innermost such edge, so look inward again from each one found (an edge as strong as
+  // a ring's: shading, noise and the bed surface make weaker ones).
+  for (int level = 0; inner && level < 3; ++level) {
+    const std::optional<InnerEdge> deeper = innerConcentricEdge(f, inner->circle, std::max(p0, p1), detail);
+    if (!deeper || deeper->strength < 0.5 * inner->strength) break;
+    inner = deeper;
+  }
   if (inner) {
     fit = inner->circle;
     sgn = inner->sign;

@@ -1,15 +1,14 @@
 // The ring shear cell twin against LIGGGHTS 3.8 on the same cell (tools/bench/shear_cell): the
-// default cell at full size, consolidated at 4 kPa and pre-shorn for 0.6 s; the steady pre-shear
-// stress agrees within 10 %. (The yield locus slope needs several beds per code to beat a single
+// default cell at full size, consolidated at 4 kPa and pre-shorn for 1.2 s; the pre-shear stress
+// over the last 0.6 s (the steady part) agrees within 10 %. (The yield locus slope needs several beds per code to beat a single
 // bed's scatter: tools/bench/shear_twin_vs_liggghts.sh, figures in docs/shear-twin.md.)
 #include <gtest/gtest.h>
 
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <nlohmann/json.hpp>
 #include <string>
 
+#include "libanalysis/shear/ShearExportReader.h"
 #include "libanalysis/twin/ShearTwin.h"
 #include "tests/reference/LiggghtsRun.h"
 
@@ -22,21 +21,32 @@ TEST(ShearCellVsLiggghts, SteadyPreshearStressAgrees) {
   const fs::path dir = fs::temp_directory_path() / "powdertwin-shear-vs-liggghts";
   fs::remove_all(dir);
   const std::string script = std::string(POWDERTWIN_SOURCE_DIR) + "/tools/bench/shear_cell/shear_cell_liggghts.sh";
-  const std::string cmd = script + " --fractions 0.5 --t-pre1 0.6 --t-shear 0.05 --var final_pre=0 " + dir.string() +
+  const std::string cmd = script + " --fractions 0.5 --t-pre1 1.2 --t-shear 0.05 --var final_pre=0 " + dir.string() +
                           " > " + (dir.string() + ".log") + " 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << "the LIGGGHTS run failed; see " << dir.string() << ".log";
-  std::ifstream in(dir / "summary.json");
-  ASSERT_TRUE(in) << "no summary.json in " << dir;
-  const auto summary = nlohmann::json::parse(in);
-  ASSERT_FALSE(summary["preshears"].empty());
-  const double liggghts = summary["preshears"][0]["tau"].get<double>();
+  // The deck's record as an export, read by the measurement's reader: the mean shear stress of
+  // the first pre-shear's last 0.6 s.
+  const shear::ShearExport ex = shear::readShearExport(dir / "shear_export.txt");
+  const auto& series = ex.series;
+  ASSERT_EQ(series.phase.size(), series.size()) << "the export has no phase column";
+  double end = 0.0;
+  for (std::size_t i = 0; i < series.size() && (end == 0.0 || series.phase[i] == shear::ShearPhase::PreShear); ++i)
+    if (series.phase[i] == shear::ShearPhase::PreShear) end = series.time[i];
+  ASSERT_GT(end, 1.0);
+  double sum = 0.0;
+  int n = 0;
+  for (std::size_t i = 0; i < series.size() && series.time[i] <= end; ++i)
+    if (series.phase[i] == shear::ShearPhase::PreShear && series.time[i] > end - 0.6) sum += series.shearStress[i], ++n;
+  ASSERT_GT(n, 30);
+  const double liggghts = sum / n;
 
   params::ParameterSet set = params::plainModel();
   set.particleParticle.staticFriction = set.particleParticle.dynamicFriction = 0.6;
   set.wall.staticFriction = set.wall.dynamicFriction = 0.5;
   twin::ShearCellSetup s;  // the default cell, as the deck's
   s.fractions = {0.5};
-  s.preshearMin = s.preshearMax = 0.6;
+  s.preshearMin = s.preshearMax = 1.2;
+  s.steadyWindow = 0.6;  // the pre-shear's tau is the mean of its last window
   s.shearMax = 0.05;
   s.threads = 1;
   const twin::ShearTwinResult r = twin::runShearTwin(set, s);
