@@ -41,6 +41,14 @@ powdertwin_test_suite(params libanalysis/params LIBS powdertwin_analysis)
 powdertwin_test_suite(twin libanalysis/twin LIBS powdertwin_analysis)
 powdertwin_test_suite(calibration libanalysis/calibration LIBS powdertwin_analysis)
 powdertwin_test_suite(cli tools LIBS powdertwin_analysis)
+# The closed loop on the bundled LIGGGHTS-made drum sets: one ctest test per GoogleTest test, run
+# side by side with the others (each diagnosis runs two simulations at a time).
+powdertwin_test_suite(loop loop NO_TESTS LIBS powdertwin_analysis)
+foreach(_case NamesTheMissingEffectAndCutsTheError NamesNoEffectOnTheControl)
+  add_test(NAME loop.${_case} COMMAND test_loop --gtest_filter=DiagnosisOnBundledSets.${_case})
+  set_tests_properties(loop.${_case} PROPERTIES LABELS loop TIMEOUT 2400 COST 30000
+                       ENVIRONMENT "OMP_WAIT_POLICY=passive")
+endforeach()
 powdertwin_test_suite(gui gui LIBS powdertwin_gui_app Qt6::Test
                       ENV "QT_QPA_PLATFORM=offscreen")  # screenshots go to build/screenshots
 # The desktop program refuses a view that does not exist (exit 2, the views named).

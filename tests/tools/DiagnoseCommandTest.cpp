@@ -44,18 +44,20 @@ TEST(DiagnoseCli, BadConfigsAreRefusedNamingTheProblem) {
   EXPECT_EQ(a.code, 2) << a.out;
   EXPECT_NE(a.out.find("nosuch.mp4"), std::string::npos) << a.out;
 
-  const fs::path typo = writeConfig("typo.json", R"({"drum": {"vidoes": []}})");
+  const std::string video = (fs::path(POWDERTWIN_SOURCE_DIR) / "data/drum/lab-c_44rpm.mp4").string();
+  const fs::path typo =
+      writeConfig("typo.json", R"({"drum": {"videos": [{"file": ")" + video + R"(", "rpm": 44}], "spinup_s": 1}})");
   const Result b = run("diagnose --quiet " + typo.string());
   EXPECT_EQ(b.code, 2) << b.out;
-  EXPECT_NE(b.out.find("vidoes"), std::string::npos) << b.out;
+  EXPECT_NE(b.out.find("spinup_s"), std::string::npos) << b.out;
 
   const fs::path broken = writeConfig("broken.json", "{\"drum\": ");
   const Result c = run("diagnose --quiet " + broken.string());
   EXPECT_EQ(c.code, 2) << c.out;
   EXPECT_NE(c.out.find("broken.json"), std::string::npos) << c.out;
 
-  const fs::path video = fs::path(POWDERTWIN_SOURCE_DIR) / "data/drum/lab-c.json";
-  const Result d = run("diagnose --quiet --effects air_drag,magic " + video.string());
+  const fs::path control = fs::path(POWDERTWIN_SOURCE_DIR) / "data/drum/lab-c.json";
+  const Result d = run("diagnose --quiet --effects air_drag,magic " + control.string());
   EXPECT_EQ(d.code, 2) << d.out;
   EXPECT_NE(d.out.find("unknown effect 'magic'"), std::string::npos) << d.out;
   EXPECT_NE(d.out.find("rolling_resistance"), std::string::npos) << d.out;  // the library is listed

@@ -4,10 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 #include <vector>
 
-#include <opencv2/imgproc.hpp>
-
+#include "libanalysis/drum/DrumAnalysis.h"
 #include "libanalysis/drum/DrumCamera.h"
 #include "libanalysis/drum/DrumGeometry.h"
 #include "tests/libanalysis/drum/SyntheticDrum.h"
@@ -71,25 +71,17 @@ TEST(DrumRimContrast, InnerCircleFoundWhenTheWallsOuterEdgeIsStronger) {
   EXPECT_EQ(misses, 0) << "of " << frame << " frames";
 }
 
-// A drum in a light mount ring (rings within rings: mount, dark rim, bright interior) whose bed
-// climbs into the upper arc and touches the rim there (rolling resistance at speed): the Hough
-// circle locks onto the mount, and the inner circle must still be the drum's, not the rim's outer
-// edge (which would add the rim to the bed and steepen the angle).
+// Lab footage of a drum in a light mount ring (rings within rings: mount, dark rim, bright
+// interior) whose bed climbs into the upper arc and touches the rim there (rolling resistance at
+// 98 rpm, data/drum/lab-a_98rpm.mp4, drawn with the drum's inner circle at (231.0, 214.5) px,
+// radius 176 px): the Hough circle locks onto the mount, and the circle found must still be the
+// drum's, not the rim's outer edge (which would add the rim to the bed and steepen the angle).
 TEST(DrumRimContrast, InnerCircleFoundInAMountRingWhenTheBedTouchesTheUpperArc) {
-  const double cx = 231.0, cy = 214.5, r = 176.0, rim = 11.0, mount = 20.0;
-  cv::Mat f(448, 448, CV_8U, cv::Scalar(34));
-  cv::circle(f, cv::Point2d(cx, cy), static_cast<int>(r + rim + mount), cv::Scalar(150), cv::FILLED, cv::LINE_AA);
-  cv::circle(f, cv::Point2d(cx, cy), static_cast<int>(r + rim), cv::Scalar(57), cv::FILLED, cv::LINE_AA);
-  cv::circle(f, cv::Point2d(cx, cy), static_cast<int>(r), cv::Scalar(200), cv::FILLED, cv::LINE_AA);
-  const double slope = std::tan(55.0 * M_PI / 180.0);
-  for (int y = 0; y < f.rows; ++y)
-    for (int x = 0; x < f.cols; ++x) {
-      const double dx = x - cx, dy = y - cy;
-      if (std::hypot(dx, dy) < r && dy > dx * slope - 0.45 * r) f.at<std::uint8_t>(y, x) = 60;
-    }
-  cv::GaussianBlur(f, f, cv::Size(0, 0), 1.0);
-  const DrumGeometry d = findDrum(f, "mount");
-  EXPECT_NEAR(d.cx, cx, 1.5);
-  EXPECT_NEAR(d.cy, cy, 1.5);
-  EXPECT_NEAR(d.r, r, 1.5) << "the circle found is the rim's outer edge or the mount's";
+  const std::string video = std::string(POWDERTWIN_SOURCE_DIR) + "/data/drum/lab-a_98rpm.mp4";
+  DrumAnalysisOptions options;
+  options.maxFrames = 5;
+  const DrumAnalysis a = analyzeDrum(video, options);
+  EXPECT_NEAR(a.drum.cx, 231.0, 1.0);
+  EXPECT_NEAR(a.drum.cy, 214.5, 1.0);
+  EXPECT_NEAR(a.drum.r, 176.0, 1.0) << "the circle found is the rim's outer edge or the mount's";
 }

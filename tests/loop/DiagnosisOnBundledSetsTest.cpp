@@ -1,0 +1,54 @@
+// The closed loop on data made by an independent engine: the bundled drum sets (LIGGGHTS runs
+// rendered as lab footage by a renderer that is not the twin's camera, data/drum/README.md).
+// On a set with an effect the starting model lacks the diagnosis must name it and cut the error
+// to a third or less; on the control it must name none. The expectations are stated here, not
+// read from the data. CI runs the twin at reduced length (0.8 s recorded of the videos' 1.6 s);
+// the full-length figures for every set are in docs/diagnosis.md (tools/bench/diagnosis_bench.sh).
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+#include "libanalysis/calibration/CalibrationConfig.h"
+#include "libanalysis/diagnosis/Diagnosis.h"
+
+using namespace powdertwin;
+namespace fs = std::filesystem;
+
+namespace {
+
+diagnosis::DiagnosisResult diagnoseSet(const std::string& set) {
+  const fs::path config = fs::path(POWDERTWIN_SOURCE_DIR) / "data" / "drum" / ("lab-" + set + ".json");
+  calibration::CalibrationConfig c = calibration::readCalibrationConfig(config, false);
+  c.drum.record = 0.8;  // reduced length in CI
+  const calibration::CalibrationProblem problem = calibration::problemOf(c);
+  diagnosis::DiagnosisOptions options;
+  options.parallel = 2;
+  options.log = [&set](const std::string& s) { std::printf("[lab-%s] %s\n", set.c_str(), s.c_str()); };
+  const diagnosis::DiagnosisResult r = diagnosis::diagnose(problem, options);
+  std::printf("[lab-%s] effect %s, error %.2f -> %.2f %% of R, %d simulations in %.0f s\n", set.c_str(),
+              r.effect.c_str(), r.errorBefore, r.errorAfter, r.simulations, r.wallSeconds);
+  return r;
+}
+
+}  // namespace
+
+TEST(DiagnosisOnBundledSets, NamesTheMissingEffectAndCutsTheError) {
+  const diagnosis::DiagnosisResult r = diagnoseSet("a");
+  EXPECT_EQ(r.effect, "rolling_resistance") << r.verdict;
+  EXPECT_LE(r.errorAfter, r.errorBefore / 3.0);
+  EXPECT_GT(r.errorBefore, 2.0);  // the effect moves the bed clearly beyond the noise
+  ASSERT_FALSE(r.candidates.empty());
+  const auto& best = r.candidates.front();
+  ASSERT_EQ(best.estimates.size(), 1u);
+  EXPECT_EQ(best.estimates[0].name, "rolling_friction");
+  EXPECT_GT(best.estimates[0].value, 0.1);
+  EXPECT_LT(best.estimates[0].value, 0.3);
+}
+
+TEST(DiagnosisOnBundledSets, NamesNoEffectOnTheControl) {
+  const diagnosis::DiagnosisResult r = diagnoseSet("c");
+  EXPECT_EQ(r.effect, "none") << r.verdict;
+  EXPECT_LT(r.errorAfter, 2.0);
+}
