@@ -1,7 +1,6 @@
 // powdertwin diagnose from the outside: bad input refused with exit 2 and what was wrong named.
 // (The diagnosis itself on the bundled LIGGGHTS-made sets: tests/loop/DiagnosisOnBundledSetsTest.cpp.)
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <array>
 #include <cstdio>
@@ -9,24 +8,13 @@
 #include <fstream>
 #include <string>
 
+#include "tests/tools/CliRun.h"
+
 namespace fs = std::filesystem;
+using powdertwin::clitest::Result;
+using powdertwin::clitest::run;
 
 namespace {
-
-struct Result {
-  int code;
-  std::string out;
-};
-
-Result run(const std::string& args) {
-  const std::string cmd = std::string(POWDERTWIN_CLI) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (p && fgets(buf.data(), buf.size(), p)) out += buf.data();
-  const int status = p ? pclose(p) : -1;
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
 
 fs::path writeConfig(const std::string& name, const std::string& text) {
   const fs::path dir = fs::temp_directory_path() / "powdertwin-cli-diagnose";

@@ -1,6 +1,5 @@
 // powdertwin params from-shear / check from the outside.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <array>
 #include <cstdio>
@@ -9,24 +8,13 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "tests/tools/CliRun.h"
+
 namespace fs = std::filesystem;
+using powdertwin::clitest::Result;
+using powdertwin::clitest::run;
 
 namespace {
-
-struct Result {
-  int code;
-  std::string out;
-};
-
-Result run(const std::string& args) {
-  const std::string cmd = std::string(POWDERTWIN_CLI) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (p && fgets(buf.data(), buf.size(), p)) out += buf.data();
-  const int status = p ? pclose(p) : -1;
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
 
 const std::string kData = std::string(POWDERTWIN_SOURCE_DIR) + "/data/";
 

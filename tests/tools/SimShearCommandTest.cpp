@@ -1,7 +1,6 @@
 // powdertwin sim shear from the outside: the export that shear analyze reads, the JSON, the
 // trajectory, and bad input refused with exit 2 and the parameter named.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <array>
 #include <cstdio>
@@ -9,24 +8,13 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "tests/tools/CliRun.h"
+
 namespace fs = std::filesystem;
+using powdertwin::clitest::Result;
+using powdertwin::clitest::run;
 
 namespace {
-
-struct Result {
-  int code;
-  std::string out;
-};
-
-Result run(const std::string& args, bool withStderr = true) {
-  const std::string cmd = std::string(POWDERTWIN_CLI) + " " + args + (withStderr ? " 2>&1" : " 2>/dev/null");
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (p && fgets(buf.data(), buf.size(), p)) out += buf.data();
-  const int status = p ? pclose(p) : -1;
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
 
 fs::path scratch(const std::string& name) {
   const fs::path dir = fs::temp_directory_path() / ("powdertwin-cli-simshear-" + name);

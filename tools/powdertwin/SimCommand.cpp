@@ -27,6 +27,7 @@
 #include "tools/powdertwin/OpenMpWaitPolicy.h"
 #include "tools/powdertwin/ParameterFlags.h"
 #include "tools/powdertwin/ProgressBar.h"
+#include "tools/powdertwin/TrajectoryOutput.h"
 
 namespace powdertwin::cli {
 namespace {
@@ -118,10 +119,8 @@ void runSimDrum(const SimDrumOptions& o, const ParameterFlags& flags, const CLI:
   std::optional<drum::VideoFileWriter> video;
   if (!o.video.empty()) video.emplace(o.video, c.fps, camera.image, camera.colour);
 
-  // The trajectory is written to a temporary file and renamed at the end (writeAtomically).
+  // The trajectory is written to a temporary file and renamed at the end (recordTrajectory).
   const fs::path out(o.out);
-  fs::path trajectoryTmp;
-  std::unique_ptr<dem::TrajectoryWriter> trajectory;
   std::vector<double> frameTimes;
   twin::DrumTwinHooks hooks;
   hooks.cancel = &gInterrupted;
@@ -152,25 +151,18 @@ void runSimDrum(const SimDrumOptions& o, const ParameterFlags& flags, const CLI:
   };
   if (!o.out.empty()) {
     hooks.stateInterval = o.frameInterval;
-    writeAtomically(out, [&](const fs::path& tmp) {
-      hooks.onState = [&](const dem::Snapshot& s) {
-        if (!trajectory) {
-          dem::TrajectoryInfo info;
-          info.parameters = record.dump();
-          info.seed = c.seed;
-          info.timeStep = c.timeStep;
-          info.wallNames = {"cylinder", "front", "back"};
-          trajectory = std::make_unique<dem::TrajectoryWriter>(tmp, info, s);
-        }
-        trajectory->writeFrame(s);
-      };
-      simulate();
-      trajectory->close();
-      frameTimes = trajectory->frameTimes();
-    });
-    fs::path xdmf = out;
-    xdmf.replace_extension(".xdmf");
-    writeTextAtomically(xdmf, dem::trajectoryXdmf(out.filename().string(), result.particles, frameTimes));
+    dem::TrajectoryInfo info;
+    info.parameters = record.dump();
+    info.seed = c.seed;
+    info.timeStep = c.timeStep;
+    info.wallNames = {"cylinder", "front", "back"};
+    frameTimes = recordTrajectory(
+        out, info,
+        [&](const std::function<void(const dem::Snapshot&)>& sink) {
+          hooks.onState = sink;
+          simulate();
+        },
+        [&] { return result.particles; });
   } else {
     simulate();
   }
@@ -180,10 +172,8 @@ void runSimDrum(const SimDrumOptions& o, const ParameterFlags& flags, const CLI:
   if (o.json) {
     json r;
     if (!o.out.empty()) {
-      fs::path xdmf = out;
-      xdmf.replace_extension(".xdmf");
       r["out"] = out.string();
-      r["xdmf"] = xdmf.string();
+      r["xdmf"] = xdmfPath(out).string();
       r["trajectory_frames"] = frameTimes.size();
     }
     r["video"] = o.video.empty() ? json(nullptr) : json(o.video);

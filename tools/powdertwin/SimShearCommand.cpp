@@ -23,6 +23,7 @@
 #include "tools/powdertwin/Commands.h"
 #include "tools/powdertwin/ParameterFlags.h"
 #include "tools/powdertwin/ProgressBar.h"
+#include "tools/powdertwin/TrajectoryOutput.h"
 
 namespace powdertwin::cli {
 namespace {
@@ -101,7 +102,6 @@ void runSimShear(const SimShearOptions& o, const ParameterFlags& flags, const CL
   };
 
   const fs::path out(o.out);
-  std::unique_ptr<dem::TrajectoryWriter> trajectory;
   std::vector<double> frameTimes;
   twin::ShearTwinResult result;
   const auto simulate = [&] {
@@ -110,27 +110,18 @@ void runSimShear(const SimShearOptions& o, const ParameterFlags& flags, const CL
   };
   if (!o.out.empty()) {
     hooks.stateInterval = o.frameInterval;
-    writeAtomically(out, [&](const fs::path& tmp) {
-      hooks.onState = [&](const dem::Snapshot& snap) {
-        if (!trajectory) {
-          dem::TrajectoryInfo info;
-          info.parameters = record.dump();
-          info.seed = s.seed;
-          info.timeStep = s.timeStep;
-          info.wallNames = {"trough floor", "trough inner wall", "trough outer wall", "trough bars", "lid"};
-          trajectory = std::make_unique<dem::TrajectoryWriter>(tmp, info, snap);
-        }
-        trajectory->writeFrame(snap);
-      };
-      simulate();
-      if (trajectory) {
-        trajectory->close();
-        frameTimes = trajectory->frameTimes();
-      }
-    });
-    fs::path xdmf = out;
-    xdmf.replace_extension(".xdmf");
-    writeTextAtomically(xdmf, dem::trajectoryXdmf(out.filename().string(), result.particles, frameTimes));
+    dem::TrajectoryInfo info;
+    info.parameters = record.dump();
+    info.seed = s.seed;
+    info.timeStep = s.timeStep;
+    info.wallNames = {"trough floor", "trough inner wall", "trough outer wall", "trough bars", "lid"};
+    frameTimes = recordTrajectory(
+        out, info,
+        [&](const std::function<void(const dem::Snapshot&)>& sink) {
+          hooks.onState = sink;
+          simulate();
+        },
+        [&] { return result.particles; });
   } else {
     simulate();
   }

@@ -1,0 +1,161 @@
+#!/usr/bin/python3
+"""Writes the main job's report (report.html) from what the job wrote into its folder.
+
+usage: make_report.py OUT_DIR
+
+Reads (each optional; a missing part is said so in the report): shear.json (shear analyze
+--json of the bundled exports), start.json (params from-shear), twin_shear.json (sim shear
+--json), diagnosis/diagnosis.json (diagnose), and the images the job drew (shear_*.png,
+overlay_*.png). Writes OUT_DIR/report.html atomically (a temporary file, then a rename).
+"""
+import html
+import json
+import os
+import sys
+
+
+def load(path):
+    try:
+        with open(path, encoding="utf-8") as f:
+            return json.load(f)
+    except (OSError, ValueError):
+        return None
+
+
+def fmt(v, digits=3):
+    if v is None:
+        return "–"
+    if isinstance(v, float):
+        return f"{v:.{digits}g}"
+    return html.escape(str(v))
+
+
+def table(header, rows):
+    out = ["<table><tr>" + "".join(f"<th>{html.escape(h)}</th>" for h in header) + "</tr>"]
+    for r in rows:
+        out.append("<tr>" + "".join(f"<td>{c}</td>" for c in r) + "</tr>")
+    out.append("</table>")
+    return "\n".join(out)
+
+
+def image(folder, name, caption):
+    if not os.path.exists(os.path.join(folder, name)):
+        return f"<p class='missing'>({html.escape(name)} was not made)</p>"
+    return f"<figure><img src='{html.escape(name)}' alt='{html.escape(caption)}'><figcaption>{html.escape(caption)}</figcaption></figure>"
+
+
+def shear_section(folder, shear):
+    parts = ["<h2>1. Shear tests (RST-01 exports)</h2>"]
+    if not shear:
+        return parts + ["<p class='missing'>shear.json is missing.</p>"]
+    rows = []
+    for s in shear.get("repeats", []):
+        rows.append([fmt(s["sample"]), fmt(s["nominal_sigma_pre"] / 1000, 3), fmt(s["n"]),
+                     f"{fmt(s['sigma1']['mean'] / 1000)} ± {fmt(s['sigma1']['std'] / 1000, 2)}",
+                     f"{fmt(s['sigma_c']['mean'] / 1000)} ± {fmt(s['sigma_c']['std'] / 1000, 2)}",
+                     f"{fmt(s['ffc']['mean'])} ± {fmt(s['ffc']['std'], 2)}",
+                     f"{fmt(s['phi_lin_deg']['mean'])} ± {fmt(s['phi_lin_deg']['std'], 2)}",
+                     f"{fmt(s['mu_static']['mean'])} / {fmt(s['mu_dynamic']['mean'])}"])
+    parts.append(table(["sample", "σpre (kPa)", "repeats", "σ1 (kPa)", "σc (kPa)", "ffc", "φlin (°)", "μs / μd"], rows))
+    ff = []
+    for f in shear.get("flow_function", []):
+        pts = ", ".join(f"({p[0] / 1000:.2f}, {p[1] / 1000:.2f})" for p in f["points"])
+        ff.append([fmt(f["sample"]), pts, fmt(f["slope"]), fmt(f["intercept"])])
+    parts.append("<h3>Flow function σc(σ1), kPa</h3>" + table(["sample", "points", "slope", "intercept (Pa)"], ff))
+    parts.append(image(folder, "shear_measured.png", "A measured shear test: the series with its points, the yield locus with both Mohr circles"))
+    return parts
+
+
+def twin_shear_section(folder, start, twin):
+    parts = ["<h2>2. Start parameters from the shear tests, and the shear cell twin</h2>"]
+    if start:
+        pp = start["contacts"]["particle_particle"]
+        parts.append(table(["parameter", "value"], [["μs (particle–particle)", fmt(pp["static_friction"])],
+                                                    ["μd (particle–particle)", fmt(pp["dynamic_friction"])],
+                                                    ["cohesion energy density", fmt(pp["cohesion_energy_density"])]]))
+    else:
+        parts.append("<p class='missing'>start.json is missing.</p>")
+    if twin:
+        rows = [[f"{p['start']:.2f}–{p['end']:.2f}", fmt(p["tau"], 4), "yes" if p["steady"] else "NO"] for p in twin["preshears"]]
+        parts.append(f"<p>The twin at σpre 4 kPa: {twin['particles']} spheres, {twin['simulated_seconds']:.2f} s simulated in "
+                     f"{twin['wall_seconds']:.0f} s.</p>")
+        parts.append(table(["pre-shear (s)", "τ steady (Pa)", "steady"], rows))
+        for l in twin.get("loci", []):
+            pts = ", ".join(f"({p[0]:.0f}, {p[1]:.0f})" for p in l["points"])
+            parts.append(f"<p>Simulated points of incipient flow (σ, τ) in Pa: {pts}; locus slope "
+                         f"{l['friction']['static_locus_slope']:.3f}, τc {l['tau_c']:.0f} Pa, ffc {fmt(l['ffc'])}.</p>")
+        parts.append(image(folder, "shear_twin.png", "The twin's series, evaluated like the measurement"))
+    else:
+        parts.append("<p class='missing'>twin_shear.json is missing.</p>")
+    return parts
+
+
+def diagnosis_section(folder, d):
+    parts = ["<h2>3. Drum: diagnosis of the missing effect</h2>"]
+    if not d:
+        return parts + ["<p class='missing'>diagnosis/diagnosis.json is missing.</p>"]
+    parts.append(f"<p class='verdict'><b>Effect: {html.escape(d['effect'])}</b> — {html.escape(d['verdict'])}</p>")
+    o = d["objective"]
+    parts.append(f"<p>Objective of the starting model {o['start']:.4g} over {o['observations']} observations "
+                 f"(within the noise below {o['noise_band']:.3g}); {d['simulations']} simulations in {d['wall_seconds']:.0f} s.</p>")
+    rows = []
+    for c in [d["existing"]] + d["candidates"]:
+        est = "; ".join(f"{k} {v['value']:.4g} [{v['low']:.4g}, {v['high']:.4g}]" for k, v in c["parameters"].items())
+        rows.append([fmt(c["effect"]), fmt(c["objective"], 4), f"{100 * c['removed']:.1f} %", est])
+    parts.append("<h3>Candidates</h3>" + table(["effect", "objective", "residual removed", "fitted (95 % interval)"], rows))
+    rows = []
+    for c in d["per_condition"]:
+        b, a = c["centroid_shift_percent_r"]["before"], c["centroid_shift_percent_r"]["after"]
+        rows.append([fmt(c["condition"]), f"{b[0]:.2f}", f"{a[0]:.2f}", f"{b[1]:.2f}", f"{a[1]:.2f}",
+                     f"{c['angle_difference_deg']['before']:+.1f}", f"{c['angle_difference_deg']['after']:+.1f}"])
+    parts.append("<h3>Centroid shift, simulated − measured (% of the drum radius), before and after</h3>")
+    parts.append(table(["condition", "x before", "x after", "y before", "y after", "angle before (°)", "angle after (°)"], rows))
+    parts.append(f"<p><b>Error (RMS centroid shift): {d['error_before']:.2f} % of R before, {d['error_after']:.2f} % after.</b></p>")
+    for rpm in (44, 98, 132):
+        parts.append(image(folder, f"overlay_before_{rpm}rpm.png", f"{rpm} rpm: experiment (light gray) and the starting model (black)"))
+        parts.append(image(folder, f"overlay_after_{rpm}rpm.png", f"{rpm} rpm: experiment and the final model"))
+    return parts
+
+
+def parameters_section(d):
+    parts = ["<h2>4. The calibrated parameter set</h2>"]
+    if not d:
+        return parts + ["<p class='missing'>no diagnosis, no calibrated set.</p>"]
+    p = d["parameters"]["contacts"]
+    rows = []
+    for pair in ("particle_particle", "particle_wall", "particle_end_walls"):
+        c = p[pair]
+        rows.append([pair.replace("_", "–", 1).replace("_", " "), fmt(c["restitution"]), fmt(c["static_friction"]),
+                     fmt(c["dynamic_friction"]), fmt(c["rolling_friction"]), fmt(c["cohesion_energy_density"])])
+    parts.append(table(["pair", "e", "μs", "μd", "μr", "cohesion"], rows))
+    parts.append(f"<p>Air drag α_CG {fmt(d['parameters']['air_drag']['alpha_cg'])}. Written as <code>calibrated.json</code> "
+                 "(the parameter-set format of docs/parameters.md).</p>")
+    return parts
+
+
+def main():
+    folder = sys.argv[1]
+    shear = load(os.path.join(folder, "shear.json"))
+    start = load(os.path.join(folder, "start.json"))
+    twin = load(os.path.join(folder, "twin_shear.json"))
+    diag = load(os.path.join(folder, "diagnosis", "diagnosis.json"))
+    body = ["<h1>PowderTwin: the closed loop on the bundled data</h1>"]
+    body += shear_section(folder, shear)
+    body += twin_shear_section(folder, start, twin)
+    body += diagnosis_section(folder, diag)
+    body += parameters_section(diag)
+    page = ("<!DOCTYPE html><html lang='en'><head><meta charset='utf-8'><title>PowderTwin report</title><style>"
+            "body{font-family:sans-serif;max-width:1100px;margin:2em auto;color:#222}"
+            "table{border-collapse:collapse;margin:0.8em 0}td,th{border:1px solid #bbb;padding:3px 8px;text-align:right}"
+            "th{background:#eee}td:first-child{text-align:left}img{max-width:100%}figure{margin:1em 0}"
+            ".missing{color:#a00}.verdict{font-size:1.1em}</style></head><body>\n" + "\n".join(body) + "\n</body></html>\n")
+    target = os.path.join(folder, "report.html")
+    tmp = target + ".part"
+    with open(tmp, "w", encoding="utf-8") as f:
+        f.write(page)
+    os.replace(tmp, target)
+    print(target)
+
+
+if __name__ == "__main__":
+    main()
