@@ -583,6 +583,13 @@ CalibrationResult calibrate(const CalibrationProblem& p, const CalibrationOption
         est[k].sd = INFINITY;
         result.warnings.push_back(p.free[k].name + " has no measurable effect on these measurements: it is not determined");
       }
+      // The interval lies within the parameter's range (a friction is never negative); one that
+      // spans the whole range says the measurements do not fix the parameter.
+      if (std::isfinite(est[k].sd) && est[k].low <= p.free[k].lower && est[k].high >= p.free[k].upper)
+        result.warnings.push_back(p.free[k].name + " is not determined by these measurements: its 95 % interval covers "
+                                  "the whole range");
+      est[k].low = std::max(est[k].low, p.free[k].lower);
+      est[k].high = std::min(est[k].high, p.free[k].upper);
       if (est[k].atBound)
         result.warnings.push_back(p.free[k].name + " ended at a bound of its range (" + std::to_string(p.free[k].lower) +
                                   " .. " + std::to_string(p.free[k].upper) + "): widen the bounds or check the model");

@@ -53,7 +53,7 @@ struct Trial {
 
 struct ParameterEstimate {
   std::string name;
-  double value = 0.0, low = 0.0, high = 0.0, sd = 0.0;  // 95 % interval
+  double value = 0.0, low = 0.0, high = 0.0, sd = 0.0;  // 95 % interval, within the parameter's range
   double start = 0.0;
   bool atBound = false;
 };
