@@ -2,7 +2,7 @@
 // rendered as lab footage by a renderer that is not the twin's camera, data/drum/README.md).
 // On a set with an effect the starting model lacks the diagnosis must name it and cut the error
 // to a third or less; on the control it must name none. The expectations are stated here, not
-// read from the data. CI runs the twin at reduced length (0.8 s recorded of the videos' 1.6 s);
+// read from the data. CI runs the twin at reduced length (0.7 s spin-up, 0.6 s recorded);
 // the full-length figures for every set are in docs/diagnosis.md (tools/bench/diagnosis_bench.sh).
 #include <gtest/gtest.h>
 
@@ -21,7 +21,10 @@ namespace {
 diagnosis::DiagnosisResult diagnoseSet(const std::string& set) {
   const fs::path config = fs::path(POWDERTWIN_SOURCE_DIR) / "data" / "drum" / ("lab-" + set + ".json");
   calibration::CalibrationConfig c = calibration::readCalibrationConfig(config, false);
-  c.drum.record = 0.8;  // reduced length in CI
+  // Reduced length in CI: 0.7 s of spin-up (the bed flows steadily after a quarter turn at
+  // 44 rpm) and 0.6 s recorded, of the videos' 1.0 s and 1.6 s.
+  c.drum.spinUp = 0.7;
+  c.drum.record = 0.6;
   const calibration::CalibrationProblem problem = calibration::problemOf(c);
   diagnosis::DiagnosisOptions options;
   options.parallel = 2;
