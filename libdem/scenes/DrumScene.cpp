@@ -156,23 +156,7 @@ DrumScene buildDrum(const DrumParameters& p) {
 }
 
 std::int64_t settleDrum(DrumScene& scene, const RunControl& control) {
-  Simulation& sim = scene.sim;
-  const std::int64_t total = static_cast<std::int64_t>(std::ceil(scene.params.settleTime / scene.params.timeStep));
-  const std::int64_t chunk = 500;
-  const double threshold = scene.params.settleEnergyPerParticle * static_cast<double>(sim.particleCount());
-  std::int64_t done = 0;
-  RunControl inner;
-  inner.cancel = control.cancel;
-  while (done < total) {
-    const std::int64_t now = std::min(chunk, total - done);
-    const RunResult r = sim.run(now, inner);
-    done += r.steps;
-    if (control.progress) control.progress(done, total);
-    if (r.cancelled) break;
-    // At least 0.05 s of fall before the rest test (the bed starts at rest too).
-    if (done * scene.params.timeStep >= 0.05 && sim.kineticEnergy() + sim.rotationalEnergy() < threshold) break;
-  }
-  return done;
+  return settleUntilAtRest(scene.sim, scene.params.settleTime, scene.params.settleEnergyPerParticle, control);
 }
 
 void startRotation(DrumScene& scene, double rpm) {

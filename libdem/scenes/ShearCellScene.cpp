@@ -172,20 +172,7 @@ ShearCellScene buildShearCell(const ShearCellParameters& p) {
 }
 
 std::int64_t settleShearCell(ShearCellScene& scene, const RunControl& control) {
-  Simulation& sim = scene.sim;
-  const std::int64_t total = static_cast<std::int64_t>(std::ceil(scene.params.settleTime / scene.params.timeStep));
-  const double threshold = scene.params.settleEnergyPerParticle * static_cast<double>(sim.particleCount());
-  std::int64_t done = 0;
-  RunControl inner;
-  inner.cancel = control.cancel;
-  while (done < total) {
-    const RunResult r = sim.run(std::min<std::int64_t>(500, total - done), inner);
-    done += r.steps;
-    if (control.progress) control.progress(done, total);
-    if (r.cancelled) break;
-    if (done * scene.params.timeStep >= 0.05 && sim.kineticEnergy() + sim.rotationalEnergy() < threshold) break;
-  }
-  return done;
+  return settleUntilAtRest(scene.sim, scene.params.settleTime, scene.params.settleEnergyPerParticle, control);
 }
 
 void placeLid(ShearCellScene& scene, double sigma) {

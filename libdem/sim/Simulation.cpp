@@ -822,4 +822,21 @@ std::size_t Simulation::memoryBytes() const {
   return b;
 }
 
+std::int64_t settleUntilAtRest(Simulation& sim, double maxTime, double energyPerParticle, const RunControl& control) {
+  const double dt = sim.timeStep();
+  const auto total = static_cast<std::int64_t>(std::ceil(maxTime / dt));
+  const double threshold = energyPerParticle * static_cast<double>(sim.particleCount());
+  std::int64_t done = 0;
+  RunControl inner;
+  inner.cancel = control.cancel;
+  while (done < total) {
+    const RunResult r = sim.run(std::min<std::int64_t>(500, total - done), inner);
+    done += r.steps;
+    if (control.progress) control.progress(done, total);
+    if (r.cancelled) break;
+    if (static_cast<double>(done) * dt >= 0.05 && sim.kineticEnergy() + sim.rotationalEnergy() < threshold) break;
+  }
+  return done;
+}
+
 }  // namespace powdertwin::dem

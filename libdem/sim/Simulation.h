@@ -203,4 +203,9 @@ class Simulation {
   [[noreturn]] void reportDivergence(std::size_t index) const;
 };
 
+// Runs a bed until it is at rest: in chunks of 500 steps, at most maxTime (s), stopping once at
+// least 0.05 s have passed (a bed may start at rest, too) and the kinetic energy, translational
+// and rotational, is below energyPerParticle per particle. Returns the steps run.
+std::int64_t settleUntilAtRest(Simulation& sim, double maxTime, double energyPerParticle, const RunControl& control = {});
+
 }  // namespace powdertwin::dem
