@@ -15,7 +15,7 @@ target_include_directories(powdertwin_analysis PUBLIC
 target_include_directories(powdertwin_analysis SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(powdertwin_analysis
   PUBLIC powdertwin_dem ${OpenCV_LIBS} GSL::gsl NLopt::nlopt nlohmann_json::nlohmann_json Eigen3::Eigen
-  PRIVATE $<BUILD_INTERFACE:powdertwin_warnings>)
+  PRIVATE ZLIB::ZLIB $<BUILD_INTERFACE:powdertwin_warnings>)
 
 install(TARGETS powdertwin_analysis EXPORT PowderTwinTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -5,6 +5,10 @@
 #include <fstream>
 #include <istream>
 #include <map>
+#include <memory>
+#include <streambuf>
+
+#include <zlib.h>
 #include <sstream>
 
 #include "libanalysis/common/InputError.h"
@@ -81,7 +85,9 @@ std::size_t parse(std::istream& in, const std::string& source, const std::functi
     const auto at = [&](const char* name) { return col.count(name) ? col[name] : -1; };
     const int cid = at("id"), ctype = at("type"), cx = at("x"), cy = at("y"), cz = at("z"), cr = at("radius");
     const int cvx = at("vx"), cvy = at("vy"), cvz = at("vz");
+    const int cwx = at("omegax"), cwy = at("omegay"), cwz = at("omegaz");
     snap.hasVelocity = cvx >= 0 && cvy >= 0 && cvz >= 0;
+    snap.hasAngularVelocity = cwx >= 0 && cwy >= 0 && cwz >= 0;
     const std::size_t columns = col.size();
     snap.atoms.assign(static_cast<std::size_t>(n), DumpAtom{});
     std::vector<double> v(columns);
@@ -106,6 +112,11 @@ std::size_t parse(std::istream& in, const std::string& source, const std::functi
         a.vy = v[static_cast<std::size_t>(cvy)];
         a.vz = v[static_cast<std::size_t>(cvz)];
       }
+      if (snap.hasAngularVelocity) {
+        a.wx = v[static_cast<std::size_t>(cwx)];
+        a.wy = v[static_cast<std::size_t>(cwy)];
+        a.wz = v[static_cast<std::size_t>(cwz)];
+      }
     }
     on(snap);
     ++count;
@@ -116,7 +127,50 @@ std::size_t parse(std::istream& in, const std::string& source, const std::functi
 
 }  // namespace
 
+namespace {
+// A read-only stream buffer over a gzip file (zlib reads plain files through it too).
+class GzBuffer : public std::streambuf {
+ public:
+  explicit GzBuffer(const std::filesystem::path& file) : gz_(gzopen(file.c_str(), "rb")) {}
+  ~GzBuffer() override {
+    if (gz_) gzclose(gz_);
+  }
+  GzBuffer(const GzBuffer&) = delete;
+  GzBuffer& operator=(const GzBuffer&) = delete;
+  bool ok() const { return gz_ != nullptr; }
+  bool failed() const { return failed_; }
+
+ protected:
+  int_type underflow() override {
+    if (gptr() < egptr()) return traits_type::to_int_type(*gptr());
+    const int n = gzread(gz_, buffer_, sizeof buffer_);
+    if (n < 0) failed_ = true;
+    if (n <= 0) return traits_type::eof();
+    setg(buffer_, buffer_, buffer_ + n);
+    return traits_type::to_int_type(*gptr());
+  }
+
+ private:
+  gzFile gz_;
+  bool failed_ = false;
+  char buffer_[1 << 16];
+};
+}  // namespace
+
 std::size_t readEngineDump(const std::filesystem::path& file, const std::function<void(const DumpSnapshot&)>& on) {
+  if (file.extension() == ".gz") {
+    auto buffer = std::make_unique<GzBuffer>(file);
+    if (!buffer->ok()) throw InputError(file.string(), "cannot open the dump file");
+    std::istream in(buffer.get());
+    try {
+      const std::size_t n = parse(in, file.string(), on);
+      if (buffer->failed()) throw InputError(file.string(), "the gzip stream is corrupt or truncated");
+      return n;
+    } catch (const InputError&) {
+      if (buffer->failed()) throw InputError(file.string(), "the gzip stream is corrupt or truncated");
+      throw;
+    }
+  }
   std::ifstream in(file);
   if (!in) throw InputError(file.string(), "cannot open the dump file");
   return parse(in, file.string(), on);

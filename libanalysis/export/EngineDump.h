@@ -2,7 +2,8 @@
 // Text dumps of LIGGGHTS and LAMMPS runs (dump custom: "ITEM: TIMESTEP", "ITEM: NUMBER OF
 // ATOMS", "ITEM: BOX BOUNDS", "ITEM: ATOMS <columns>"), read back so that another engine's run
 // passes through the same virtual camera and drum analysis as the embedded twin's. Columns are
-// found by name (id, type, x, y, z, radius; vx, vy, vz when present), in any order.
+// found by name (id, type, x, y, z, radius; vx, vy, vz and omegax, omegay, omegaz when present),
+// in any order. A file whose name ends in .gz is read through zlib.
 // Every problem throws InputError naming the file, the line and what was expected.
 #include <cstdint>
 #include <filesystem>
@@ -17,12 +18,14 @@ struct DumpAtom {
   int type = 0;
   double x = 0, y = 0, z = 0, radius = 0;
   double vx = 0, vy = 0, vz = 0;
+  double wx = 0, wy = 0, wz = 0;  // angular velocity
 };
 
 struct DumpSnapshot {
   std::int64_t step = 0;
   double box[3][2] = {{0, 0}, {0, 0}, {0, 0}};
   bool hasVelocity = false;
+  bool hasAngularVelocity = false;
   std::vector<DumpAtom> atoms;  // in file order
 };
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <numeric>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -81,6 +82,26 @@ TriangleMesh readBinaryStl(const fs::path& path, const std::string& data, double
 }
 
 }  // namespace
+
+void writeStl(const fs::path& path, const TriangleMesh& mesh) {
+  std::ofstream out(path);
+  if (!out) throw FileFormatError(path.string() + ": cannot write STL file");
+  char line[160];
+  out << "solid powdertwin\n";
+  for (const Triangle& t : mesh.triangles) {
+    const Vec3 a = mesh.pose.toWorld(t.a), b = mesh.pose.toWorld(t.b), c = mesh.pose.toWorld(t.c);
+    const Vec3 n = (b - a).cross(c - a).normalized();
+    std::snprintf(line, sizeof line, "facet normal %.9e %.9e %.9e\n outer loop\n", n.x(), n.y(), n.z());
+    out << line;
+    for (const Vec3* v : {&a, &b, &c}) {
+      std::snprintf(line, sizeof line, "  vertex %.15e %.15e %.15e\n", v->x(), v->y(), v->z());
+      out << line;
+    }
+    out << " endloop\nendfacet\n";
+  }
+  out << "endsolid powdertwin\n";
+  if (!out) throw FileFormatError(path.string() + ": writing the STL file failed (disk full?)");
+}
 
 TriangleMesh readStl(const fs::path& path, double scale) {
   std::ifstream in(path, std::ios::binary);

@@ -101,6 +101,10 @@ struct TriangleMesh {
 // Throws FileFormatError naming the file, line (ASCII) or byte offset (binary) and the problem.
 TriangleMesh readStl(const std::filesystem::path& path, double scale = 1.0);
 
+// Writes an ASCII STL of the triangles as the pose places them (world frame); throws
+// FileFormatError when the file cannot be written.
+void writeStl(const std::filesystem::path& path, const TriangleMesh& mesh);
+
 // Builds topology and search grid for queries reaching up to maxReach from the mesh (the largest
 // particle radius plus the neighbour skin).
 void prepareMesh(TriangleMesh& mesh, double maxReach);

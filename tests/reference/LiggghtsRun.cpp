@@ -93,16 +93,6 @@ void writeSphereData(const fs::path& file, const std::vector<DataSphere>& sphere
   }
 }
 
-void writeStl(const fs::path& file, const dem::TriangleMesh& mesh) {
-  std::ofstream out(file);
-  out << "solid wall\n";
-  for (const dem::Triangle& t : mesh.triangles) {
-    const dem::Vec3 a = mesh.pose.toWorld(t.a), b = mesh.pose.toWorld(t.b), c = mesh.pose.toWorld(t.c);
-    facet(out, {a.x(), a.y(), a.z()}, {b.x(), b.y(), b.z()}, {c.x(), c.y(), c.z()});
-  }
-  out << "endsolid wall\n";
-}
-
 void runLiggghts(const fs::path& folder, const fs::path& deck, const std::map<std::string, std::string>& vars) {
   const fs::path exe = liggghtsExecutable();
   if (exe.empty()) throw std::runtime_error("liggghts is not installed");

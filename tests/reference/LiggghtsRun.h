@@ -43,9 +43,6 @@ struct DataSphere {
 void writeSphereData(const std::filesystem::path& file, const std::vector<DataSphere>& spheres, int types,
                      double half);
 
-// Writes an ASCII STL of the mesh's triangles as placed by its pose.
-void writeStl(const std::filesystem::path& file, const dem::TriangleMesh& mesh);
-
 // Runs `liggghts -in deck` in folder with the given -var values; throws std::runtime_error with
 // the tail of the log when it fails.
 void runLiggghts(const std::filesystem::path& folder, const std::filesystem::path& deck,

@@ -36,7 +36,7 @@ std::vector<DumpFrame> runInLiggghts(const SpheresWallCase& c) {
   fs::remove_all(folder);
   fs::create_directories(folder);
   writeSphereData(folder / "atoms.data", c.spheres, 2, 0.05);
-  if (c.mesh) writeStl(folder / "wall.stl", c.wallMesh);
+  if (c.mesh) dem::writeStl(folder / "wall.stl", c.wallMesh);
   runLiggghts(folder, fs::path(POWDERTWIN_SOURCE_DIR) / "tests/reference/liggghts/spheres_wall.in",
               {{"mesh", c.mesh ? "1" : "0"},
                {"zwall", number(c.zwall)},

@@ -10,6 +10,8 @@
 
 namespace powdertwin::shear {
 struct EvaluatedLocus;
+struct ExportStyle;
+struct ShearSeries;
 }
 
 namespace powdertwin::cli {
@@ -18,10 +20,12 @@ void addShearCommands(CLI::App& app);  // ShearCommand.cpp
 void addDrumCommands(CLI::App& app);   // DrumCommand.cpp
 void addSimCommands(CLI::App& app);    // SimCommand.cpp
 void addSimShearCommand(CLI::App& simGroup);  // SimShearCommand.cpp, under `sim`
+void addSimImportCommand(CLI::App& simGroup); // SimImportCommand.cpp, under `sim`
 void addBenchCommands(CLI::App& app);  // BenchCommand.cpp
 void addParamsCommands(CLI::App& app); // ParamsCommand.cpp
 void addCalibrateCommands(CLI::App& app);  // CalibrateCommand.cpp
 void addDiagnoseCommands(CLI::App& app);   // DiagnoseCommand.cpp
+void addExportCommands(CLI::App& app);     // ExportCommand.cpp
 
 // Shear exports named on a command line: folders stand for the exports they hold, in name
 // order; documentation files a glob brings along are skipped with a note (ShearCommand.cpp).
@@ -29,5 +33,13 @@ std::vector<std::filesystem::path> expandShearInputs(const std::vector<std::stri
 
 // One evaluated locus as `shear analyze --json` prints it (ShearCommand.cpp).
 nlohmann::json locusJson(const shear::EvaluatedLocus& locus);
+
+// A simulated shear series (twin or engine): its export dialect (RST-01 English tab with lid
+// height, phase and shear area), its evaluation as of a measured export (`problem` says why
+// none came out), and the points and loci as text (SimShearCommand.cpp).
+shear::ExportStyle twinExportStyle();
+std::vector<shear::EvaluatedLocus> evaluateSimulatedSeries(const shear::ShearSeries& series, const std::string& name,
+                                                           std::string& problem);
+void printLoci(const std::vector<shear::EvaluatedLocus>& loci, const std::string& problem);
 
 }  // namespace powdertwin::cli

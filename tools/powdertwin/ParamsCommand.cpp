@@ -15,6 +15,7 @@
 #include "libdem/io/AtomicFile.h"
 #include "powdertwin/Version.h"
 #include "tools/powdertwin/Commands.h"
+#include "tools/powdertwin/ParameterFlags.h"
 
 namespace powdertwin::cli {
 namespace {
@@ -95,6 +96,22 @@ void addParamsCommands(CLI::App& app) {
   from->add_option("--name", f->name, "name of the set");
   from->add_flag("--json", f->json, "print a JSON result");
   from->callback([f] { runFromShear(*f); });
+
+  // A set from the command line: the plain model (or --params) with the material flags over it.
+  auto newFlags = addParameterFlags(*group->add_subcommand(
+                                        "new", "Write a parameter set: the plain model (or --params) with the material flags over it"),
+                                    true);
+  auto* create = group->get_subcommand("new");
+  auto newOut = std::make_shared<std::string>();
+  auto newName = std::make_shared<std::string>();
+  create->add_option("-o,--out", *newOut, "write the parameter set here (atomically)")->required();
+  create->add_option("--name", *newName, "name of the set");
+  create->callback([newFlags, newOut, newName] {
+    params::ParameterSet set = resolveParameters(*newFlags);
+    if (!newName->empty()) set.name = *newName;
+    params::writeParameterSet(*newOut, set);
+    std::printf("wrote %s\n", newOut->c_str());
+  });
 
   auto file = std::make_shared<std::string>();
   auto asJson = std::make_shared<bool>(false);

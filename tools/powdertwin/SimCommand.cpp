@@ -27,6 +27,7 @@
 #include "tools/powdertwin/OpenMpWaitPolicy.h"
 #include "tools/powdertwin/ParameterFlags.h"
 #include "tools/powdertwin/ProgressBar.h"
+#include "tools/powdertwin/SceneFlags.h"
 #include "tools/powdertwin/TrajectoryOutput.h"
 
 namespace powdertwin::cli {
@@ -35,9 +36,8 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 struct SimDrumOptions {
-  twin::DrumConditions c;
+  int threads = 1;
   double frameInterval = 0.01;  // s between trajectory frames
-  double fps = 25.0;
   std::string out, video, match, checkpoint, resume;
   bool json = false, quiet = false;
 };
@@ -56,27 +56,8 @@ json runRecord(const params::ParameterSet& set, const twin::DrumConditions& c) {
           {"powdertwin_version", kVersion}};
 }
 
-// The conditions: the parameter set's drum section, then the flags given.
-twin::DrumConditions resolveConditions(const params::ParameterSet& set, const SimDrumOptions& o, const CLI::App& cmd) {
-  twin::DrumConditions c = twin::drumConditions(set, twin::DrumConditions{.spinUp = 0.0, .record = 1.0});
-  const auto given = [&](const char* flag) { return cmd.count(flag) > 0; };
-  if (given("--radius")) c.radius = o.c.radius;
-  if (given("--length")) c.length = o.c.length;
-  if (given("--fill")) c.fill = o.c.fill;
-  if (given("--rpm")) c.rpm = o.c.rpm;
-  if (given("--spin-up")) c.spinUp = o.c.spinUp;
-  if (given("--seconds")) c.record = o.c.record;
-  if (given("--fps")) c.fps = o.fps;
-  if (given("--dt")) c.timeStep = o.c.timeStep;
-  if (given("--settle-seconds")) c.settleTime = o.c.settleTime;
-  if (given("--seed")) c.seed = o.c.seed;
-  c.forceTimeStep = o.c.forceTimeStep;
-  c.threads = o.c.threads;
-  return c;
-}
-
-void runSimDrum(const SimDrumOptions& o, const ParameterFlags& flags, const CLI::App& cmd) {
-  if (o.c.threads > 1) preferPassiveOpenMpWait();
+void runSimDrum(const SimDrumOptions& o, const ParameterFlags& flags, const SceneFlags& sceneFlags, const CLI::App& cmd) {
+  if (o.threads > 1) preferPassiveOpenMpWait();
   if (o.out.empty() && o.video.empty() && !o.json)
     throw std::invalid_argument("nothing to write: give --video OUT.mp4, --out RUN.h5 and/or --json");
   if (!(o.frameInterval > 0.0) || !std::isfinite(o.frameInterval))
@@ -97,13 +78,14 @@ void runSimDrum(const SimDrumOptions& o, const ParameterFlags& flags, const CLI:
     } catch (const json::exception&) {
       throw InputError(o.resume, "the checkpoint's parameters are not readable");
     }
-    if (cmd.count("--seconds")) c.record = o.c.record;
-    if (cmd.count("--fps")) c.fps = o.fps;
-    c.threads = o.c.threads;
-    c.forceTimeStep = o.c.forceTimeStep;
+    if (cmd.count("--seconds")) c.record = sceneFlags.drum.record;
+    if (cmd.count("--fps")) c.fps = sceneFlags.drum.fps;
+    c.threads = o.threads;
+    c.forceTimeStep = sceneFlags.forceTimeStep;
   } else {
     set = resolveParameters(flags);
-    c = resolveConditions(set, o, cmd);
+    c = resolveDrumConditions(set, sceneFlags, twin::DrumConditions{.spinUp = 0.0, .record = 1.0});
+    c.threads = o.threads;
   }
 
   drum::DrumCamera camera = twin::defaultTwinCamera(c.radius);
@@ -215,36 +197,27 @@ void addSimCommands(CLI::App& app) {
   auto* drum = group->add_subcommand(
       "drum", "Rotating drum twin: fill, settle, spin up, record through the virtual camera (video, HDF5, JSON)");
   auto flags = addParameterFlags(*drum, true);
-  drum->add_option("--rpm", o->c.rpm, "drum speed in rev/min")->capture_default_str();
-  drum->add_option("--spin-up", o->c.spinUp, "seconds of rotation before recording")->default_val(0.0);
-  drum->add_option("--seconds", o->c.record, "seconds recorded (after the spin-up)")->default_val(1.0);
+  auto scene = addSceneFlags(*drum, SceneFlagSet::Drum);
   drum->add_option("--video", o->video, "render the recorded part through the virtual camera to OUT.mp4 (or .avi)");
-  drum->add_option("--fps", o->fps, "frames per second of the video")->capture_default_str();
   drum->add_option("--match", o->match,
                    "take image size, drum centre and radius (and bed polarity) from this analysed lab video");
   drum->add_option("--out", o->out, "trajectory RUN.h5 of the recorded part (RUN.xdmf is written beside it)");
-  drum->add_option("--length", o->c.length, "axial drum length in m")->capture_default_str();
-  drum->add_option("--radius", o->c.radius, "inner drum radius in m")->capture_default_str();
-  drum->add_option("--fill", o->c.fill, "bulk fill fraction")->capture_default_str();
-  drum->add_option("--seed", o->c.seed, "seed of the particle placement")->capture_default_str();
-  drum->add_option("--threads", o->c.threads, "OpenMP threads")->capture_default_str();
-  drum->add_option("--dt", o->c.timeStep, "time step in s")->capture_default_str();
-  drum->add_flag("--force-dt", o->c.forceTimeStep, "accept a time step above 20 % of the Rayleigh time");
+  drum->add_option("--threads", o->threads, "OpenMP threads")->capture_default_str();
   drum->add_option("--frame-interval", o->frameInterval, "seconds between trajectory frames")->capture_default_str();
-  drum->add_option("--settle-seconds", o->c.settleTime, "longest settling time in s")->capture_default_str();
   drum->add_option("--checkpoint", o->checkpoint, "write a checkpoint here at the end of the run");
   drum->add_option("--resume", o->resume, "continue from a checkpoint (its parameters are used)");
   drum->add_flag("--json", o->json, "print a JSON summary");
   drum->add_flag("--quiet", o->quiet, "no progress bar");
-  drum->callback([o, flags, drum] {
+  drum->callback([o, flags, scene, drum] {
     try {
-      runSimDrum(*o, *flags, *drum);
+      runSimDrum(*o, *flags, *scene, *drum);
     } catch (const dem::DivergenceError& e) {
       // A blow-up comes from the parameters (time step, stiffness): report it as bad input.
       throw InputError("parameters", e.what());
     }
   });
   addSimShearCommand(*group);
+  addSimImportCommand(*group);
 }
 
 }  // namespace powdertwin::cli

@@ -23,6 +23,7 @@
 #include "tools/powdertwin/Commands.h"
 #include "tools/powdertwin/ParameterFlags.h"
 #include "tools/powdertwin/ProgressBar.h"
+#include "tools/powdertwin/SceneFlags.h"
 #include "tools/powdertwin/TrajectoryOutput.h"
 
 namespace powdertwin::cli {
@@ -31,7 +32,7 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 struct SimShearOptions {
-  twin::ShearCellSetup s;
+  int threads = 1;
   std::string exportFile, out;
   double frameInterval = 0.05;
   bool json = false, quiet = false;
@@ -40,34 +41,7 @@ struct SimShearOptions {
 std::atomic<bool> gShearInterrupted{false};
 extern "C" void onShearInterrupt(int) { gShearInterrupted.store(true); }
 
-// The set-up: the parameter set's shear_cell section, then the flags given.
-twin::ShearCellSetup resolveSetup(const params::ParameterSet& set, const SimShearOptions& o, const CLI::App& cmd) {
-  twin::ShearCellSetup s = twin::shearCellSetup(set);
-  const auto given = [&](const char* flag) { return cmd.count(flag) > 0; };
-  if (given("--inner-radius")) s.innerRadius = o.s.innerRadius;
-  if (given("--outer-radius")) s.outerRadius = o.s.outerRadius;
-  if (given("--wall-height")) s.wallHeight = o.s.wallHeight;
-  if (given("--floor-bars")) s.floorBars = o.s.floorBars;
-  if (given("--lid-bars")) s.lidBars = o.s.lidBars;
-  if (given("--bar-height")) s.barHeight = o.s.barHeight;
-  if (given("--bar-width")) s.barWidth = o.s.barWidth;
-  if (given("--particles")) s.particles = o.s.particles;
-  if (given("--sigma-pre")) s.sigmaPre = o.s.sigmaPre;
-  if (given("--fractions")) s.fractions = o.s.fractions;
-  if (given("--shear-speed")) s.shearSpeed = o.s.shearSpeed;
-  if (given("--sample-interval")) s.sampleInterval = o.s.sampleInterval;
-  if (given("--preshear-max")) s.preshearMax = o.s.preshearMax;
-  if (given("--shear-max")) s.shearMax = o.s.shearMax;
-  if (given("--preshear-min")) s.preshearMin = o.s.preshearMin;
-  if (given("--peak-drop")) s.peakDrop = o.s.peakDrop;
-  if (given("--relaxation")) s.relaxation = o.s.relaxation;
-  if (given("--steady-tolerance")) s.steadyTolerance = o.s.steadyTolerance;
-  if (given("--dt")) s.timeStep = o.s.timeStep;
-  if (given("--seed")) s.seed = o.s.seed;
-  s.threads = o.s.threads;
-  s.forceTimeStep = o.s.forceTimeStep;
-  return s;
-}
+}  // namespace
 
 shear::ExportStyle twinExportStyle() {
   shear::ExportStyle style = shear::englishTabStyle();
@@ -78,11 +52,39 @@ shear::ExportStyle twinExportStyle() {
   return style;
 }
 
-void runSimShear(const SimShearOptions& o, const ParameterFlags& flags, const CLI::App& cmd) {
+std::vector<shear::EvaluatedLocus> evaluateSimulatedSeries(const shear::ShearSeries& series, const std::string& name,
+                                                           std::string& problem) {
+  shear::ShearExport ex;
+  ex.file = name;
+  ex.metadata = series.metadata;
+  ex.series = series;
+  try {
+    return shear::evaluateShearExport(ex);
+  } catch (const std::exception& e) {
+    problem = e.what();
+    return {};
+  }
+}
+
+void printLoci(const std::vector<shear::EvaluatedLocus>& loci, const std::string& problem) {
+  for (const auto& l : loci) {
+    const auto& r = l.result;
+    for (const auto& p : r.points.points) std::printf("  shear point: sigma %.0f Pa, tau %.0f Pa\n", p.sigma, p.tauPeak);
+    std::printf("  yield locus: slope %.3f (phi_lin %.1f deg), tau_c %.0f Pa, R^2 %.3f%s\n", r.locus.slope,
+                r.phiLin * 180.0 / 3.14159265358979323846, r.tauC, r.locus.rSquared,
+                r.valid() ? "" : ("  (" + r.problem + ")").c_str());
+  }
+  if (!problem.empty()) std::printf("  evaluation: %s\n", problem.c_str());
+}
+
+namespace {
+
+void runSimShear(const SimShearOptions& o, const ParameterFlags& flags, const SceneFlags& scene) {
   if (o.exportFile.empty() && o.out.empty() && !o.json)
     throw std::invalid_argument("nothing to write: give --export OUT.txt, --out RUN.h5 and/or --json");
   const params::ParameterSet set = resolveParameters(flags);
-  const twin::ShearCellSetup s = resolveSetup(set, o, cmd);
+  twin::ShearCellSetup s = resolveShearSetup(set, scene);
+  s.threads = o.threads;
   const json record = {{"parameter_set", params::toJson(twin::withShearCellSetup(set, s))},
                        {"setup", twin::toJson(s)},
                        {"seed", s.seed},
@@ -129,17 +131,9 @@ void runSimShear(const SimShearOptions& o, const ParameterFlags& flags, const CL
   if (!o.exportFile.empty()) writeTextAtomically(o.exportFile, shear::writeShearSeries(result.series, twinExportStyle()));
 
   // The same evaluation as a measured export.
-  shear::ShearExport ex;
-  ex.file = o.exportFile.empty() ? "shear cell twin" : o.exportFile;
-  ex.metadata = result.series.metadata;
-  ex.series = result.series;
-  std::vector<shear::EvaluatedLocus> loci;
   std::string problem;
-  try {
-    loci = shear::evaluateShearExport(ex);
-  } catch (const std::exception& e) {
-    problem = e.what();
-  }
+  const std::vector<shear::EvaluatedLocus> loci =
+      evaluateSimulatedSeries(result.series, o.exportFile.empty() ? "shear cell twin" : o.exportFile, problem);
 
   if (o.json) {
     json pre = json::array();
@@ -169,14 +163,7 @@ void runSimShear(const SimShearOptions& o, const ParameterFlags& flags, const CL
       std::printf("  pre-shear %zu: tau %.0f Pa after %.2f s, %s (drift %.1f %%)\n", k + 1, p.tau, p.end - p.start,
                   p.steady ? "steady" : "NOT steady", 100.0 * p.drift);
     }
-    for (const auto& l : loci) {
-      const auto& r = l.result;
-      for (const auto& p : r.points.points) std::printf("  shear point: sigma %.0f Pa, tau %.0f Pa\n", p.sigma, p.tauPeak);
-      std::printf("  yield locus: slope %.3f (phi_lin %.1f deg), tau_c %.0f Pa, R^2 %.3f%s\n", r.locus.slope,
-                  r.phiLin * 180.0 / 3.14159265358979323846, r.tauC, r.locus.rSquared,
-                  r.valid() ? "" : ("  (" + r.problem + ")").c_str());
-    }
-    if (!problem.empty()) std::printf("  evaluation: %s\n", problem.c_str());
+    printLoci(loci, problem);
     if (!o.exportFile.empty()) std::printf("  export %s\n", o.exportFile.c_str());
     if (!o.out.empty()) std::printf("  trajectory %s (%zu frames)\n", o.out.c_str(), frameTimes.size());
   }
@@ -189,40 +176,16 @@ void addSimShearCommand(CLI::App& group) {
   auto* cmd = group.add_subcommand(
       "shear", "Ring shear cell twin: fill, consolidate, run the tester's protocol (RST-01 export, HDF5, JSON)");
   auto flags = addParameterFlags(*cmd, false);
-  auto& s = o->s;
-  cmd->add_option("--inner-radius", s.innerRadius, "inner radius of the annulus in m")->capture_default_str();
-  cmd->add_option("--outer-radius", s.outerRadius, "outer radius of the annulus in m")->capture_default_str();
-  cmd->add_option("--wall-height", s.wallHeight, "trough wall height in m")->capture_default_str();
-  cmd->add_option("--floor-bars", s.floorBars, "radial bars on the trough floor")->capture_default_str();
-  cmd->add_option("--lid-bars", s.lidBars, "radial bars under the lid")->capture_default_str();
-  cmd->add_option("--bar-height", s.barHeight, "bar height in m")->capture_default_str();
-  cmd->add_option("--bar-width", s.barWidth, "bar width (tangential) in m")->capture_default_str();
-  cmd->add_option("--particles", s.particles, "number of spheres")->capture_default_str();
-  cmd->add_option("--sigma-pre", s.sigmaPre, "pre-shear normal stress in Pa")->capture_default_str();
-  cmd->add_option("--fractions", s.fractions, "shear normal stresses as fractions of sigma_pre (e.g. 0.2,0.4,0.6,0.8)")
-      ->delimiter(',');
-  cmd->add_option("--shear-speed", s.shearSpeed, "trough speed in rad/s")->capture_default_str();
-  cmd->add_option("--sample-interval", s.sampleInterval, "seconds between recorded samples")->capture_default_str();
-  cmd->add_option("--preshear-max", s.preshearMax, "longest pre-shear in s")->capture_default_str();
-  cmd->add_option("--shear-max", s.shearMax, "longest shear to failure in s")->capture_default_str();
-  cmd->add_option("--preshear-min", s.preshearMin, "shortest pre-shear in s")->capture_default_str();
-  cmd->add_option("--peak-drop", s.peakDrop, "a shear to failure stops when tau has fallen this fraction below its peak")
-      ->capture_default_str();
-  cmd->add_option("--relaxation", s.relaxation, "least time at rest after a load change in s")->capture_default_str();
-  cmd->add_option("--steady-tolerance", s.steadyTolerance, "pre-shear steady when two windows differ by less")
-      ->capture_default_str();
-  cmd->add_option("--dt", s.timeStep, "time step in s")->capture_default_str();
-  cmd->add_flag("--force-dt", s.forceTimeStep, "accept a time step above 20 % of the Rayleigh time");
-  cmd->add_option("--seed", s.seed, "seed of the particle placement")->capture_default_str();
-  cmd->add_option("--threads", s.threads, "OpenMP threads")->capture_default_str();
+  auto scene = addSceneFlags(*cmd, SceneFlagSet::Shear);
+  cmd->add_option("--threads", o->threads, "OpenMP threads")->capture_default_str();
   cmd->add_option("--export", o->exportFile, "write the series as an RST-01 export OUT.txt (read by shear analyze)");
   cmd->add_option("--out", o->out, "trajectory RUN.h5 (RUN.xdmf is written beside it)");
   cmd->add_option("--frame-interval", o->frameInterval, "seconds between trajectory frames")->capture_default_str();
   cmd->add_flag("--json", o->json, "print the run, the evaluated points and the locus as JSON");
   cmd->add_flag("--quiet", o->quiet, "no progress bar");
-  cmd->callback([o, flags, cmd] {
+  cmd->callback([o, flags, scene] {
     try {
-      runSimShear(*o, *flags, *cmd);
+      runSimShear(*o, *flags, *scene);
     } catch (const dem::DivergenceError& e) {
       throw InputError("parameters", e.what());
     } catch (const dem::ParameterError& e) {

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   powdertwin::cli::addParamsCommands(app);
   powdertwin::cli::addCalibrateCommands(app);
   powdertwin::cli::addDiagnoseCommands(app);
+  powdertwin::cli::addExportCommands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
