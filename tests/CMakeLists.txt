@@ -39,6 +39,7 @@ powdertwin_test_suite(shear libanalysis/shear LIBS powdertwin_analysis)
 powdertwin_test_suite(drum libanalysis/drum LIBS powdertwin_analysis)
 powdertwin_test_suite(params libanalysis/params LIBS powdertwin_analysis)
 powdertwin_test_suite(twin libanalysis/twin LIBS powdertwin_analysis)
+powdertwin_test_suite(export libanalysis/export LIBS powdertwin_analysis ZLIB::ZLIB)
 powdertwin_test_suite(calibration libanalysis/calibration LIBS powdertwin_analysis)
 powdertwin_test_suite(cli tools LIBS powdertwin_analysis)
 # The closed loop on the bundled LIGGGHTS-made drum sets: one ctest test per GoogleTest test, run
@@ -73,7 +74,9 @@ endforeach()
 # Every other test of the suite (none needs the bed), in one process.
 add_test(NAME reference.ShearCellVsLiggghts COMMAND test_reference --gtest_filter=ShearCellVsLiggghts.*)
 set_tests_properties(reference.ShearCellVsLiggghts PROPERTIES LABELS reference TIMEOUT 1200 COST 15000)
-add_test(NAME reference.others COMMAND test_reference --gtest_filter=-LiggghtsBed.*:DrumVsLiggghts.*:ShearCellVsLiggghts.*)
+add_test(NAME reference.ExportedDeck COMMAND test_reference --gtest_filter=ExportedDeck.*)
+set_tests_properties(reference.ExportedDeck PROPERTIES LABELS reference TIMEOUT 1200 COST 15000)
+add_test(NAME reference.others COMMAND test_reference --gtest_filter=-LiggghtsBed.*:DrumVsLiggghts.*:ShearCellVsLiggghts.*:ExportedDeck.*)
 set_tests_properties(reference.others PROPERTIES LABELS reference TIMEOUT 1200 COST 10000)
 # The installed package: another CMake project finds it and links both libraries.
 add_test(NAME package.find_package

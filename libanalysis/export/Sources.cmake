@@ -3,6 +3,7 @@ list(APPEND POWDERTWIN_ANALYSIS_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/DrumDumpAnalysis.cpp
   ${CMAKE_CURRENT_LIST_DIR}/EngineDeck.cpp
   ${CMAKE_CURRENT_LIST_DIR}/EngineDump.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/EngineRun.cpp
   ${CMAKE_CURRENT_LIST_DIR}/EngineShearRecord.cpp
   ${CMAKE_CURRENT_LIST_DIR}/ExportRecord.cpp
   ${CMAKE_CURRENT_LIST_DIR}/ShearCellDeck.cpp)

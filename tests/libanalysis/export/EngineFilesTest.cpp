@@ -1,0 +1,94 @@
+// Reading other engines' output: gzipped dumps with spins, the shear deck's record, and the errors
+// that name the file and the line.
+#include <gtest/gtest.h>
+#include <zlib.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "libanalysis/common/InputError.h"
+#include "libanalysis/export/EngineDump.h"
+#include "libanalysis/export/EngineShearRecord.h"
+
+using namespace powdertwin;
+namespace fs = std::filesystem;
+
+namespace {
+const char* kDump =
+    "ITEM: TIMESTEP\n100\nITEM: NUMBER OF ATOMS\n2\nITEM: BOX BOUNDS ff ff ff\n-1 1\n-1 1\n-1 1\n"
+    "ITEM: ATOMS id type x y z vx vy vz radius omegax omegay omegaz\n"
+    "2 1 0.1 0.2 0.3 1 2 3 0.001 4 5 6\n1 1 -0.1 -0.2 -0.3 0 0 0 0.001 0 0 -7\n";
+
+void writeGz(const fs::path& file, const std::string& text) {
+  gzFile gz = gzopen(file.c_str(), "wb");
+  ASSERT_NE(gz, nullptr);
+  gzwrite(gz, text.data(), static_cast<unsigned>(text.size()));
+  gzclose(gz);
+}
+}  // namespace
+
+TEST(EngineFiles, GzippedDumpWithSpinsReads) {
+  const fs::path file = fs::temp_directory_path() / "powdertwin-dump-test.dump.gz";
+  writeGz(file, std::string(kDump) + kDump);
+  std::size_t snaps = 0;
+  const std::size_t n = exchange::readEngineDump(file, [&](const exchange::DumpSnapshot& s) {
+    ++snaps;
+    ASSERT_EQ(s.atoms.size(), 2u);
+    EXPECT_TRUE(s.hasAngularVelocity);
+    EXPECT_EQ(s.atoms[0].id, 2);
+    EXPECT_DOUBLE_EQ(s.atoms[0].wy, 5.0);
+    EXPECT_DOUBLE_EQ(s.atoms[1].wz, -7.0);
+  });
+  EXPECT_EQ(n, 2u);
+  EXPECT_EQ(snaps, 2u);
+}
+
+TEST(EngineFiles, TruncatedGzipIsAnErrorNamingTheFile) {
+  const fs::path whole = fs::temp_directory_path() / "powdertwin-dump-whole.dump.gz";
+  std::string text;
+  for (int i = 0; i < 200; ++i) text += kDump;
+  writeGz(whole, text);
+  std::ifstream in(whole, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const fs::path cut = fs::temp_directory_path() / "powdertwin-dump-cut.dump.gz";
+  std::ofstream(cut, std::ios::binary) << bytes.substr(0, bytes.size() / 2);
+  try {
+    exchange::readEngineDump(cut, [](const exchange::DumpSnapshot&) {});
+    FAIL() << "a truncated gzip dump was read";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), cut.string());
+  }
+}
+
+TEST(EngineFiles, ShearRecordBecomesTheInstrumentsSeries) {
+  const fs::path file = fs::temp_directory_path() / "powdertwin-shear-raw.txt";
+  std::ofstream(file) << "# step time Fx Fy Fz Tx Ty Tz zlid phase cycle\n"
+                      << "333 0.01 0 0 2.4 0 0 0.05 0.02 1 1\n"
+                      << "666 0.02 0 0 4.8 0 0 0.10 0.0199 2 1\n"
+                      << "999 0.03 0 0 4.8 0 0 0.00 0.0199 0 1\n";
+  const shear::ShearSeries s = exchange::readEngineShearRecord(file, 0.002, 0.0001);
+  ASSERT_EQ(s.size(), 3u);
+  EXPECT_DOUBLE_EQ(s.normalStress[0], 1200.0);
+  EXPECT_DOUBLE_EQ(s.shearStress[1], 1000.0);
+  EXPECT_EQ(s.phase[0], shear::ShearPhase::PreShear);
+  EXPECT_EQ(s.phase[1], shear::ShearPhase::ShearToFailure);
+  EXPECT_EQ(s.phase[2], shear::ShearPhase::Unknown);
+  EXPECT_DOUBLE_EQ(s.lidHeight[1], 0.0199);
+
+  std::ofstream(file) << "# step time Fx Fy Fz Tx Ty Tz zlid phase cycle\n333 0.01 0 0 2.4 0 0 0.05 0.02 1 1\n"
+                      << "666 0.02 0 0 4.8 0 0\n";
+  try {
+    exchange::readEngineShearRecord(file, 0.002, 0.0001);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 3u);
+    EXPECT_NE(e.problem().find("truncated"), std::string::npos) << e.what();
+  }
+  std::ofstream(file) << "# step time Fx Fy Tx Ty Tz zlid phase cycle\n";
+  try {
+    exchange::readEngineShearRecord(file, 0.002, 0.0001);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(e.problem().find("\"Fz\""), std::string::npos) << e.what();
+  }
+}
