@@ -16,6 +16,8 @@
 #include <optional>
 #include <string>
 #include <utility>
+
+#include "libanalysis/export/Backend.h"
 #include <vector>
 
 #include "libanalysis/params/ParameterSet.h"
@@ -46,6 +48,7 @@ struct CalibrationConfig {
   int budget = 40;                           // simulations of candidates (each candidate runs every condition)
   std::uint64_t seed = 1;
   int parallel = 0;                          // simulations at once; 0: one per core
+  exchange::Backend backend;                 // where the simulations run (set by the command line)
 };
 
 // Throws InputError naming the file and the key. `requireFree`: calibrate needs free parameters,

@@ -14,6 +14,7 @@
 
 #include "libanalysis/calibration/DrumFeatures.h"
 #include "libanalysis/drum/DrumAnalysis.h"
+#include "libanalysis/export/Backend.h"
 #include "libanalysis/params/ParameterSet.h"
 #include "libanalysis/twin/DrumTwin.h"
 
@@ -51,7 +52,9 @@ class Condition {
 // A drum video at a speed. The twin's camera takes the video's geometry (matchedCamera).
 class DrumCondition : public Condition {
  public:
-  DrumCondition(std::filesystem::path video, double rpm, twin::DrumConditions conditions);
+  // `backend`: where simulate() runs the twin (the embedded engine by default).
+  DrumCondition(std::filesystem::path video, double rpm, twin::DrumConditions conditions,
+                exchange::Backend backend = {});
   std::string label() const override;
   std::string kind() const override { return "drum"; }
   double speed() const override { return conditions_.rpm; }
@@ -70,6 +73,7 @@ class DrumCondition : public Condition {
   DrumFeatures features_;
   drum::DrumCamera camera_;
   std::vector<Observation> observations_;
+  exchange::Backend backend_;
 };
 
 // The bed mismatch's scale: a mismatch of this fraction of the drum disc counts as one noise unit.

@@ -5,8 +5,9 @@
 
 namespace powdertwin::calibration {
 
-DrumCondition::DrumCondition(std::filesystem::path video, double rpm, twin::DrumConditions conditions)
-    : video_(std::move(video)), conditions_(conditions) {
+DrumCondition::DrumCondition(std::filesystem::path video, double rpm, twin::DrumConditions conditions,
+                             exchange::Backend backend)
+    : video_(std::move(video)), conditions_(conditions), backend_(std::move(backend)) {
   conditions_.rpm = rpm;
   drum::DrumAnalysisOptions options;
   options.rpm = rpm;
@@ -32,7 +33,7 @@ Simulated DrumCondition::simulate(const params::ParameterSet& set, int threads, 
   c.threads = threads;
   twin::DrumTwinHooks hooks;
   hooks.cancel = cancel;
-  const twin::DrumTwinResult r = twin::runDrumTwin(set, c, camera_, hooks);
+  const twin::DrumTwinResult r = exchange::runDrumOn(backend_, set, c, camera_, hooks);
   Simulated s;
   s.wallSeconds = r.wallSeconds;
   if (r.cancelled) return s;

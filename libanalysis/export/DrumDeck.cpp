@@ -188,7 +188,10 @@ ExportedDeck exportDrumDeck(Engine engine, const params::ParameterSet& set, cons
   if (airTurns) s << "variable Om equal ${omega}   # the air turns with the drum\n";
   s << "run ${nspin}\n\n"
     << "# ---- record ----\n"
-    << (lig ? "reset_timestep 0\n" : "# (no reset_timestep: the walls' angle follows the clock)\n")
+    << (lig ? "reset_timestep 0\n"
+            : "# the frames count from here: the walls' angle carries on from where it is across the reset\n"
+              "variable theta0 equal $(v_angle)\nreset_timestep 0\nvariable tstart equal $(time)\n"
+              "variable angle equal ${theta0}+${omega}*(time-${tstart})\n")
     << "dump frames all custom ${nout} ${dumpfile} id type x y z vx vy vz radius omegax omegay omegaz\n"
     << "dump_modify frames sort id\n"
     << "run ${nrec}\n"

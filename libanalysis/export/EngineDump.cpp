@@ -1,6 +1,7 @@
 #include "libanalysis/export/EngineDump.h"
 
 #include <charconv>
+#include <cstdio>
 #include <cmath>
 #include <fstream>
 #include <istream>
@@ -174,6 +175,22 @@ std::size_t readEngineDump(const std::filesystem::path& file, const std::functio
   std::ifstream in(file);
   if (!in) throw InputError(file.string(), "cannot open the dump file");
   return parse(in, file.string(), on);
+}
+
+void writeEngineDumpSnapshot(std::ostream& out, const dem::Snapshot& s, const dem::Vec3& lo, const dem::Vec3& hi) {
+  char line[400];
+  out << "ITEM: TIMESTEP\n" << s.step << "\nITEM: NUMBER OF ATOMS\n" << s.position.size() << "\nITEM: BOX BOUNDS ff ff ff\n";
+  for (int d = 0; d < 3; ++d) {
+    std::snprintf(line, sizeof line, "%.9g %.9g\n", lo[d], hi[d]);
+    out << line;
+  }
+  out << "ITEM: ATOMS id type x y z vx vy vz radius omegax omegay omegaz\n";
+  for (std::size_t i = 0; i < s.position.size(); ++i) {
+    const dem::Vec3 &x = s.position[i], &v = s.velocity[i], &w = s.angularVelocity[i];
+    std::snprintf(line, sizeof line, "%zu 1 %.9g %.9g %.9g %.9g %.9g %.9g %.9g %.9g %.9g %.9g\n", i + 1, x.x(), x.y(), x.z(),
+                  v.x(), v.y(), v.z(), s.radius[i], w.x(), w.y(), w.z());
+    out << line;
+  }
 }
 
 std::size_t parseEngineDump(const std::string& text, const std::string& source,

@@ -6,10 +6,13 @@
 // in any order. A file whose name ends in .gz is read through zlib.
 // Every problem throws InputError naming the file, the line and what was expected.
 #include <cstdint>
+#include <ostream>
 #include <filesystem>
 #include <functional>
 #include <string>
 #include <vector>
+
+#include "libdem/sim/Simulation.h"
 
 namespace powdertwin::exchange {
 
@@ -36,5 +39,10 @@ std::size_t readEngineDump(const std::filesystem::path& file, const std::functio
 // The same from text in memory; `source` names it in errors.
 std::size_t parseEngineDump(const std::string& text, const std::string& source,
                             const std::function<void(const DumpSnapshot&)>& onSnapshot);
+
+// Writes one state as a dump snapshot (id type x y z vx vy vz radius omegax omegay omegaz, ids
+// from 1, type 1) at its step, in the box lo..hi: the embedded engine's runs in the format the
+// engines and their viewers read.
+void writeEngineDumpSnapshot(std::ostream& out, const dem::Snapshot& state, const dem::Vec3& lo, const dem::Vec3& hi);
 
 }  // namespace powdertwin::exchange

@@ -68,28 +68,21 @@ std::string fileTail(const fs::path& file, int lines) {
   return out;
 }
 
-EngineRunResult runEngine(const EngineLaunch& l) {
-  const char* name = engineName(l.engine);
-  if (engineExecutable(l.engine).empty())
-    throw EngineError(std::string(name) + " is not installed (Debian package " + name + ")");
-  if (l.ranks < 1) throw EngineError("the number of ranks must be at least 1");
-  if (l.ranks > 1 && mpirunExecutable().empty()) throw EngineError("mpirun is not installed (Debian package openmpi-bin)");
-  if (!fs::exists(l.folder / l.deck)) throw EngineError("no deck " + (l.folder / l.deck).string());
-  const std::vector<std::string> args = engineCommand(l);
+ProcessResult runProcess(const std::vector<std::string>& args, const fs::path& folder, const fs::path& screen,
+                         const std::atomic<bool>* cancel) {
   std::vector<char*> argv;
   for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
-  const fs::path screen = l.folder / kScreenFile;
-
+  const std::string screenPath = fs::absolute(screen).string();
   const auto t0 = std::chrono::steady_clock::now();
   const pid_t pid = fork();
-  if (pid < 0) throw EngineError(std::string("cannot start ") + name + ": " + std::strerror(errno));
+  if (pid < 0) throw EngineError("cannot start " + args.front() + ": " + std::strerror(errno));
   if (pid == 0) {
-    // The child: its own process group (a cancel stops every rank), in the deck's folder, its
-    // output into screen.txt; only async-signal-safe calls until exec.
+    // The child: its own process group (a cancel stops every rank), in the folder, its output
+    // into the screen file; only async-signal-safe calls until exec.
     setpgid(0, 0);
-    if (chdir(l.folder.c_str()) != 0) _exit(126);
-    const int fd = open(kScreenFile, O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (chdir(folder.c_str()) != 0) _exit(126);
+    const int fd = open(screenPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     if (fd < 0) _exit(126);
     dup2(fd, STDOUT_FILENO);
     dup2(fd, STDERR_FILENO);
@@ -104,15 +97,14 @@ EngineRunResult runEngine(const EngineLaunch& l) {
   }
   setpgid(pid, pid);  // also from here, so a kill below never misses the group
 
-  EngineRunResult result;
-  int status = 0;
+  ProcessResult result;
   bool signalled = false;
   auto killAt = std::chrono::steady_clock::time_point::max();
   for (;;) {
-    const pid_t r = waitpid(pid, &status, WNOHANG);
+    const pid_t r = waitpid(pid, &result.status, WNOHANG);
     if (r == pid) break;
-    if (r < 0 && errno != EINTR) throw EngineError(std::string("lost the ") + name + " process: " + std::strerror(errno));
-    if (l.cancel && l.cancel->load() && !signalled) {
+    if (r < 0 && errno != EINTR) throw EngineError("lost the " + args.front() + " process: " + std::strerror(errno));
+    if (cancel && cancel->load() && !signalled) {
       kill(-pid, SIGTERM);
       signalled = true;
       killAt = std::chrono::steady_clock::now() + std::chrono::seconds(3);
@@ -127,20 +119,44 @@ EngineRunResult runEngine(const EngineLaunch& l) {
   if (signalled) {
     kill(-pid, SIGKILL);  // ranks that outlived mpirun
     result.cancelled = true;
-    return result;
   }
-  std::string how;
+  return result;
+}
+
+std::string processFailure(int status) {
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return "";
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 127) return "could not be executed";
+  if (WIFEXITED(status)) return "exited with code " + std::to_string(WEXITSTATUS(status));
+  if (WIFSIGNALED(status)) return "was killed by signal " + std::to_string(WTERMSIG(status));
+  return "ended abnormally";
+}
+
+EngineRunResult runEngine(const EngineLaunch& l) {
+  const char* name = engineName(l.engine);
+  if (engineExecutable(l.engine).empty())
+    throw EngineError(std::string(name) + " is not installed (Debian package " + name + ")");
+  if (l.ranks < 1) throw EngineError("the number of ranks must be at least 1");
+  if (l.ranks > 1 && mpirunExecutable().empty()) throw EngineError("mpirun is not installed (Debian package openmpi-bin)");
+  if (!fs::exists(l.folder / l.deck)) throw EngineError("no deck " + (l.folder / l.deck).string());
+  const fs::path screen = l.folder / kScreenFile;
+  const ProcessResult p = runProcess(engineCommand(l), l.folder, screen, l.cancel);
+  EngineRunResult result{p.wallSeconds, p.cancelled};
+  if (p.cancelled) return result;
+  checkEngineRun(l, p.status);
+  return result;
+}
+
+void checkEngineRun(const EngineLaunch& l, int status) {
   // An engine that printed an ERROR line failed, whatever its exit code says.
-  const std::string screenTail = fileTail(screen, 40);
-  const bool reportedError = screenTail.find("  ERROR") != std::string::npos;
-  if (WIFEXITED(status) && WEXITSTATUS(status) == 0 && !reportedError) return result;
-  if (WIFEXITED(status) && WEXITSTATUS(status) == 0) how = "reported an ERROR";
-  else if (WIFEXITED(status) && WEXITSTATUS(status) == 127) how = "could not be executed";
-  else if (WIFEXITED(status)) how = "exited with code " + std::to_string(WEXITSTATUS(status));
-  else if (WIFSIGNALED(status)) how = "was killed by signal " + std::to_string(WTERMSIG(status));
+  const fs::path screen = l.folder / kScreenFile;
+  const bool reportedError = fileTail(screen, 40).find("  ERROR") != std::string::npos ||
+                             fileTail(l.folder / kLogFile, 40).find("  ERROR") != std::string::npos;
+  std::string how = processFailure(status);
+  if (how.empty() && !reportedError) return;
+  if (how.empty()) how = "reported an ERROR";
   std::string tail = fileTail(l.folder / kLogFile, 12);
   if (tail.empty()) tail = fileTail(screen, 12);
-  throw EngineError(std::string(name) + " " + how + " in " + l.folder.string() + " (" + l.deck +
+  throw EngineError(std::string(engineName(l.engine)) + " " + how + " in " + l.folder.string() + " (" + l.deck +
                     "); the last lines of its log:\n" + tail);
 }
 

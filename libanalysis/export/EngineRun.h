@@ -43,8 +43,23 @@ class EngineError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A program run without a shell in `folder`, its output in `screen`, in a process group of its
+// own: killed (TERM, then KILL after 3 s) when *cancel turns true.
+struct ProcessResult {
+  int status = 0;          // as waitpid reports it
+  bool cancelled = false;
+  double wallSeconds = 0.0;
+};
+ProcessResult runProcess(const std::vector<std::string>& argv, const std::filesystem::path& folder,
+                         const std::filesystem::path& screen, const std::atomic<bool>* cancel);
+// "exited with code 3", "was killed by signal 9", "" for success.
+std::string processFailure(int status);
+
 // Blocks until the engine exits. Throws EngineError when it cannot start or fails.
 EngineRunResult runEngine(const EngineLaunch& launch);
+// Throws EngineError when a finished run (waitpid status) failed: a bad exit or an ERROR line in
+// its screen output or log (for runs started elsewhere, e.g. by a scheduler).
+void checkEngineRun(const EngineLaunch& launch, int status);
 
 // The last `lines` lines of a text file ("" when there is none).
 std::string fileTail(const std::filesystem::path& file, int lines);

@@ -1,4 +1,5 @@
 list(APPEND POWDERTWIN_ANALYSIS_SOURCES
+  ${CMAKE_CURRENT_LIST_DIR}/Backend.cpp
   ${CMAKE_CURRENT_LIST_DIR}/DrumDeck.cpp
   ${CMAKE_CURRENT_LIST_DIR}/DrumDumpAnalysis.cpp
   ${CMAKE_CURRENT_LIST_DIR}/EngineDeck.cpp
@@ -6,4 +7,5 @@ list(APPEND POWDERTWIN_ANALYSIS_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/EngineRun.cpp
   ${CMAKE_CURRENT_LIST_DIR}/EngineShearRecord.cpp
   ${CMAKE_CURRENT_LIST_DIR}/ExportRecord.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/ShearCellDeck.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/ShearCellDeck.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/SlurmJob.cpp)

@@ -23,6 +23,7 @@
 #include "libanalysis/params/ParameterSetJson.h"
 #include "libdem/io/AtomicFile.h"
 #include "powdertwin/Version.h"
+#include "tools/powdertwin/BackendFlags.h"
 #include "tools/powdertwin/Commands.h"
 
 namespace powdertwin::cli {
@@ -68,9 +69,10 @@ std::string trialsCsv(const calibration::CalibrationResult& r, const calibration
   return o.str();
 }
 
-void runCalibrate(const CalibrateFlags& f) {
+void runCalibrate(const CalibrateFlags& f, const BackendFlags& backend) {
   calibration::CalibrationConfig config = calibration::readCalibrationConfig(f.config, true);
   if (f.parallel > 0) config.parallel = f.parallel;
+  config.backend = resolveBackend(backend);
   const fs::path out = f.out.empty() ? fs::path(f.config).parent_path() / "calibration" : fs::path(f.out);
   fs::create_directories(out);
   if (!f.quiet && !f.json) std::fprintf(stderr, "analysing %zu measurement(s)...\n", config.videos.size() + config.exports.size());
@@ -151,7 +153,8 @@ void addCalibrateCommands(CLI::App& app) {
   cmd->add_option("--parallel", f->parallel, "simulations at once (default: the config's, else one per core)");
   cmd->add_flag("--json", f->json, "print the result as JSON");
   cmd->add_flag("--quiet", f->quiet, "no progress lines");
-  cmd->callback([f] { runCalibrate(*f); });
+  auto backend = addBackendFlags(*cmd);
+  cmd->callback([f, backend] { runCalibrate(*f, *backend); });
 }
 
 }  // namespace powdertwin::cli

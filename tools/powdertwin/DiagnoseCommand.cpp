@@ -17,6 +17,7 @@
 #include "libanalysis/params/ParameterSetJson.h"
 #include "libdem/io/AtomicFile.h"
 #include "powdertwin/Version.h"
+#include "tools/powdertwin/BackendFlags.h"
 #include "tools/powdertwin/Commands.h"
 
 namespace powdertwin::cli {
@@ -60,9 +61,10 @@ void printReport(const diagnosis::DiagnosisResult& r) {
   std::printf("%d simulations in %.1f s\n", r.simulations, r.wallSeconds);
 }
 
-void runDiagnose(const DiagnoseFlags& f) {
+void runDiagnose(const DiagnoseFlags& f, const BackendFlags& backend) {
   calibration::CalibrationConfig config = calibration::readCalibrationConfig(f.config, false);
   if (f.parallel > 0) config.parallel = f.parallel;
+  config.backend = resolveBackend(backend);
   const fs::path out = f.out.empty() ? fs::path(f.config).parent_path() / "diagnosis" : fs::path(f.out);
   if (!f.quiet && !f.json)
     std::fprintf(stderr, "analysing %zu measurement(s)...\n", config.videos.size() + config.exports.size());
@@ -132,7 +134,8 @@ void addDiagnoseCommands(CLI::App& app) {
   cmd->add_option("--parallel", f->parallel, "simulations at once (default: the config's, else one per core)");
   cmd->add_flag("--json", f->json, "print the result as JSON");
   cmd->add_flag("--quiet", f->quiet, "no progress lines");
-  cmd->callback([f] { runDiagnose(*f); });
+  auto backend = addBackendFlags(*cmd);
+  cmd->callback([f, backend] { runDiagnose(*f, *backend); });
 }
 
 }  // namespace powdertwin::cli

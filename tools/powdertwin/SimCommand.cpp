@@ -7,6 +7,7 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -17,12 +18,14 @@
 #include "libanalysis/common/JsonFields.h"
 #include "libanalysis/drum/DrumAnalysis.h"
 #include "libanalysis/drum/VideoFileWriter.h"
+#include "libanalysis/export/EngineDump.h"
 #include "libanalysis/params/ParameterSetJson.h"
 #include "libanalysis/twin/DrumTwin.h"
 #include "libdem/core/Errors.h"
 #include "libdem/io/AtomicFile.h"
 #include "libdem/io/Trajectory.h"
 #include "powdertwin/Version.h"
+#include "tools/powdertwin/BackendFlags.h"
 #include "tools/powdertwin/Commands.h"
 #include "tools/powdertwin/OpenMpWaitPolicy.h"
 #include "tools/powdertwin/ParameterFlags.h"
@@ -38,7 +41,7 @@ using nlohmann::json;
 struct SimDrumOptions {
   int threads = 1;
   double frameInterval = 0.01;  // s between trajectory frames
-  std::string out, video, match, checkpoint, resume;
+  std::string out, video, match, checkpoint, resume, dump;
   bool json = false, quiet = false;
 };
 
@@ -56,10 +59,14 @@ json runRecord(const params::ParameterSet& set, const twin::DrumConditions& c) {
           {"powdertwin_version", kVersion}};
 }
 
-void runSimDrum(const SimDrumOptions& o, const ParameterFlags& flags, const SceneFlags& sceneFlags, const CLI::App& cmd) {
+void runSimDrum(const SimDrumOptions& o, const ParameterFlags& flags, const SceneFlags& sceneFlags,
+                const BackendFlags& backendFlags, const CLI::App& cmd) {
   if (o.threads > 1) preferPassiveOpenMpWait();
-  if (o.out.empty() && o.video.empty() && !o.json)
-    throw std::invalid_argument("nothing to write: give --video OUT.mp4, --out RUN.h5 and/or --json");
+  if (o.out.empty() && o.video.empty() && o.dump.empty() && !o.json)
+    throw std::invalid_argument("nothing to write: give --video OUT.mp4, --out RUN.h5, --dump RUN.dump and/or --json");
+  const exchange::Backend backend = resolveBackend(backendFlags);
+  if (!exchange::isEmbeddedLocal(backend) && (!o.checkpoint.empty() || !o.resume.empty()))
+    throw std::invalid_argument("--checkpoint and --resume are for the embedded twin on this machine");
   if (!(o.frameInterval > 0.0) || !std::isfinite(o.frameInterval))
     throw std::invalid_argument("--frame-interval must be positive");
 
@@ -126,10 +133,27 @@ void runSimDrum(const SimDrumOptions& o, const ParameterFlags& flags, const Scen
   if (!o.checkpoint.empty())
     hooks.finished = [&](const dem::DrumScene& scene) { scene.sim.saveCheckpoint(o.checkpoint, record.dump()); };
 
+  // --dump: the states in the engines' dump format, written beside and renamed at the end.
+  std::ofstream dumpFile;
+  const fs::path dumpTemp = o.dump + ".part";
+  std::function<void(const dem::Snapshot&)> dumpSink;
+  if (!o.dump.empty()) {
+    dumpFile.open(dumpTemp);
+    if (!dumpFile) throw InputError(o.dump, "cannot write the dump");
+    const double pad = 0.0015;
+    const dem::Vec3 lo(-c.radius - pad, -pad, -c.radius - pad), hi(c.radius + pad, c.length + pad, c.radius + pad);
+    dumpSink = [&dumpFile, lo, hi](const dem::Snapshot& st) { exchange::writeEngineDumpSnapshot(dumpFile, st, lo, hi); };
+    hooks.onState = dumpSink;
+    hooks.stateInterval = o.frameInterval;
+  }
+
   twin::DrumTwinResult result;
   const auto simulate = [&] {
-    result = twin::runDrumTwin(set, c, camera, hooks);
-    if (result.cancelled) throw std::runtime_error("interrupted: nothing written");
+    result = exchange::runDrumOn(backend, set, c, camera, hooks);
+    if (result.cancelled) {
+      if (!o.dump.empty()) fs::remove(dumpTemp);
+      throw std::runtime_error("interrupted: nothing written");
+    }
   };
   if (!o.out.empty()) {
     hooks.stateInterval = o.frameInterval;
@@ -141,7 +165,11 @@ void runSimDrum(const SimDrumOptions& o, const ParameterFlags& flags, const Scen
     frameTimes = recordTrajectory(
         out, info,
         [&](const std::function<void(const dem::Snapshot&)>& sink) {
-          hooks.onState = sink;
+          hooks.onState = dumpSink ? std::function<void(const dem::Snapshot&)>([&](const dem::Snapshot& st) {
+            sink(st);
+            dumpSink(st);
+          })
+                                   : sink;
           simulate();
         },
         [&] { return result.particles; });
@@ -150,6 +178,11 @@ void runSimDrum(const SimDrumOptions& o, const ParameterFlags& flags, const Scen
   }
   bar.done();
   if (video) video->finish();
+  if (!o.dump.empty()) {
+    dumpFile.close();
+    if (!dumpFile) throw InputError(o.dump, "writing the dump failed (disk full?)");
+    fs::rename(dumpTemp, o.dump);
+  }
 
   if (o.json) {
     json r;
@@ -173,6 +206,11 @@ void runSimDrum(const SimDrumOptions& o, const ParameterFlags& flags, const Scen
                    {"cy", camera.centrePx.y},
                    {"r", camera.drumRadiusPx}};
     r["parameters"] = record;
+    r["backend"] = {{"kind", exchange::backendName(backend.kind)},
+                    {"ranks", backend.ranks},
+                    {"scheduler", exchange::schedulerName(backend.scheduler)},
+                    {"run_folder", exchange::isEmbeddedLocal(backend) ? json(nullptr) : json(result.analysis.source)}};
+    if (!o.dump.empty()) r["dump"] = o.dump;
     r["analysis"] = drum::toJson(result.analysis);
     if (!o.checkpoint.empty()) r["checkpoint"] = o.checkpoint;
     std::cout << r.dump(2) << "\n";
@@ -206,11 +244,13 @@ void addSimCommands(CLI::App& app) {
   drum->add_option("--frame-interval", o->frameInterval, "seconds between trajectory frames")->capture_default_str();
   drum->add_option("--checkpoint", o->checkpoint, "write a checkpoint here at the end of the run");
   drum->add_option("--resume", o->resume, "continue from a checkpoint (its parameters are used)");
+  drum->add_option("--dump", o->dump, "the recorded states as a LIGGGHTS/LAMMPS text dump (every --frame-interval)");
+  auto backend = addBackendFlags(*drum);
   drum->add_flag("--json", o->json, "print a JSON summary");
   drum->add_flag("--quiet", o->quiet, "no progress bar");
-  drum->callback([o, flags, scene, drum] {
+  drum->callback([o, flags, scene, backend, drum] {
     try {
-      runSimDrum(*o, *flags, *scene, *drum);
+      runSimDrum(*o, *flags, *scene, *backend, *drum);
     } catch (const dem::DivergenceError& e) {
       // A blow-up comes from the parameters (time step, stiffness): report it as bad input.
       throw InputError("parameters", e.what());

@@ -20,6 +20,7 @@
 #include "libdem/io/AtomicFile.h"
 #include "libdem/io/Trajectory.h"
 #include "powdertwin/Version.h"
+#include "tools/powdertwin/BackendFlags.h"
 #include "tools/powdertwin/Commands.h"
 #include "tools/powdertwin/ParameterFlags.h"
 #include "tools/powdertwin/ProgressBar.h"
@@ -79,11 +80,15 @@ void printLoci(const std::vector<shear::EvaluatedLocus>& loci, const std::string
 
 namespace {
 
-void runSimShear(const SimShearOptions& o, const ParameterFlags& flags, const SceneFlags& scene) {
+void runSimShear(const SimShearOptions& o, const ParameterFlags& flags, const SceneFlags& scene,
+                 const BackendFlags& backendFlags) {
   if (o.exportFile.empty() && o.out.empty() && !o.json)
     throw std::invalid_argument("nothing to write: give --export OUT.txt, --out RUN.h5 and/or --json");
   const params::ParameterSet set = resolveParameters(flags);
   twin::ShearCellSetup s = resolveShearSetup(set, scene);
+  const exchange::Backend backend = resolveBackend(backendFlags);
+  if (!exchange::isEmbeddedLocal(backend) && !o.out.empty())
+    throw std::invalid_argument("--out (a trajectory) is for the embedded twin; the engine's run folder keeps its output");
   s.threads = o.threads;
   const json record = {{"parameter_set", params::toJson(twin::withShearCellSetup(set, s))},
                        {"setup", twin::toJson(s)},
@@ -107,7 +112,7 @@ void runSimShear(const SimShearOptions& o, const ParameterFlags& flags, const Sc
   std::vector<double> frameTimes;
   twin::ShearTwinResult result;
   const auto simulate = [&] {
-    result = twin::runShearTwin(set, s, hooks);
+    result = exchange::runShearOn(backend, set, s, hooks);
     if (result.cancelled) throw std::runtime_error("interrupted: nothing written");
   };
   if (!o.out.empty()) {
@@ -153,7 +158,8 @@ void runSimShear(const SimShearOptions& o, const ParameterFlags& flags, const Sc
            {"preshears", pre},
            {"loci", lj},
            {"evaluation_problem", problem.empty() ? json(nullptr) : json(problem)},
-           {"parameters", record}};
+           {"parameters", record},
+           {"backend", exchange::backendName(backend.kind)}};
     std::cout << r.dump(2) << "\n";
   } else {
     std::printf("shear cell twin: %zu particles, %.3g s simulated in %.1f s (%lld steps)\n", result.particles,
@@ -178,14 +184,15 @@ void addSimShearCommand(CLI::App& group) {
   auto flags = addParameterFlags(*cmd, false);
   auto scene = addSceneFlags(*cmd, SceneFlagSet::Shear);
   cmd->add_option("--threads", o->threads, "OpenMP threads")->capture_default_str();
+  auto backend = addBackendFlags(*cmd);
   cmd->add_option("--export", o->exportFile, "write the series as an RST-01 export OUT.txt (read by shear analyze)");
   cmd->add_option("--out", o->out, "trajectory RUN.h5 (RUN.xdmf is written beside it)");
   cmd->add_option("--frame-interval", o->frameInterval, "seconds between trajectory frames")->capture_default_str();
   cmd->add_flag("--json", o->json, "print the run, the evaluated points and the locus as JSON");
   cmd->add_flag("--quiet", o->quiet, "no progress bar");
-  cmd->callback([o, flags, scene] {
+  cmd->callback([o, flags, scene, backend] {
     try {
-      runSimShear(*o, *flags, *scene);
+      runSimShear(*o, *flags, *scene, *backend);
     } catch (const dem::DivergenceError& e) {
       throw InputError("parameters", e.what());
     } catch (const dem::ParameterError& e) {

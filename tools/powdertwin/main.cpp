@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "libanalysis/common/InputError.h"
+#include "libanalysis/export/EngineRun.h"
 #include "powdertwin/Version.h"
 #include "tools/powdertwin/Commands.h"
 
@@ -37,6 +38,9 @@ int main(int argc, char** argv) {
   } catch (const std::invalid_argument& e) {
     std::cerr << "powdertwin: error: " << e.what() << "\n";
     return 2;
+  } catch (const powdertwin::exchange::EngineError& e) {
+    std::cerr << "powdertwin: error: " << e.what() << "\n";
+    return 1;
   } catch (const std::exception& e) {
     std::cerr << "powdertwin: internal error: " << e.what() << "\n";
     return 1;

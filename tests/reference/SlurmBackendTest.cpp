@@ -1,0 +1,130 @@
+// The scheduler path against a real single-node SLURM (Debian's slurm-wlm and munge), started on
+// this machine by tools/slurm/local_cluster.sh for these tests and stopped after them: a drum
+// condition submitted as a job on the LIGGGHTS backend and on the embedded one (the program's
+// own `sim drum` in the job), read back through the same camera and analysis; a cancel cancels
+// the job in the queue. Skipped, with the reason, where the cluster cannot start.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "libanalysis/export/Backend.h"
+#include "libanalysis/export/EngineRun.h"
+#include "libanalysis/export/SlurmJob.h"
+
+using namespace powdertwin;
+namespace fs = std::filesystem;
+
+namespace {
+
+const fs::path& clusterDir() {
+  static const fs::path dir = fs::temp_directory_path() / "powdertwin-slurm-test";
+  return dir;
+}
+
+class SlurmBackend : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    const std::string script = std::string(POWDERTWIN_SOURCE_DIR) + "/tools/slurm/local_cluster.sh";
+    const fs::path log = clusterDir().string() + ".log";
+    const std::string cmd = script + " start " + clusterDir().string() + " > " + log.string() + " 2>&1";
+    const int rc = std::system(cmd.c_str());
+    if (rc != 0) {
+      std::ifstream in(log);
+      std::stringstream s;
+      s << in.rdbuf();
+      skipReason() = "no local SLURM cluster: " + s.str();
+      return;
+    }
+    setenv("SLURM_CONF", (clusterDir() / "slurm.conf").c_str(), 1);
+  }
+  static void TearDownTestSuite() {
+    const std::string cmd = std::string(POWDERTWIN_SOURCE_DIR) + "/tools/slurm/local_cluster.sh stop " +
+                            clusterDir().string() + " > /dev/null 2>&1";
+    (void)std::system(cmd.c_str());
+  }
+  void SetUp() override {
+    if (!skipReason().empty()) GTEST_SKIP() << skipReason();
+  }
+  static std::string& skipReason() {
+    static std::string reason;
+    return reason;
+  }
+  static twin::DrumConditions shortRun() {
+    twin::DrumConditions c;
+    c.spinUp = 0.1;
+    c.record = 0.2;
+    return c;
+  }
+  exchange::Backend backend(exchange::BackendKind kind, const std::string& name) const {
+    exchange::Backend b;
+    b.kind = kind;
+    b.scheduler = exchange::Scheduler::Slurm;
+    b.runRoot = fs::temp_directory_path() / ("powdertwin-slurm-runs-" + name);
+    b.program = POWDERTWIN_CLI;
+    fs::remove_all(b.runRoot);
+    return b;
+  }
+};
+
+}  // namespace
+
+TEST_F(SlurmBackend, LiggghtsJobReadsBackLikeALocalRun) {
+  if (exchange::engineExecutable(exchange::Engine::Liggghts).empty()) GTEST_SKIP() << "liggghts is not installed";
+  const twin::DrumConditions c = shortRun();
+  const drum::DrumCamera camera = twin::defaultTwinCamera();
+  const auto viaSlurm = exchange::runDrumOn(backend(exchange::BackendKind::Liggghts, "lig"), params::plainModel(), c, camera);
+  exchange::Backend local = backend(exchange::BackendKind::Liggghts, "lig-local");
+  local.scheduler = exchange::Scheduler::Local;
+  const auto here = exchange::runDrumOn(local, params::plainModel(), c, camera);
+  EXPECT_EQ(viaSlurm.frames, 6);
+  EXPECT_EQ(viaSlurm.particles, here.particles);
+  // The same deck on the same engine: the same run.
+  EXPECT_DOUBLE_EQ(viaSlurm.analysis.centroidR.x, here.analysis.centroidR.x);
+  EXPECT_DOUBLE_EQ(viaSlurm.analysis.centroidR.y, here.analysis.centroidR.y);
+  std::printf("SLURM path: %.2f s, here: %.2f s (overhead %.2f s per candidate)\n", viaSlurm.wallSeconds, here.wallSeconds,
+              viaSlurm.wallSeconds - here.wallSeconds);
+}
+
+TEST_F(SlurmBackend, EmbeddedJobAgreesWithTheTwinHere) {
+  const twin::DrumConditions c = shortRun();
+  const drum::DrumCamera camera = twin::defaultTwinCamera();
+  const auto viaSlurm = exchange::runDrumOn(backend(exchange::BackendKind::Embedded, "emb"), params::plainModel(), c, camera);
+  const auto here = twin::runDrumTwin(params::plainModel(), c, camera);
+  EXPECT_EQ(viaSlurm.frames, here.frames);
+  // The job's dump keeps 9 digits: the frames agree to a fraction of a pixel.
+  EXPECT_NEAR(viaSlurm.analysis.centroidR.x, here.analysis.centroidR.x, 1e-3);
+  EXPECT_NEAR(viaSlurm.analysis.centroidR.y, here.analysis.centroidR.y, 1e-3);
+}
+
+TEST_F(SlurmBackend, CancelCancelsTheJob) {
+  if (exchange::engineExecutable(exchange::Engine::Liggghts).empty()) GTEST_SKIP() << "liggghts is not installed";
+  twin::DrumConditions c;
+  c.record = 600.0;  // ten minutes: it can only end by the cancel
+  std::atomic<bool> cancel{false};
+  twin::DrumTwinHooks hooks;
+  hooks.cancel = &cancel;
+  std::thread stopper([&] {
+    std::this_thread::sleep_for(std::chrono::seconds(3));
+    cancel = true;
+  });
+  const exchange::Backend b = backend(exchange::BackendKind::Liggghts, "cancel");
+  const auto r = exchange::runDrumOn(b, params::plainModel(), c, twin::defaultTwinCamera(), hooks);
+  stopper.join();
+  EXPECT_TRUE(r.cancelled);
+  // The queue empties within a few seconds.
+  bool empty = false;
+  for (int i = 0; i < 50 && !empty; ++i) {
+    const std::string cmd = "squeue -h -o %i > " + (b.runRoot / "queue.txt").string() + " 2>&1";
+    ASSERT_EQ(std::system(cmd.c_str()), 0);
+    empty = fs::file_size(b.runRoot / "queue.txt") == 0;
+    if (!empty) std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  }
+  EXPECT_TRUE(empty) << "the cancelled job is still in the queue";
+}
