@@ -128,3 +128,60 @@ TEST_F(SlurmBackend, CancelCancelsTheJob) {
   }
   EXPECT_TRUE(empty) << "the cancelled job is still in the queue";
 }
+
+namespace {
+// A calibration config on a bundled video (LIGGGHTS-made, data/drum/README.md) with short runs.
+fs::path calibrationConfig(const fs::path& dir, double recordSeconds) {
+  fs::create_directories(dir);
+  const fs::path file = dir / "calibrate.json";
+  std::ofstream(file) << R"({"drum": {"videos": [{"file": ")" << POWDERTWIN_SOURCE_DIR
+                      << R"(/data/drum/lab-a_44rpm.mp4", "rpm": 44}], "spin_up_s": 0.2, "record_s": )" << recordSeconds
+                      << R"(}, "free": {"rolling_friction": [0.0, 0.3]}, "budget": 4, "parallel": 2})";
+  return file;
+}
+
+std::size_t lines(const fs::path& file) {
+  std::ifstream in(file);
+  std::size_t n = 0;
+  for (std::string l; std::getline(in, l);) n += !l.empty();
+  return n;
+}
+
+std::size_t queued() {
+  const fs::path out = fs::temp_directory_path() / "powdertwin-slurm-queue.txt";
+  if (std::system(("squeue -h -o %i > " + out.string() + " 2>&1").c_str()) != 0) return 999;
+  return lines(out);
+}
+}  // namespace
+
+TEST_F(SlurmBackend, CalibrationSubmitsItsCandidatesAndACancelCancelsThem) {
+  const fs::path dir = fs::temp_directory_path() / "powdertwin-slurm-calibration";
+  fs::remove_all(dir);
+  const fs::path config = calibrationConfig(dir, 0.3);
+  const std::string cli = std::string(POWDERTWIN_CLI) + " calibrate " + config.string() +
+                          " --scheduler slurm --quiet --run-dir " + (dir / "runs").string();
+  ASSERT_EQ(std::system((cli + " --out " + (dir / "out").string() + " > " + (dir / "log.txt").string() + " 2>&1").c_str()), 0);
+  std::size_t folders = 0;
+  for (const auto& e : fs::directory_iterator(dir / "runs")) folders += fs::exists(e.path() / "job.sh");
+  EXPECT_EQ(folders, 4u) << "one SLURM job per candidate";
+  EXPECT_EQ(lines(dir / "out" / "history.jsonl"), 5u) << "the header and a trial per candidate, as usual";
+  EXPECT_TRUE(fs::exists(dir / "out" / "calibrated.json"));
+
+  // Ctrl-C after 6 s, with two candidates of 5 s of rotation each in the queue: the jobs go.
+  const fs::path config2 = calibrationConfig(dir / "long", 5.0);
+  const std::string interrupted = "timeout -s INT 6 " + std::string(POWDERTWIN_CLI) + " calibrate " + config2.string() +
+                                  " --scheduler slurm --quiet --run-dir " + (dir / "runs2").string() + " --out " +
+                                  (dir / "out2").string() + " > " + (dir / "log2.txt").string() + " 2>&1";
+  const int status = std::system(interrupted.c_str());
+  EXPECT_NE(status, 0);
+  bool empty = false;
+  for (int i = 0; i < 50 && !empty; ++i) {
+    empty = queued() == 0;
+    if (!empty) std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  }
+  EXPECT_TRUE(empty) << "the interrupted calibration's jobs are still in the queue";
+  std::size_t cancelled = 0;
+  for (const auto& e : fs::directory_iterator(dir / "runs2")) cancelled += fs::exists(e.path() / "scancel.txt");
+  EXPECT_GE(cancelled, 1u);
+  EXPECT_TRUE(fs::exists(dir / "out2" / "history.jsonl")) << "the history is kept for a resume";
+}

@@ -140,7 +140,7 @@ void runCalibrate(const CalibrateFlags& f, const BackendFlags& backend) {
     std::printf("wrote %s, %s, %s, %s\n", (out / "calibrated.json").c_str(), (out / "calibration.json").c_str(),
                 (out / "trials.csv").c_str(), (out / "convergence.png").c_str());
   }
-  if (r.cancelled) throw std::runtime_error("interrupted");
+  if (r.cancelled) throw Interrupted("interrupted: the trials so far are kept in the history");
 }
 
 }  // namespace

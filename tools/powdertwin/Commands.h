@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,12 @@ struct ShearSeries;
 }
 
 namespace powdertwin::cli {
+
+// A run stopped by Ctrl-C (SIGINT): main reports it and exits with 130, as a shell does.
+class Interrupted : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 void addShearCommands(CLI::App& app);  // ShearCommand.cpp
 void addDrumCommands(CLI::App& app);   // DrumCommand.cpp

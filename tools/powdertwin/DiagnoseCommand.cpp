@@ -90,7 +90,7 @@ void runDiagnose(const DiagnoseFlags& f, const BackendFlags& backend) {
   std::signal(SIGINT, onDiagnoseStop);
   std::signal(SIGTERM, onDiagnoseStop);
   diagnosis::DiagnosisResult r = diagnosis::diagnose(problem, options);
-  if (r.cancelled) throw std::runtime_error("interrupted: nothing written");
+  if (r.cancelled) throw Interrupted("interrupted: nothing written");
 
   r.parameters.name = (config.start.name.empty() ? std::string("diagnosed") : config.start.name + ", diagnosed");
   auto& prov = r.parameters.provenance;

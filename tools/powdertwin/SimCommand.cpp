@@ -152,7 +152,7 @@ void runSimDrum(const SimDrumOptions& o, const ParameterFlags& flags, const Scen
     result = exchange::runDrumOn(backend, set, c, camera, hooks);
     if (result.cancelled) {
       if (!o.dump.empty()) fs::remove(dumpTemp);
-      throw std::runtime_error("interrupted: nothing written");
+      throw Interrupted("interrupted: nothing written");
     }
   };
   if (!o.out.empty()) {

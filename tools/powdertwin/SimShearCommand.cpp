@@ -113,7 +113,7 @@ void runSimShear(const SimShearOptions& o, const ParameterFlags& flags, const Sc
   twin::ShearTwinResult result;
   const auto simulate = [&] {
     result = exchange::runShearOn(backend, set, s, hooks);
-    if (result.cancelled) throw std::runtime_error("interrupted: nothing written");
+    if (result.cancelled) throw Interrupted("interrupted: nothing written");
   };
   if (!o.out.empty()) {
     hooks.stateInterval = o.frameInterval;

@@ -38,6 +38,9 @@ int main(int argc, char** argv) {
   } catch (const std::invalid_argument& e) {
     std::cerr << "powdertwin: error: " << e.what() << "\n";
     return 2;
+  } catch (const powdertwin::cli::Interrupted& e) {
+    std::cerr << "powdertwin: " << e.what() << "\n";
+    return 130;
   } catch (const powdertwin::exchange::EngineError& e) {
     std::cerr << "powdertwin: error: " << e.what() << "\n";
     return 1;
