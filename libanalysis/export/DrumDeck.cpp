@@ -62,11 +62,6 @@ std::string dragBlock(const params::ParameterSet& set, int classes) {
   return s.str();
 }
 
-void writeText(const fs::path& file, const std::string& text) {
-  std::ofstream out(file);
-  out << text;
-  if (!out) throw InputError(file.string(), "cannot write the deck");
-}
 
 }  // namespace
 
@@ -74,15 +69,7 @@ ExportedDeck exportDrumDeck(Engine engine, const params::ParameterSet& set, cons
                             const fs::path& folder) {
   const dem::DrumParameters p = twin::drumParameters(set, c);
   const dem::DrumScene scene = dem::buildDrum(p);  // validates, and places the particles as the twin does
-  std::error_code ec;
-  fs::create_directories(folder, ec);
-  if (ec) throw InputError(folder.string(), "cannot create the deck's folder: " + ec.message());
-
-  ExportedDeck d;
-  d.engine = engine;
-  d.folder = folder;
-  d.deck = engine == Engine::Liggghts ? "drum_liggghts.in" : "drum_lammps.in";
-  d.dump = "drum.dump";
+  ExportedDeck d = startDeck(engine, folder, engine == Engine::Liggghts ? "drum_liggghts.in" : "drum_lammps.in", "drum.dump");
   d.particles = static_cast<std::int64_t>(scene.sim.particleCount());
   d.timeStep = c.timeStep;
   const std::int64_t nsettle = stepsOf(c.settleTime, c.timeStep), nspin = stepsOf(c.spinUp, c.timeStep),
@@ -203,7 +190,7 @@ ExportedDeck exportDrumDeck(Engine engine, const params::ParameterSet& set, cons
           set.name + "\"",
       d, {exe + " -in " + d.deck, "mpirun -np 4 " + exe + " -in " + d.deck,
           exe + " -in " + d.deck + " -var nrec 200   (a short run)"});
-  writeText(folder / d.deck, header + s.str());
+  writeDeckFile(folder / d.deck, header + s.str());
   return d;
 }
 

@@ -20,6 +20,24 @@ Engine parseEngine(const std::string& name) {
   throw std::invalid_argument("unknown engine \"" + name + "\" (liggghts or lammps)");
 }
 
+ExportedDeck startDeck(Engine engine, const std::filesystem::path& folder, std::string deck, std::string dump) {
+  std::error_code ec;
+  std::filesystem::create_directories(folder, ec);
+  if (ec) throw InputError(folder.string(), "cannot create the deck's folder: " + ec.message());
+  ExportedDeck d;
+  d.engine = engine;
+  d.folder = folder;
+  d.deck = std::move(deck);
+  d.dump = std::move(dump);
+  return d;
+}
+
+void writeDeckFile(const std::filesystem::path& file, const std::string& text) {
+  std::ofstream out(file);
+  out << text;
+  if (!out) throw InputError(file.string(), "cannot write the deck");
+}
+
 int sizeClassOf(const params::ParticleParameters& p, double radius) {
   int best = 0;
   double gap = INFINITY;

@@ -35,6 +35,11 @@ struct ExportedDeck {
   std::vector<std::string> caveats;  // what the engine does not reproduce of the twin
 };
 
+// A deck about to be written into folder (created; InputError when it cannot be).
+ExportedDeck startDeck(Engine engine, const std::filesystem::path& folder, std::string deck, std::string dump);
+// Writes a text file of the deck (InputError naming it when that fails).
+void writeDeckFile(const std::filesystem::path& file, const std::string& text);
+
 // The engine's atom types: one per size class of the parameter set (1..K), then the walls.
 struct AtomTypes {
   int classes = 1;

@@ -17,11 +17,6 @@ namespace {
 
 std::int64_t roundSteps(double x) { return std::max<std::int64_t>(1, std::llround(x)); }
 
-void writeText(const fs::path& file, const std::string& text) {
-  std::ofstream out(file);
-  out << text;
-  if (!out) throw InputError(file.string(), "cannot write the deck");
-}
 
 // The trough as one mesh: floor annulus (rings of about 2 mm, normal up), inner wall (normals
 // out), outer wall (normals in), in slices of about 3 mm, and the floor bars of the twin's scene.
@@ -139,15 +134,7 @@ ExportedDeck exportShearCellDeck(Engine engine, const params::ParameterSet& set,
         "barred trough and the servo-driven barred lid have no counterpart (export it to liggghts)");
   const dem::ShearCellParameters p = twin::shearCellParameters(set, s);
   const dem::ShearCellScene scene = dem::buildShearCell(p);  // validates, places the particles as the twin does
-  std::error_code ec;
-  fs::create_directories(folder, ec);
-  if (ec) throw InputError(folder.string(), "cannot create the deck's folder: " + ec.message());
-
-  ExportedDeck d;
-  d.engine = engine;
-  d.folder = folder;
-  d.deck = "shear_cell_liggghts.in";
-  d.dump = kShearRecordFile;
+  ExportedDeck d = startDeck(engine, folder, "shear_cell_liggghts.in", kShearRecordFile);
   d.particles = static_cast<std::int64_t>(scene.sim.particleCount());
   d.timeStep = s.timeStep;
   const double dt = s.timeStep;
@@ -180,10 +167,10 @@ ExportedDeck exportShearCellDeck(Engine engine, const params::ParameterSet& set,
   dem::TriangleMesh lid = std::get<dem::TriangleMesh>(scene.sim.wall(scene.lid).geometry);
   lid.pose = dem::MeshPose();  // in its own frame: plate at z = 0, bars below; the deck places it
   dem::writeStl(folder / "lid.stl", lid);
-  writeText(folder / "relieve.lig", kRelieve);
-  writeText(folder / "hold_load.lig", kHoldLoad);
-  writeText(folder / "preshear.lig", kPreshear);
-  writeText(folder / "shear.lig", kShear);
+  writeDeckFile(folder / "relieve.lig", kRelieve);
+  writeDeckFile(folder / "hold_load.lig", kHoldLoad);
+  writeDeckFile(folder / "preshear.lig", kPreshear);
+  writeDeckFile(folder / "shear.lig", kShear);
   d.files = {d.deck,        "particles.data", "trough.stl", "lid.stl",  "relieve.lig",
              "hold_load.lig", "preshear.lig",  "shear.lig"};
 
@@ -282,7 +269,7 @@ ExportedDeck exportShearCellDeck(Engine engine, const params::ParameterSet& set,
       d, {"liggghts -in " + d.deck, "mpirun -np 4 liggghts -in " + d.deck,
           "the record " + std::string(kShearRecordFile) + ": powdertwin sim import " + kShearRecordFile +
               " --scene shear --export shear_export.txt"});
-  writeText(folder / d.deck, header + o.str());
+  writeDeckFile(folder / d.deck, header + o.str());
   return d;
 }
 

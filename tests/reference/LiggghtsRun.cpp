@@ -1,5 +1,8 @@
 #include "tests/reference/LiggghtsRun.h"
 
+#include "libanalysis/export/EngineDump.h"
+#include "libanalysis/export/EngineRun.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -12,12 +15,7 @@
 namespace powdertwin::reference {
 namespace fs = std::filesystem;
 
-fs::path liggghtsExecutable() {
-  for (const char* candidate : {"/usr/bin/liggghts", "/usr/local/bin/liggghts"}) {
-    if (fs::exists(candidate)) return candidate;
-  }
-  return {};
-}
+fs::path liggghtsExecutable() { return exchange::engineExecutable(exchange::Engine::Liggghts); }
 
 namespace {
 struct P3 {
@@ -94,18 +92,15 @@ void writeSphereData(const fs::path& file, const std::vector<DataSphere>& sphere
 }
 
 void runLiggghts(const fs::path& folder, const fs::path& deck, const std::map<std::string, std::string>& vars) {
-  const fs::path exe = liggghtsExecutable();
-  if (exe.empty()) throw std::runtime_error("liggghts is not installed");
-  std::string cmd = "cd '" + folder.string() + "' && OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 '" +
-                    exe.string() + "' -in '" + deck.string() + "' -log log.reference > screen.reference 2>&1";
-  for (const auto& [name, value] : vars) cmd += " -var " + name + " " + value;
-  if (std::system(cmd.c_str()) != 0) {
-    std::ifstream log(folder / "log.reference");
-    std::stringstream all;
-    all << log.rdbuf();
-    const std::string text = all.str();
-    throw std::runtime_error("liggghts failed in " + folder.string() + ":\n" +
-                             text.substr(text.size() > 2000 ? text.size() - 2000 : 0));
+  exchange::EngineLaunch launch;
+  launch.engine = exchange::Engine::Liggghts;
+  launch.folder = folder;
+  launch.deck = deck.string();
+  launch.vars.assign(vars.begin(), vars.end());
+  try {
+    exchange::runEngine(launch);
+  } catch (const exchange::EngineError& e) {
+    throw std::runtime_error(e.what());
   }
 }
 
@@ -136,47 +131,15 @@ void writeDataFile(const fs::path& file, const DumpFrame& frame, double radius, 
 }
 
 std::vector<DumpFrame> readDump(const fs::path& file) {
-  std::ifstream in(file);
-  if (!in) throw std::runtime_error("cannot open dump " + file.string());
   std::vector<DumpFrame> frames;
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.rfind("ITEM: TIMESTEP", 0) != 0) continue;
+  exchange::readEngineDump(file, [&](const exchange::DumpSnapshot& snap) {
     DumpFrame frame;
-    in >> frame.step;
-    std::size_t count = 0;
-    while (std::getline(in, line) && line.rfind("ITEM: NUMBER OF ATOMS", 0) != 0) {
-    }
-    in >> count;
-    while (std::getline(in, line) && line.rfind("ITEM: ATOMS", 0) != 0) {
-    }
-    std::vector<std::string> columns;
-    std::istringstream header(line.substr(std::string("ITEM: ATOMS").size()));
-    for (std::string name; header >> name;) columns.push_back(name);
-    frame.atoms.resize(count);
-    for (DumpAtom& a : frame.atoms) {
-      for (const std::string& c : columns) {
-        double v = 0;
-        in >> v;
-        if (c == "id") a.id = static_cast<long>(v);
-        else if (c == "type") a.type = static_cast<int>(v);
-        else if (c == "x") a.x = v;
-        else if (c == "y") a.y = v;
-        else if (c == "z") a.z = v;
-        else if (c == "vx") a.vx = v;
-        else if (c == "vy") a.vy = v;
-        else if (c == "vz") a.vz = v;
-        else if (c == "omegax") a.wx = v;
-        else if (c == "omegay") a.wy = v;
-        else if (c == "omegaz") a.wz = v;
-        else if (c == "radius") a.radius = v;
-      }
-    }
-    if (!in) throw std::runtime_error("truncated dump " + file.string());
-    std::sort(frame.atoms.begin(), frame.atoms.end(),
-              [](const DumpAtom& l, const DumpAtom& r) { return l.id < r.id; });
+    frame.step = static_cast<long>(snap.step);
+    for (const exchange::DumpAtom& a : snap.atoms)
+      frame.atoms.push_back({static_cast<long>(a.id), a.type, a.x, a.y, a.z, a.vx, a.vy, a.vz, a.wx, a.wy, a.wz, a.radius});
+    std::sort(frame.atoms.begin(), frame.atoms.end(), [](const DumpAtom& l, const DumpAtom& r) { return l.id < r.id; });
     frames.push_back(std::move(frame));
-  }
+  });
   return frames;
 }
 

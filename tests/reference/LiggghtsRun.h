@@ -43,8 +43,8 @@ struct DataSphere {
 void writeSphereData(const std::filesystem::path& file, const std::vector<DataSphere>& spheres, int types,
                      double half);
 
-// Runs `liggghts -in deck` in folder with the given -var values; throws std::runtime_error with
-// the tail of the log when it fails.
+// Runs `liggghts -in deck` in folder with the given -var values (exchange::runEngine); throws
+// std::runtime_error with the tail of the log when it fails.
 void runLiggghts(const std::filesystem::path& folder, const std::filesystem::path& deck,
                  const std::map<std::string, std::string>& vars);
 
@@ -54,8 +54,9 @@ void runLiggghts(const std::filesystem::path& folder, const std::filesystem::pat
 void writeDataFile(const std::filesystem::path& file, const DumpFrame& frame, double radius, double length,
                    double density);
 
-// Reads every frame of a LIGGGHTS/LAMMPS custom dump; the columns are found by name (id type x y z
-// vx vy vz radius, optionally omegax omegay omegaz), in any order.
+// Reads every frame of a LIGGGHTS/LAMMPS custom dump (exchange::readEngineDump), atoms sorted by
+// id; the columns are found by name (id type x y z vx vy vz radius, optionally omegax omegay
+// omegaz), in any order.
 std::vector<DumpFrame> readDump(const std::filesystem::path& file);
 
 }  // namespace powdertwin::reference
