@@ -155,22 +155,21 @@ twin::ShearTwinResult runShearOn(const Backend& b, const params::ParameterSet& s
                                  const twin::ShearTwinHooks& hooks) {
   if (isEmbeddedLocal(b)) return twin::runShearTwin(set, s, hooks);
   validate(b);
-  if (b.kind == BackendKind::Lammps)
-    throw std::invalid_argument("the shear cell cannot run on LAMMPS (no moving triangle-mesh walls); use liggghts");
   if (b.kind == BackendKind::Embedded)
-    throw std::invalid_argument("the shear cell twin as a SLURM job needs --backend liggghts (the embedded shear "
-                                "twin runs on this machine)");
+    throw std::invalid_argument("the shear cell twin as a SLURM job needs --backend liggghts or lammps (the embedded "
+                                "shear twin runs on this machine)");
   const auto t0 = std::chrono::steady_clock::now();
   const fs::path folder = runFolder(b, "shear");
-  const ExportedDeck d = exportShearCellDeck(Engine::Liggghts, set, s, folder);
-  if (hooks.progress) hooks.progress("liggghts", 0.0);
-  const EngineLaunch launch{Engine::Liggghts, fs::absolute(folder), d.deck, b.ranks, {}, hooks.cancel};
+  const Engine engine = engineOf(b.kind);
+  const ExportedDeck d = exportShearCellDeck(engine, set, s, folder);
+  if (hooks.progress) hooks.progress(engineName(engine), 0.0);
+  const EngineLaunch launch{engine, fs::absolute(folder), d.deck, b.ranks, {}, hooks.cancel};
   twin::ShearTwinResult result;
-  if (!runCommand(b, folder, &launch, {}, hooks.cancel, "liggghts")) return result.cancelled = true, result;
+  if (!runCommand(b, folder, &launch, {}, hooks.cancel, engineName(engine))) return result.cancelled = true, result;
   const dem::ShearCellParameters p = twin::shearCellParameters(set, s);
   result.series = readEngineShearRecord(folder / d.dump, dem::shearCellArea(p), dem::shearCellTorqueArm(p));
-  result.series.metadata.sample = set.name.empty() ? "shear cell (LIGGGHTS)" : set.name;
-  result.series.metadata.cell = "RST-XS annular cell, LIGGGHTS run " + folder.string();
+  result.series.metadata.sample = set.name.empty() ? std::string("shear cell (") + engineName(engine) + ")" : set.name;
+  result.series.metadata.cell = std::string("RST-XS annular cell, ") + engineName(engine) + " run " + folder.string();
   result.series.metadata.preshearNormalStress = s.sigmaPre;
   if (hooks.onSample)
     for (std::size_t i = 0; i < result.series.size(); ++i)

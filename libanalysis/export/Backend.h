@@ -41,7 +41,7 @@ bool isEmbeddedLocal(const Backend& b);
 twin::DrumTwinResult runDrumOn(const Backend& b, const params::ParameterSet& set, const twin::DrumConditions& c,
                                const drum::DrumCamera& camera, const twin::DrumTwinHooks& hooks = {});
 
-// The shear cell's protocol on the backend (embedded or LIGGGHTS). The engine's run reports no
+// The shear cell's protocol on the backend (embedded, LIGGGHTS or LAMMPS). The engine's run reports no
 // pre-shear steadiness (preshears empty); the series is the deck's record.
 twin::ShearTwinResult runShearOn(const Backend& b, const params::ParameterSet& set, const twin::ShearCellSetup& s,
                                  const twin::ShearTwinHooks& hooks = {});

@@ -55,11 +55,12 @@ std::string num(double v) {
 }
 
 void writeParticleData(const std::filesystem::path& file, const dem::Snapshot& s, const params::ParticleParameters& p,
-                       const AtomTypes& types, int wallTypes, const dem::Vec3& lo, const dem::Vec3& hi) {
+                       const AtomTypes& types, int wallTypes, const dem::Vec3& lo, const dem::Vec3& hi,
+                       const std::vector<WallSphere>& walls) {
   std::ofstream out(file);
   if (!out) throw InputError(file.string(), "cannot write the particle data file");
   out << "PowderTwin particles: id type diameter density x y z\n\n"
-      << s.position.size() << " atoms\n"
+      << s.position.size() + walls.size() << " atoms\n"
       << types.total(wallTypes) << " atom types\n\n"
       << num(lo.x()) << " " << num(hi.x()) << " xlo xhi\n"
       << num(lo.y()) << " " << num(hi.y()) << " ylo yhi\n"
@@ -69,6 +70,11 @@ void writeParticleData(const std::filesystem::path& file, const dem::Snapshot& s
     out << i + 1 << " " << sizeClassOf(p, s.radius[i]) + 1 << " " << num(2.0 * s.radius[i]) << " " << num(p.density) << " "
         << num(x.x()) << " " << num(x.y()) << " " << num(x.z()) << "\n";
   }
+  for (std::size_t k = 0; k < walls.size(); ++k) {
+    const WallSphere& w = walls[k];
+    out << s.position.size() + k + 1 << " " << w.type << " " << num(2.0 * w.radius) << " " << num(w.density) << " "
+        << num(w.x.x()) << " " << num(w.x.y()) << " " << num(w.x.z()) << "\n";
+  }
   out << "\nVelocities\n\n";
   for (std::size_t i = 0; i < s.position.size(); ++i) {
     const dem::Vec3& v = s.velocity[i];
@@ -76,6 +82,7 @@ void writeParticleData(const std::filesystem::path& file, const dem::Snapshot& s
     out << i + 1 << " " << num(v.x()) << " " << num(v.y()) << " " << num(v.z()) << " " << num(w.x()) << " " << num(w.y())
         << " " << num(w.z()) << "\n";
   }
+  for (std::size_t k = 0; k < walls.size(); ++k) out << s.position.size() + k + 1 << " 0 0 0 0 0 0\n";
   if (!out) throw InputError(file.string(), "writing the particle data file failed (disk full?)");
 }
 

@@ -50,10 +50,19 @@ struct AtomTypes {
 // The size class (0-based) of a particle radius: the nearest class diameter.
 int sizeClassOf(const params::ParticleParameters& p, double radius);
 
+// A sphere of a wall made of spheres (a deck for an engine without moving meshes).
+struct WallSphere {
+  int type = 0;
+  double radius = 0.0, density = 0.0;
+  dem::Vec3 x = dem::Vec3::Zero();
+};
+
 // Writes the particles of a snapshot as a data file (atom_style granular / sphere: id type
-// diameter density x y z, then velocities and spins) in the box lo..hi with `types` atom types.
+// diameter density x y z, then velocities and spins) in the box lo..hi with `types` atom types,
+// then the wall spheres (at rest).
 void writeParticleData(const std::filesystem::path& file, const dem::Snapshot& state, const params::ParticleParameters& p,
-                       const AtomTypes& types, int wallTypes, const dem::Vec3& lo, const dem::Vec3& hi);
+                       const AtomTypes& types, int wallTypes, const dem::Vec3& lo, const dem::Vec3& hi,
+                       const std::vector<WallSphere>& walls = {});
 
 // The restitution coefficient LAMMPS' Tsuji damping must be given for the damping force of
 // LIGGGHTS' (and the embedded engine's) Hertz law with restitution e: both are

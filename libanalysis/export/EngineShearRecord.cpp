@@ -20,7 +20,7 @@ shear::ShearSeries readEngineShearRecord(const std::filesystem::path& file, doub
   s.metadata.shearArea = area;
   std::string line;
   std::size_t number = 0;
-  std::vector<double> v;
+  std::vector<double> v, steps;
   while (std::getline(in, line)) {
     ++number;
     if (!line.empty() && line.back() == '\r') line.pop_back();
@@ -48,6 +48,9 @@ shear::ShearSeries readEngineShearRecord(const std::filesystem::path& file, doub
     if (v.size() != col.size())
       throw InputError(source, number, 0, "the row has " + std::to_string(v.size()) + " values, the header names " +
                                               std::to_string(col.size()) + " (truncated?)");
+    // LAMMPS prints a sample again when the next run starts on its step: the first stands.
+    if (col.count("step") && !steps.empty() && v[col["step"]] == steps.back()) continue;
+    if (col.count("step")) steps.push_back(v[col["step"]]);
     const double t = v[col["time"]];
     if (!s.time.empty() && t < s.time.back()) throw InputError(source, number, 0, "time runs backwards");
     s.time.push_back(t);

@@ -100,18 +100,18 @@ TEST(ExportedDeck, DrumRunsOnTwoRanks) {
   runsAFewHundredSteps(Engine::Lammps, 2);
 }
 
-TEST(ExportedDeck, ShearCellRunsTheProtocolInLiggghts) {
-  if (!have(Engine::Liggghts)) GTEST_SKIP() << "liggghts is not installed (Debian package liggghts)";
-  const fs::path dir = freshFolder("shear");
+namespace {
+void shearCellRunsTheProtocol(Engine engine) {
+  const fs::path dir = freshFolder(std::string("shear-") + exchange::engineName(engine));
   const params::ParameterSet set = params::plainModel();
   twin::ShearCellSetup s;
   s.particles = 1200;
   s.wallHeight = 0.012;
   s.fractions = {0.5};
-  const exchange::ExportedDeck d = exchange::exportShearCellDeck(Engine::Liggghts, set, s, dir);
+  const exchange::ExportedDeck d = exchange::exportShearCellDeck(engine, set, s, dir);
   // Every phase a few samples of 3 ms long (the lid's way down 0.12 s): the whole protocol's flow
   // in about 7,000 steps.
-  exchange::runEngine({Engine::Liggghts, dir, d.deck, 1,
+  exchange::runEngine({engine, dir, d.deck, 1,
                        {{"ns", "100"}, {"nsettle_max", "5"}, {"nconsol_max", "40"}, {"nwin", "2"}, {"npre_min", "1"},
                         {"npre_max", "2"}, {"nshear_max", "4"}, {"nrelax_min", "1"}, {"nrelax_max", "2"},
                         {"nrelieve_max", "2"}, {"npeak_after", "1"}}});
@@ -124,6 +124,18 @@ TEST(ExportedDeck, ShearCellRunsTheProtocolInLiggghts) {
   EXPECT_GE(shearing, 1);
   EXPECT_GT(series.normalStress.back(), 0.0) << "the lid never reached the bed";
   EXPECT_LT(series.lidHeight.back(), s.wallHeight);
+  for (std::size_t i = 1; i < series.size(); ++i) ASSERT_GT(series.time[i], series.time[i - 1]) << "a sample twice";
+}
+}  // namespace
+
+TEST(ExportedDeck, ShearCellRunsTheProtocolInLiggghts) {
+  if (!have(Engine::Liggghts)) GTEST_SKIP() << "liggghts is not installed (Debian package liggghts)";
+  shearCellRunsTheProtocol(Engine::Liggghts);
+}
+
+TEST(ExportedDeck, ShearCellRunsTheProtocolInLammps) {
+  if (!have(Engine::Lammps)) GTEST_SKIP() << "lammps is not installed (Debian package lammps)";
+  shearCellRunsTheProtocol(Engine::Lammps);
 }
 
 TEST(ExportedDeck, FailureReportsTheLogAndCancelStopsTheEngine) {

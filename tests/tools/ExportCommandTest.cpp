@@ -52,10 +52,7 @@ TEST(ExportCli, WritesADeckAndSaysWhatItHolds) {
 TEST(ExportCli, RefusesWhatCannotBeExported) {
   const fs::path dir = scratch("refuse");
   const fs::path p = plainSet(dir);
-  Result r = run("export lammps " + p.string() + " --scene shear -o " + (dir / "x").string());
-  EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.out.find("cannot be exported to LAMMPS"), std::string::npos) << r.out;
-  r = run("export liggghts " + p.string() + " --scene shear --rpm 44 -o " + (dir / "x").string());
+  Result r = run("export liggghts " + p.string() + " --scene shear --rpm 44 -o " + (dir / "x").string());
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.out.find("--rpm belongs to --scene drum"), std::string::npos) << r.out;
   r = run("export gromacs " + p.string() + " -o " + (dir / "x").string());
@@ -117,9 +114,9 @@ TEST(BackendCli, BadCombinationsAreRefused) {
   EXPECT_NE(r.out.find("--partition is for --scheduler slurm"), std::string::npos) << r.out;
   r = run("sim drum " + kSmall + " --json --backend lammps --checkpoint x.ck");
   EXPECT_EQ(r.code, 2);
-  r = run("sim shear --backend lammps --json --particles 300");
+  r = run("sim shear --backend lammps --json --particles 300 --out run.h5");
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.out.find("LAMMPS"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("--out (a trajectory) is for the embedded twin"), std::string::npos) << r.out;
   r = run("sim drum " + kSmall + " --json --ranks 0");
   EXPECT_EQ(r.code, 2);
 }

@@ -124,16 +124,28 @@ TEST(EngineDeck, LammpsDrumDeckSaysWhatItCannotExpress) {
             std::string::npos);
 }
 
-TEST(EngineDeck, ShearCellGoesToLiggghtsOnly) {
+TEST(EngineDeck, ShearCellDecksForBothEngines) {
   const params::ParameterSet set = params::plainModel();
   twin::ShearCellSetup s;
   s.particles = 600;
-  try {
-    exchange::exportShearCellDeck(exchange::Engine::Lammps, set, s, freshFolder("shear-lmp"));
-    FAIL() << "a LAMMPS shear cell deck was written";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("no moving triangle-mesh walls"), std::string::npos) << e.what();
+  // LAMMPS: walls of spheres, said in the caveats; the lid's spheres in the data file.
+  const fs::path lmp = freshFolder("shear-lmp");
+  const exchange::ExportedDeck l = exchange::exportShearCellDeck(exchange::Engine::Lammps, set, s, lmp);
+  bool spheres = false, load = false;
+  for (const auto& c : l.caveats) {
+    spheres |= c.find("overlapping spheres") != std::string::npos;
+    load |= c.find("dead weight") != std::string::npos;
   }
+  EXPECT_TRUE(spheres);
+  EXPECT_TRUE(load);
+  const std::string data = readText(lmp / "particles.data");
+  const std::size_t atoms = std::stoul(data.substr(data.find("\n\n") + 2));
+  EXPECT_GT(atoms, 600u + 16u * 16u) << "bed, floor bars and lid";
+  const std::string ldeck = readText(lmp / l.deck);
+  EXPECT_NE(ldeck.find("fix lidbody lid rigid single force * off off on torque * off off off"), std::string::npos);
+  EXPECT_NE(readText(lmp / "relieve.lmp").find("variable th0 equal $(v_theta)"), std::string::npos)
+      << "a speed change carries the trough's angle over";
+
   const fs::path dir = freshFolder("shear");
   const exchange::ExportedDeck d = exchange::exportShearCellDeck(exchange::Engine::Liggghts, set, s, dir);
   EXPECT_EQ(d.particles, 600);
