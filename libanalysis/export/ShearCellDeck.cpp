@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <numbers>
 #include <sstream>
@@ -202,7 +203,9 @@ ExportedDeck exportShearCellDeck(Engine engine, const params::ParameterSet& set,
     addCaveat(d.caveats, "the lid carries the load as a dead weight (fix addforce on a rigid body free only along z) with "
                          "a viscous drag that caps its speed at the servo's top speed under the full load, not a servo");
   }
-  addCaveat(d.caveats, "steadiness of a pre-shear is checked after whole windows of " + num(nwin * sample) +
+  char window[32];
+  std::snprintf(window, sizeof window, "%.3g", static_cast<double>(nwin) * sample);
+  addCaveat(d.caveats, std::string("steadiness of a pre-shear is checked after whole windows of ") + window +
                            " s (the twin checks after every sample)");
 
   const int classes = static_cast<int>(set.particles.sizes.size());

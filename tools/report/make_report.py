@@ -133,6 +133,25 @@ def parameters_section(d):
     return parts
 
 
+def decks_section(folder):
+    parts = ["<h2>5. The calibrated set as LIGGGHTS and LAMMPS decks</h2>"]
+    rows = []
+    for name in sorted(os.listdir(os.path.join(folder, "decks"))) if os.path.isdir(os.path.join(folder, "decks")) else []:
+        if not name.endswith(".json"):
+            continue
+        d = load(os.path.join(folder, "decks", name))
+        if not d:
+            continue
+        caveats = "<br>".join(html.escape(c) for c in d.get("caveats", [])) or "none"
+        rows.append([f"decks/{name[:-5]}/{d['deck']}", str(d["particles"]), str(d["steps"]), caveats])
+    if not rows:
+        return parts + ["<p class='missing'>no decks exported.</p>"]
+    parts.append(table(["deck", "particles", "steps", "what the engine does not reproduce"], rows))
+    parts.append("<p>Each runs as written from inside its folder (<code>liggghts -in DECK</code>, <code>lmp -in DECK</code>, "
+                 "or under <code>mpirun</code>); <code>powdertwin sim import</code> reads the runs back (docs/scale-out.md).</p>")
+    return parts
+
+
 def main():
     folder = sys.argv[1]
     shear = load(os.path.join(folder, "shear.json"))
@@ -144,6 +163,7 @@ def main():
     body += twin_shear_section(folder, start, twin)
     body += diagnosis_section(folder, diag)
     body += parameters_section(diag)
+    body += decks_section(folder)
     page = ("<!DOCTYPE html><html lang='en'><head><meta charset='utf-8'><title>PowderTwin report</title><style>"
             "body{font-family:sans-serif;max-width:1100px;margin:2em auto;color:#222}"
             "table{border-collapse:collapse;margin:0.8em 0}td,th{border:1px solid #bbb;padding:3px 8px;text-align:right}"
