@@ -79,7 +79,8 @@ std::size_t parse(std::istream& in, const std::string& source, const std::functi
     {
       std::istringstream hs(header.substr(11));
       std::string name;
-      for (int i = 0; hs >> name; ++i) col[name] = i;
+      for (int i = 0; hs >> name; ++i)
+        if (!col.emplace(name, i).second) r.fail(r.line(), "the ATOMS header names the column \"" + name + "\" twice");
     }
     for (const char* need : {"x", "y", "z", "radius"})
       if (!col.count(need)) r.fail(r.line(), std::string("the ATOMS header has no column \"") + need + "\"");

@@ -11,10 +11,8 @@
 
 namespace powdertwin::exchange {
 
-shear::ShearSeries readEngineShearRecord(const std::filesystem::path& file, double area, double arm) {
-  std::ifstream in(file);
-  if (!in) throw InputError(file.string(), "cannot open the shear record");
-  const std::string source = file.string();
+namespace {
+shear::ShearSeries parseRecord(std::istream& in, const std::string& source, double area, double arm) {
   std::map<std::string, std::size_t> col;
   shear::ShearSeries s;
   s.metadata.shearArea = area;
@@ -30,7 +28,9 @@ shear::ShearSeries readEngineShearRecord(const std::filesystem::path& file, doub
       std::string hash, name;
       ls >> hash;
       col.clear();
-      for (std::size_t i = 0; ls >> name; ++i) col[name] = i;
+      for (std::size_t i = 0; ls >> name; ++i)
+        if (!col.emplace(name, i).second)
+          throw InputError(source, number, 0, "the header names the column \"" + name + "\" twice");
       for (const char* need : {"time", "Fz", "Tz", "zlid", "phase"})
         if (!col.count(need))
           throw InputError(source, number, 0, std::string("the header names no column \"") + need + "\"");
@@ -63,6 +63,18 @@ shear::ShearSeries readEngineShearRecord(const std::filesystem::path& file, doub
   }
   if (s.time.empty()) throw InputError(source, "no data rows in the shear record");
   return s;
+}
+}  // namespace
+
+shear::ShearSeries readEngineShearRecord(const std::filesystem::path& file, double area, double arm) {
+  std::ifstream in(file);
+  if (!in) throw InputError(file.string(), "cannot open the shear record");
+  return parseRecord(in, file.string(), area, arm);
+}
+
+shear::ShearSeries parseEngineShearRecord(const std::string& text, const std::string& source, double area, double arm) {
+  std::istringstream in(text);
+  return parseRecord(in, source, area, arm);
 }
 
 }  // namespace powdertwin::exchange

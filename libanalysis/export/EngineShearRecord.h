@@ -6,11 +6,15 @@
 // (arm = 2 pi (ro^3 - ri^3) / 3), lid height = zlid, phase 1 pre-shear, 2 shear to failure.
 // A malformed row, a missing column or a file without rows throws InputError with file and line.
 #include <filesystem>
+#include <istream>
+#include <string>
 
 #include "libanalysis/shear/ShearSeries.h"
 
 namespace powdertwin::exchange {
 
 shear::ShearSeries readEngineShearRecord(const std::filesystem::path& file, double area, double arm);
+// The same from text in memory; `source` names it in errors.
+shear::ShearSeries parseEngineShearRecord(const std::string& text, const std::string& source, double area, double arm);
 
 }  // namespace powdertwin::exchange

@@ -92,3 +92,22 @@ TEST(EngineFiles, ShearRecordBecomesTheInstrumentsSeries) {
     EXPECT_NE(e.problem().find("\"Fz\""), std::string::npos) << e.what();
   }
 }
+
+TEST(EngineFiles, AColumnNamedTwiceIsRefused) {
+  // A header naming a column twice once made the readers index past a row's values.
+  try {
+    exchange::parseEngineDump("ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n1\nITEM: BOX BOUNDS ff ff ff\n-1 1\n-1 1\n-1 1\n"
+                              "ITEM: ATOMS x x y z radius\n0 0 0 0.001\n",
+                              "twice.dump", [](const exchange::DumpSnapshot&) {});
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 9u);
+    EXPECT_NE(e.problem().find("\"x\" twice"), std::string::npos) << e.what();
+  }
+  try {
+    exchange::parseEngineShearRecord("# time time Fz Tz zlid phase\n0.01 0.01 1 1 0.02 1\n", "twice.txt", 0.002, 0.0001);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 1u);
+  }
+}
