@@ -77,7 +77,7 @@ set_tests_properties(reference.ShearCellVsLiggghts PROPERTIES LABELS reference T
 add_test(NAME reference.ExportedDeck COMMAND test_reference --gtest_filter=ExportedDeck.*)
 set_tests_properties(reference.ExportedDeck PROPERTIES LABELS reference TIMEOUT 1200 COST 15000)
 add_test(NAME reference.SlurmBackend COMMAND test_reference --gtest_filter=SlurmBackend.*)
-set_tests_properties(reference.SlurmBackend PROPERTIES LABELS reference TIMEOUT 600 COST 5000 RUN_SERIAL TRUE)
+set_tests_properties(reference.SlurmBackend PROPERTIES LABELS reference TIMEOUT 600 COST 5000)
 add_test(NAME reference.others COMMAND test_reference --gtest_filter=-LiggghtsBed.*:DrumVsLiggghts.*:ShearCellVsLiggghts.*:ExportedDeck.*:SlurmBackend.*)
 set_tests_properties(reference.others PROPERTIES LABELS reference TIMEOUT 1200 COST 10000)
 # The installed package: another CMake project finds it and links both libraries.

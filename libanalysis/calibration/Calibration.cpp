@@ -681,8 +681,7 @@ json toJson(const CalibrationResult& r, const CalibrationProblem& p) {
 std::vector<std::shared_ptr<const Condition>> conditionsOf(const CalibrationConfig& config) {
   std::vector<std::shared_ptr<const Condition>> out;
   for (const auto& v : config.videos) out.push_back(std::make_shared<DrumCondition>(v.file, v.rpm, config.drum, config.backend));
-  if (!config.exports.empty())
-    throw dem::ParameterError("shear measurements in a calibration need the ring shear twin, which this build lacks");
+  for (const auto& e : config.exports) out.push_back(std::make_shared<ShearCondition>(e, config.shearCell, config.backend));
   return out;
 }
 

@@ -49,7 +49,9 @@ CalibrationConfig readCalibrationConfig(const fs::path& file, bool requireFree) 
     }
     d->finish();
   }
+  c.shearCell = twin::shearCellSetup(c.start);
   if (auto s = top.object("shear")) {
+    if (auto cell = s->object("cell")) c.shearCell = twin::shearCellSetupFromJson(std::move(*cell), c.shearCell);
     for (const auto& e : s->strings("exports")) {
       c.exports.push_back(resolve(e));
       if (!fs::exists(c.exports.back())) s->fail("exports", "no such file: " + c.exports.back().string());

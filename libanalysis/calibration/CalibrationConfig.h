@@ -18,6 +18,7 @@
 #include <utility>
 
 #include "libanalysis/export/Backend.h"
+#include "libanalysis/twin/ShearTwin.h"
 #include <vector>
 
 #include "libanalysis/params/ParameterSet.h"
@@ -42,6 +43,7 @@ struct CalibrationConfig {
   std::vector<DrumVideo> videos;
   twin::DrumConditions drum;                 // spin-up, record and scene of every drum condition
   std::vector<std::filesystem::path> exports;
+  twin::ShearCellSetup shearCell;           // the cell and protocol of every shear condition ("shear"."cell")
   std::vector<FreeParameter> free;
   std::vector<std::pair<std::string, double>> fixed;
   std::map<std::string, double> weights{{"centroid", 1.0}, {"angle", 1.0}, {"mismatch", 1.0}, {"shear", 1.0}};

@@ -17,6 +17,7 @@
 #include "libanalysis/export/Backend.h"
 #include "libanalysis/params/ParameterSet.h"
 #include "libanalysis/twin/DrumTwin.h"
+#include "libanalysis/twin/ShearTwin.h"
 
 namespace powdertwin::calibration {
 
@@ -72,6 +73,27 @@ class DrumCondition : public Condition {
   drum::DrumAnalysis measured_;
   DrumFeatures features_;
   drum::DrumCamera camera_;
+  std::vector<Observation> observations_;
+  exchange::Backend backend_;
+};
+
+// A ring shear test (the first locus of an export): its consolidation tau_pre and the peak of
+// every shear to failure, simulated by the shear cell twin at the export's pre-shear stress and
+// the measured points' loads. Noise: the scatter of the export's pre-shears, at least 3 % of
+// each value (the repeatability of a ring shear tester).
+class ShearCondition : public Condition {
+ public:
+  ShearCondition(std::filesystem::path exportFile, twin::ShearCellSetup setup, exchange::Backend backend = {});
+  std::string label() const override;
+  std::string kind() const override { return "shear"; }
+  const std::vector<Observation>& observations() const override { return observations_; }
+  Simulated simulate(const params::ParameterSet& set, int threads, const std::atomic<bool>* cancel) const override;
+
+  const twin::ShearCellSetup& setup() const { return setup_; }
+
+ private:
+  std::filesystem::path file_;
+  twin::ShearCellSetup setup_;  // sigma_pre and fractions those of the measurement
   std::vector<Observation> observations_;
   exchange::Backend backend_;
 };

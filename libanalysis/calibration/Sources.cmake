@@ -3,4 +3,5 @@ list(APPEND POWDERTWIN_ANALYSIS_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/DrumCondition.cpp
   ${CMAKE_CURRENT_LIST_DIR}/CalibrationConfig.cpp
   ${CMAKE_CURRENT_LIST_DIR}/QuadraticModel.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/ShearCondition.cpp
   ${CMAKE_CURRENT_LIST_DIR}/Calibration.cpp)

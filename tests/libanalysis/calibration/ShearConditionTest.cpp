@@ -1,0 +1,93 @@
+// Shear tests as calibration conditions: what a ring shear export contributes (tau_pre and the
+// peaks, with their noise), the config's "shear" section, and the twin simulating the measured
+// condition (its own export read back as a measurement lands within the noise of itself).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "libanalysis/calibration/Calibration.h"
+#include "libanalysis/calibration/CalibrationConfig.h"
+#include "libanalysis/shear/ShearExportWriter.h"
+
+using namespace powdertwin;
+using namespace powdertwin::calibration;
+namespace fs = std::filesystem;
+
+namespace {
+const fs::path kExport = fs::path(POWDERTWIN_SOURCE_DIR) / "data/shear/nmc622-old_04kPa_r1.txt";
+
+// The small cell of the twin's tests, on a short protocol.
+twin::ShearCellSetup smallCell() {
+  twin::ShearCellSetup s;
+  s.innerRadius = 0.010;
+  s.outerRadius = 0.020;
+  s.wallHeight = 0.024;
+  s.floorBars = s.lidBars = 8;
+  s.barHeight = 0.002;
+  s.particles = 1200;
+  s.sigmaPre = 3000.0;
+  s.fractions = {0.4, 0.8};
+  s.shearSpeed = 0.8;
+  s.preshearMax = 0.8;
+  s.shearMax = 0.5;
+  s.threads = 2;
+  return s;
+}
+}  // namespace
+
+TEST(ShearCondition, AnExportGivesTauPreAndEveryPeakWithTheirNoise) {
+  const ShearCondition c(kExport, twin::ShearCellSetup{});
+  const auto& obs = c.observations();
+  ASSERT_GE(obs.size(), 3u);
+  EXPECT_EQ(obs[0].name, "tau_pre");
+  EXPECT_EQ(obs[1].name, "tau_peak_1");
+  for (const auto& o : obs) {
+    EXPECT_EQ(o.group, "shear");
+    EXPECT_GT(o.measured, 0.0);
+    EXPECT_GE(o.noise, 0.03 * o.measured - 1e-9);
+  }
+  // The twin runs at the measurement's loads.
+  EXPECT_NEAR(c.setup().sigmaPre, 4000.0, 400.0);
+  ASSERT_EQ(c.setup().fractions.size(), obs.size() - 1);
+  for (std::size_t k = 1; k < c.setup().fractions.size(); ++k) EXPECT_GT(c.setup().fractions[k], c.setup().fractions[k - 1]);
+  EXPECT_EQ(c.kind(), "shear");
+}
+
+TEST(ShearCondition, TheConfigsShearSectionMakesShearConditions) {
+  const fs::path dir = fs::temp_directory_path() / "powdertwin-shear-condition-config";
+  fs::create_directories(dir);
+  const fs::path config = dir / "calibrate.json";
+  std::ofstream(config) << R"({"shear": {"exports": [")" << kExport.string()
+                        << R"("], "cell": {"particles": 1500, "wall_height": "0.02 m"}},
+                            "free": {"static_friction": [0.3, 0.9]}, "budget": 8})";
+  const CalibrationConfig cfg = readCalibrationConfig(config, true);
+  EXPECT_EQ(cfg.shearCell.particles, 1500);
+  const CalibrationProblem p = problemOf(cfg);
+  ASSERT_EQ(p.conditions.size(), 1u);
+  EXPECT_EQ(p.conditions[0]->kind(), "shear");
+  const auto* s = dynamic_cast<const ShearCondition*>(p.conditions[0].get());
+  ASSERT_NE(s, nullptr);
+  EXPECT_DOUBLE_EQ(s->setup().wallHeight, 0.02);
+}
+
+TEST(ShearCondition, TheTwinReproducesItsOwnMeasurementWithinTheNoise) {
+  params::ParameterSet set = params::plainModel();
+  set.wall.staticFriction = set.wall.dynamicFriction = 0.5;
+  const twin::ShearTwinResult measured = twin::runShearTwin(set, smallCell());
+  const fs::path file = fs::temp_directory_path() / "powdertwin-shear-condition-twin.txt";
+  shear::ExportStyle style = shear::englishTabStyle();
+  style.lidHeight = style.phaseColumn = style.shearArea = true;
+  std::ofstream(file) << shear::writeShearSeries(measured.series, style);
+  const ShearCondition c(file, smallCell());
+  ASSERT_EQ(c.observations().size(), 3u);
+  EXPECT_DOUBLE_EQ(c.setup().sigmaPre, 3000.0) << "the twin is set to the load the measurement was set to";
+  const Simulated sim = c.simulate(set, 2, nullptr);
+  ASSERT_EQ(sim.values.size(), 3u);
+  for (std::size_t k = 0; k < 3; ++k) {
+    const Observation& o = c.observations()[k];
+    ASSERT_TRUE(std::isfinite(sim.values[k])) << o.name;
+    EXPECT_LT(std::abs(sim.values[k] - o.measured), 2.0 * o.noise) << o.name << ": " << sim.values[k] << " vs " << o.measured;
+  }
+}
