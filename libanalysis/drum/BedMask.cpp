@@ -143,6 +143,23 @@ BedModel calibrateBed(const cv::Mat& gray, const DrumGeometry& drum, const BedMa
   // Initial split, then refit the two brightness planes with the corrected threshold.
   const int t0 = otsu(work, m.inside);
   m.threshold.setTo(cv::Scalar(t0));
+  {
+    // Two classes worth the name: each at least 1 % of the inside, their means 8 levels apart.
+    double sum[2] = {0, 0};
+    long count[2] = {0, 0};
+    for (int v = 0; v < H; ++v) {
+      const uchar* p = work.ptr<uchar>(v);
+      const uchar* in = m.inside.ptr<uchar>(v);
+      for (int u = 0; u < W; ++u)
+        if (in[u]) {
+          const int k = p[u] > t0 ? 1 : 0;
+          sum[k] += p[u];
+          ++count[k];
+        }
+    }
+    const long minority = std::min(count[0], count[1]);
+    m.contrast = minority >= m.insidePixels / 100 && minority > 0 && sum[1] / count[1] - sum[0] / count[0] >= 8.0;
+  }
   cv::Mat bed;
   cv::compare(work, cv::Scalar(t0), bed, m.darkBed ? cv::CMP_LT : cv::CMP_GT);
   cv::Mat core = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * rad + 3, 2 * rad + 3));
@@ -206,6 +223,11 @@ cv::Mat workingImage(const cv::Mat& gray, const BedModel& m) {
 void segmentBed(const cv::Mat& gray, const BedModel& m, BedWorkspace& ws, BitMask& bed) {
   workingImageOfCrop(cropOf(gray, m), m, ws.work, ws.reduced);
   const int rows = ws.work.rows, cols = ws.work.cols;
+  if (!m.contrast) {  // nothing to tell a bed from
+    bed.create(rows, cols);
+    std::fill(bed.bits.begin(), bed.bits.end(), std::uint64_t{0});
+    return;
+  }
   const BitMask* inside = &m.insideBits;
   if (inside->rows != rows || inside->cols != cols) {  // a model not made by calibrateBed
     packMask(m.inside, ws.inside);

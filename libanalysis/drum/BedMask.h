@@ -35,6 +35,9 @@ struct BedModel {
   cv::Mat threshold;       // CV_8U per-pixel threshold (working image)
   cv::Mat kernel;          // cleaning structuring element
   long insidePixels = 0;
+  // False when the drum's inside shows no two brightness classes (an empty drum, or one full to
+  // the rim): no bed can be told from the background, so segmentBed finds none.
+  bool contrast = true;
   // Derived by calibrateBed for the packed per-frame path: the kernel as centred rectangles
   // (empty when it is no such union) and the inside of the drum packed.
   std::vector<cv::Size> kernelParts;

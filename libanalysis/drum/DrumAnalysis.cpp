@@ -204,6 +204,15 @@ DrumAnalysis runAnalysis(const std::function<bool(cv::Mat&)>& pull, long declare
       if (f.surface.valid) v += (f.surface.angleDeg - a.angleDeg) * (f.surface.angleDeg - a.angleDeg);
     a.angleStdDeg = ns > 1 ? std::sqrt(v / (ns - 1)) : 0.0;
   }
+  a.bedFrames = static_cast<int>(n);
+  a.surfaceFrames = static_cast<int>(ns);
+  if (!a.drum.refined)
+    a.warnings.push_back("the drum circle is the search's first estimate: the rim's edge was not found along enough "
+                         "rays; check it, or give --drum cx,cy,r");
+  if (n == 0) a.warnings.push_back("no bed found in any frame");
+  else if (n < a.frames) a.warnings.push_back("no bed found in " + std::to_string(a.frames - static_cast<long>(n)) + " of " +
+                                              std::to_string(a.frames) + " frames");
+  if (n > 0 && ns == 0) a.warnings.push_back("no surface line found in any frame: no angle");
   a.avalanches = detectAvalanches(angles, a.fps, opt.avalancheThresholdDeg);
   if (opt.rpm && opt.radiusM) {
     a.froude = froudeNumber(*opt.rpm, *opt.radiusM);
@@ -289,14 +298,22 @@ nlohmann::json toJson(const DrumAnalysis& a, bool perFrame) {
   j["fps"] = a.fps;
   j["drum"] = {{"cx", a.drum.cx}, {"cy", a.drum.cy}, {"r", a.drum.r}};
   j["bed_polarity"] = a.darkBed ? "dark_on_light" : "light_on_dark";
-  j["centroid_px"] = {a.centroidPx.x, a.centroidPx.y};
-  j["centroid_r"] = {a.centroidR.x, a.centroidR.y};
-  j["bed_area_px"] = a.bedAreaPx;
-  j["fill_fraction"] = a.fillFraction;
-  j["angle_deg"] = num(a.angleDeg);
-  j["angle_std_deg"] = num(a.angleStdDeg);
-  j["flowing_angle_deg"] = num(a.flowingAngleDeg);
-  j["surface"] = {{"curvature", a.curvature}, {"s_shape", a.sShape}, {"max_deviation_r", a.maxDeviationR}};
+  // What was not found is null, never 0 (a bed centred on the axis, a flat surface).
+  const bool bed = a.bedFrames > 0, surface = a.surfaceFrames > 0;
+  const json none(nullptr);
+  j["drum"]["refined"] = a.drum.refined;
+  j["bed_frames"] = a.bedFrames;
+  j["surface_frames"] = a.surfaceFrames;
+  j["centroid_px"] = bed ? json{a.centroidPx.x, a.centroidPx.y} : none;
+  j["centroid_r"] = bed ? json{a.centroidR.x, a.centroidR.y} : none;
+  j["bed_area_px"] = bed ? json(a.bedAreaPx) : none;
+  j["fill_fraction"] = bed ? json(a.fillFraction) : none;
+  j["angle_deg"] = surface ? num(a.angleDeg) : none;
+  j["angle_std_deg"] = surface ? num(a.angleStdDeg) : none;
+  j["flowing_angle_deg"] = surface ? num(a.flowingAngleDeg) : none;
+  j["surface"] = surface ? json{{"curvature", a.curvature}, {"s_shape", a.sShape}, {"max_deviation_r", a.maxDeviationR}}
+                         : json{{"curvature", none}, {"s_shape", none}, {"max_deviation_r", none}};
+  j["warnings"] = a.warnings;
   json av = {{"count", a.avalanches.count()},
              {"frequency_hz", a.avalanches.frequencyHz},
              {"mean_amplitude_deg", a.avalanches.meanAmplitudeDeg},
@@ -305,7 +322,7 @@ nlohmann::json toJson(const DrumAnalysis& a, bool perFrame) {
   if (a.rpm) j["rpm"] = *a.rpm;
   if (a.radiusM) {
     j["radius_mm"] = *a.radiusM * 1e3;
-    j["centroid_mm"] = {a.centroidR.x * *a.radiusM * 1e3, a.centroidR.y * *a.radiusM * 1e3};
+    j["centroid_mm"] = bed ? json{a.centroidR.x * *a.radiusM * 1e3, a.centroidR.y * *a.radiusM * 1e3} : none;
   }
   if (a.froude) {
     j["froude"] = *a.froude;
@@ -315,9 +332,9 @@ nlohmann::json toJson(const DrumAnalysis& a, bool perFrame) {
     json frames = json::array();
     for (const auto& f : a.perFrame)
       frames.push_back({{"index", f.index},
-                        {"centroid_px", {f.moments.centroidPx.x, f.moments.centroidPx.y}},
-                        {"bed_area_px", f.moments.areaPx},
-                        {"fill_fraction", f.moments.fillFraction},
+                        {"centroid_px", f.moments.valid() ? json{f.moments.centroidPx.x, f.moments.centroidPx.y} : none},
+                        {"bed_area_px", f.moments.valid() ? json(f.moments.areaPx) : none},
+                        {"fill_fraction", f.moments.valid() ? json(f.moments.fillFraction) : none},
                         {"angle_deg", f.surface.valid ? num(f.surface.angleDeg) : json(nullptr)},
                         {"flowing_angle_deg", f.surface.valid ? num(f.surface.flowingAngleDeg) : json(nullptr)}});
     j["per_frame"] = frames;

@@ -52,6 +52,9 @@ struct DrumAnalysis {
   // Time averages (plain means over the frames that had a bed / a surface).
   cv::Point2d centroidPx;
   cv::Point2d centroidR;
+  int bedFrames = 0;      // frames in which a bed was found (the averages are over these)
+  int surfaceFrames = 0;  // frames in which its surface line was found (angles, surface shape)
+  std::vector<std::string> warnings;  // valid, but worth a look (a fallback, frames without a bed)
   double bedAreaPx = 0.0;
   double fillFraction = 0.0;
   double angleDeg = 0.0, angleStdDeg = 0.0;

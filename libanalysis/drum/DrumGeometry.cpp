@@ -258,6 +258,7 @@ DrumGeometry searchDrum(const cv::Mat& gray, const std::string& source) {
     }
     ++inside;
   }
+  guess.refined = false;  // until the refinement below succeeds
   if (inside < 40) return guess;
   auto percentile = [](std::vector<double> v, double q) {
     std::sort(v.begin(), v.end());
@@ -333,6 +334,7 @@ DrumGeometry searchDrum(const cv::Mat& gray, const std::string& source) {
       if (again.valid() && std::hypot(again.cx - fit.cx, again.cy - fit.cy) < 0.05 * fit.r) fit = again;
     }
   }
+  fit.refined = true;
   return fit;
 }
 

@@ -12,6 +12,9 @@ struct DrumGeometry {
   double cx = 0.0;
   double cy = 0.0;
   double r = 0.0;
+  // False when findDrum fell back to its first (Hough) estimate: the rim's edge could not be
+  // located along enough rays, so the circle may be off by a few per cent of its radius.
+  bool refined = true;
 
   bool valid() const { return r > 0.0; }
   // Bounding box of the circle, clipped to an image of the given size.

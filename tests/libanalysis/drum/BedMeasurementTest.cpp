@@ -122,3 +122,32 @@ TEST(BedMeasurement, TimeAverageOfAMovingSurface) {
   EXPECT_NEAR(a.angleDeg, sa, 1.0);
   EXPECT_NEAR(a.angleStdDeg, std::sqrt(14.0), 0.3);  // sample std of 28, 30, ..., 38
 }
+
+TEST(BedMeasurement, NothingFoundIsNullInTheJsonAndSaid) {
+  // An empty drum: light inside, the rim and the background dark, no powder.
+  cv::Mat frame(400, 400, CV_8U, cv::Scalar(30));
+  cv::circle(frame, cv::Point(200, 200), 184, cv::Scalar(90), cv::FILLED);
+  cv::circle(frame, cv::Point(200, 200), 170, cv::Scalar(215), cv::FILLED);
+  DrumAnalysisOptions o;
+  o.drum = DrumGeometry{199.5, 199.5, 170.0};
+  o.rpm = 44;
+  o.radiusM = 0.027;
+  const DrumAnalysis a = analyzeFrames({frame, frame, frame}, 25.0, o);
+  const nlohmann::json j = toJson(a, true);
+  EXPECT_EQ(a.bedFrames, 0);
+  EXPECT_TRUE(j["centroid_r"].is_null()) << j["centroid_r"];
+  EXPECT_TRUE(j["centroid_mm"].is_null());
+  EXPECT_TRUE(j["fill_fraction"].is_null());
+  EXPECT_TRUE(j["angle_deg"].is_null());
+  EXPECT_TRUE(j["surface"]["curvature"].is_null());
+  EXPECT_TRUE(j["per_frame"][0]["centroid_px"].is_null());
+  ASSERT_FALSE(j["warnings"].empty());
+  EXPECT_NE(j["warnings"][0].get<std::string>().find("no bed found in any frame"), std::string::npos) << j["warnings"];
+  // A bed that is found gives numbers and no warning.
+  const DrumAnalysis b = analyzeFrames({drumtest::drawFrame(drumtest::Bed{})}, 25.0, o);
+  const nlohmann::json k = toJson(b);
+  EXPECT_TRUE(k["centroid_r"].is_array());
+  EXPECT_TRUE(k["angle_deg"].is_number());
+  EXPECT_TRUE(k["warnings"].empty()) << k["warnings"];
+  EXPECT_TRUE(k["drum"]["refined"].get<bool>());
+}
