@@ -10,6 +10,7 @@
 #include "libanalysis/calibration/Calibration.h"
 #include "libanalysis/calibration/CalibrationConfig.h"
 #include "libanalysis/shear/ShearExportWriter.h"
+#include "tests/libanalysis/twin/SmallShearCell.h"
 
 using namespace powdertwin;
 using namespace powdertwin::calibration;
@@ -18,21 +19,11 @@ namespace fs = std::filesystem;
 namespace {
 const fs::path kExport = fs::path(POWDERTWIN_SOURCE_DIR) / "data/shear/nmc622-old_04kPa_r1.txt";
 
-// The small cell of the twin's tests, on a short protocol.
+// The small cell of the twin's tests, on a shorter protocol still.
 twin::ShearCellSetup smallCell() {
-  twin::ShearCellSetup s;
-  s.innerRadius = 0.010;
-  s.outerRadius = 0.020;
-  s.wallHeight = 0.024;
-  s.floorBars = s.lidBars = 8;
-  s.barHeight = 0.002;
-  s.particles = 1200;
-  s.sigmaPre = 3000.0;
-  s.fractions = {0.4, 0.8};
-  s.shearSpeed = 0.8;
+  twin::ShearCellSetup s = twintest::smallCell();
   s.preshearMax = 0.8;
   s.shearMax = 0.5;
-  s.threads = 2;
   return s;
 }
 }  // namespace
