@@ -144,6 +144,41 @@ QChart* shearSeriesChart(const shear::ShearSeries& series, const std::vector<she
   return chart;
 }
 
+QChart* shearComparisonChart(const shear::ShearCurveComparison& c, const QString& title) {
+  QString full = title;
+  if (std::isfinite(c.r2))
+    full += QStringLiteral("<br><span style='font-weight:normal'>R² = %1 over %2 samples of %3 paired phases, rms %4</span>")
+                .arg(c.r2, 0, 'f', 3)
+                .arg(c.samples)
+                .arg(c.phases.size())
+                .arg(kPaText(c.rmsDifference));
+  QChart* chart = newChart(full);
+  QValueAxis* x = axis(chart, Qt::AlignBottom, QStringLiteral("Time t [s] (measured)"));
+  x->setLabelFormat("%.0f");
+  QValueAxis* y = axis(chart, Qt::AlignLeft, QStringLiteral("Shear stress τ [kPa]"));
+  // One line per phase, so that the load changes between them are not drawn as if measured.
+  double top = 0;
+  for (std::size_t k = 0; k < c.phases.size(); ++k) {
+    auto* measured = line(chart, QStringLiteral("Experiment"), QColor(170, 170, 170), 4.0, Qt::SolidLine, x, y);
+    auto* simulated = line(chart, QStringLiteral("Simulation"), kBlack, 1.6, Qt::SolidLine, x, y);
+    if (k > 0) {
+      for (auto* s : {measured, simulated}) chart->legend()->markers(s).front()->setVisible(false);
+    }
+    QList<QPointF> pm, ps;
+    const std::size_t end = c.phases[k].first + c.phases[k].samples;
+    for (std::size_t i = c.phases[k].first; i < end && i < c.time.size(); ++i) {
+      pm.append(QPointF(c.time[i], c.tauMeasured[i] * kKPa));
+      ps.append(QPointF(c.time[i], c.tauSimulated[i] * kKPa));
+      top = std::max({top, c.tauMeasured[i], c.tauSimulated[i]});
+    }
+    measured->replace(pm);
+    simulated->replace(ps);
+  }
+  range(x, c.time.empty() ? 0 : c.time.front(), c.time.empty() ? 1 : c.time.back(), 0.0);
+  range(y, 0, top * kKPa * 1.05, 0.0);
+  return chart;
+}
+
 QChart* yieldLocusChart(const shear::LocusEvaluation& e, const QString& title) {
   QString full = title;
   if (e.valid())
@@ -204,6 +239,46 @@ QChart* yieldLocusChart(const shear::LocusEvaluation& e, const QString& title) {
   x->setRange(left * kKPa, right * 1.04 * kKPa);
   y->setRange(0, top * 1.12 * kKPa);
   // Circles must look round: the exporter (and the GUI panel) stretch the τ-axis to the σ-axis scale.
+  chart->setProperty("equalAspect", true);
+  return chart;
+}
+
+QChart* yieldLociChart(const shear::LocusEvaluation& measured, const shear::LocusEvaluation& simulated,
+                       const QString& title) {
+  QChart* chart = newChart(title);
+  QValueAxis* x = axis(chart, Qt::AlignBottom, QStringLiteral("Normal stress σ [kPa]"));
+  QValueAxis* y = axis(chart, Qt::AlignLeft, QStringLiteral("Shear stress τ [kPa]"));
+  double right = 0, top = 0;
+  const QColor grey(150, 150, 150);
+  for (const auto* e : {&measured, &simulated}) {
+    const bool sim = e == &simulated;
+    const QColor colour = sim ? kBlack : grey;
+    const QString who = sim ? QStringLiteral("Simulation") : QStringLiteral("Experiment");
+    const auto& L = e->locus;
+    const double end = e->steadyState ? e->steadyState->tangent.sigma : e->points.preshear.sigma;
+    // One legend entry per side (its locus); its circle and points are drawn in the same colour.
+    auto* locus = line(chart, who, colour, sim ? 1.8 : 3.0, Qt::SolidLine, x, y);
+    locus->append(0, L.tauAt(0) * kKPa);
+    locus->append(end * kKPa, L.tauAt(end) * kKPa);
+    right = std::max(right, e->points.preshear.sigma);
+    if (e->steadyState) {
+      auto* circle = line(chart, who + QStringLiteral(" steady-state circle"), colour, sim ? 1.2 : 2.0, Qt::DashLine, x, y);
+      addCircle(circle, e->steadyState->center, e->steadyState->radius);
+      chart->legend()->markers(circle).front()->setVisible(false);
+      right = std::max(right, e->steadyState->sigma1());
+      top = std::max(top, e->steadyState->radius);
+    }
+    auto* points = marks(chart, who + QStringLiteral(" points"), colour, QScatterSeries::MarkerShapeCircle, sim ? 9 : 12, x, y);
+    chart->legend()->markers(points).front()->setVisible(false);
+    for (const auto& p : e->points.points) {
+      points->append(p.sigma * kKPa, p.tauPeak * kKPa);
+      top = std::max(top, p.tauPeak);
+    }
+    points->append(e->points.preshear.sigma * kKPa, e->points.preshear.tau * kKPa);
+    top = std::max(top, e->points.preshear.tau);
+  }
+  x->setRange(-0.04 * right * kKPa, right * 1.04 * kKPa);
+  y->setRange(0, top * 1.12 * kKPa);
   chart->setProperty("equalAspect", true);
   return chart;
 }

@@ -39,6 +39,15 @@ std::vector<EvaluatedLocus> evaluateShearExport(const ShearExport& ex, const Seg
   return out;
 }
 
+std::vector<EvaluatedLocus> evaluateShearSeries(const ShearSeries& series, const std::string& name,
+                                                const SegmentationOptions& options, const EvaluationOptions& evaluation) {
+  ShearExport ex;
+  ex.file = name;
+  ex.metadata = series.metadata;
+  ex.series = series;
+  return evaluateShearExport(ex, options, evaluation);
+}
+
 std::vector<RepeatSummary> summarizeRepeats(const std::vector<EvaluatedLocus>& loci) {
   std::map<std::pair<std::string, long>, std::vector<const EvaluatedLocus*>> groups;
   for (const auto& l : loci)

@@ -26,6 +26,12 @@ struct EvaluatedLocus {
 std::vector<EvaluatedLocus> evaluateShearExport(const ShearExport& exported, const SegmentationOptions& options = {},
                                                 const EvaluationOptions& evaluation = {});
 
+// A series that came from no file (a twin's, an engine's run) evaluated as an export named
+// `name` would be: the same segmentation and evaluation, the same InputError.
+std::vector<EvaluatedLocus> evaluateShearSeries(const ShearSeries& series, const std::string& name,
+                                                const SegmentationOptions& options = {},
+                                                const EvaluationOptions& evaluation = {});
+
 struct RepeatSummary {
   std::string sample;
   double nominalPreshear = 0;  // Pa

@@ -25,15 +25,6 @@ double median(std::vector<double> v) {
   return *mid;
 }
 
-// White-noise standard deviation from second differences (insensitive to slow trends and steps).
-double noiseLevel(const std::vector<double>& x) {
-  if (x.size() < 5) return 0.0;
-  std::vector<double> d;
-  d.reserve(x.size());
-  for (std::size_t i = 1; i + 1 < x.size(); ++i) d.push_back(std::abs(x[i + 1] - 2 * x[i] + x[i - 1]));
-  return 1.4826 * median(d) / std::sqrt(6.0);
-}
-
 std::string kPa(double pa) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.2f kPa", pa / 1000.0);
@@ -115,7 +106,7 @@ std::vector<Plateau> plateausFromLabels(const ShearSeries& s) {
 }
 
 std::vector<Plateau> plateausFromLevels(const ShearSeries& s, const std::vector<double>& sig, const SegmentationOptions& o) {
-  const double noise = noiseLevel(sig);
+  const double noise = whiteNoiseLevel(sig);
   double top = 0;
   for (double v : sig) top = std::max(top, std::abs(v));
   auto tolerance = [&](double level) { return std::max({o.levelTolerance * std::abs(level), 5.0 * noise, 1e-3 * top}); };
@@ -251,6 +242,14 @@ double shearSigma(const SeriesView& v, std::size_t a, std::size_t e, double leve
 
 }  // namespace
 
+double whiteNoiseLevel(const std::vector<double>& x) {
+  if (x.size() < 5) return 0.0;
+  std::vector<double> d;
+  d.reserve(x.size());
+  for (std::size_t i = 1; i + 1 < x.size(); ++i) d.push_back(std::abs(x[i + 1] - 2 * x[i] + x[i - 1]));
+  return 1.4826 * median(d) / std::sqrt(6.0);
+}
+
 double segmentationTimeScale(const ShearSeries& s) {
   if (s.size() < 2) return 1.0;
   const double total = s.time.back() - s.time.front();
@@ -272,7 +271,15 @@ double segmentationTimeScale(const ShearSeries& s) {
   return std::clamp(typical / kInstrumentPhaseSeconds, std::min(1.0, 3.0 * dt), 1.0);
 }
 
-std::vector<ShearPoints> segmentShearSeries(const ShearSeries& s, const SegmentationOptions& given) {
+namespace {
+
+// The options with every duration scaled to the series, and what segmentation needs of it.
+struct Prepared {
+  SegmentationOptions o;
+  SeriesView view;
+};
+
+Prepared prepare(const ShearSeries& s, const SegmentationOptions& given) {
   if (s.normalStress.size() != s.size() || s.shearStress.size() != s.size())
     throw std::invalid_argument("the series' columns differ in length");
   SegmentationOptions o = given;
@@ -285,24 +292,50 @@ std::vector<ShearPoints> segmentShearSeries(const ShearSeries& s, const Segmenta
     throw std::invalid_argument("the series has only " + std::to_string(s.size()) + " samples over " +
                                 (s.size() ? std::to_string(s.time.back() - s.time.front()) : std::string("0")) +
                                 " s: too few for a pre-shear and a shear to failure");
-  SeriesView view{s, runningMedian(s.time, s.normalStress, 0.5 * o.smoothingWindow), {}, 0, 0};
+  Prepared p{o, SeriesView{s, runningMedian(s.time, s.normalStress, 0.5 * o.smoothingWindow), {}, 0, 0}};
   double perWindow = 1;
-  view.tau = runningMean(s.time, s.shearStress, 0.5 * o.peakWindow, perWindow);
-  view.tauNoise = noiseLevel(s.shearStress);
-  view.tauNoiseSmoothed = view.tauNoise / std::sqrt(std::max(1.0, perWindow));
+  p.view.tau = runningMean(s.time, s.shearStress, 0.5 * o.peakWindow, perWindow);
+  p.view.tauNoise = whiteNoiseLevel(s.shearStress);
+  p.view.tauNoiseSmoothed = p.view.tauNoise / std::sqrt(std::max(1.0, perWindow));
+  return p;
+}
 
+// The phases in which the sample is sheared, in order (load ramps and unsheared stretches left out).
+std::vector<PhaseSpan> spansOf(const Prepared& p) {
+  const ShearSeries& s = p.view.s;
   const bool labelled = s.phase.size() == s.size() &&
-                        std::any_of(s.phase.begin(), s.phase.end(), [](ShearPhase p) { return p != ShearPhase::Unknown; });
-  const std::vector<Plateau> plateaus = labelled ? plateausFromLabels(s) : plateausFromLevels(s, view.sigma, o);
+                        std::any_of(s.phase.begin(), s.phase.end(), [](ShearPhase ph) { return ph != ShearPhase::Unknown; });
+  const std::vector<Plateau> plateaus = labelled ? plateausFromLabels(s) : plateausFromLevels(s, p.view.sigma, p.o);
+  std::vector<PhaseSpan> out;
+  for (const auto& pl : plateaus) {
+    if (pl.phaseEnd - pl.phaseBegin < 3) continue;
+    const auto [a, e] = activeSpan(s.shearStress, pl.phaseBegin, pl.phaseEnd);
+    if (e - a < 3) continue;  // never sheared (e.g. the lid resting before the test starts)
+    PhaseSpan span{pl.phase, a, e, a, pl.level};
+    if (pl.phase == ShearPhase::ShearToFailure)
+      for (std::size_t i = a; i < e; ++i)
+        if (p.view.tau[i] > p.view.tau[span.peak]) span.peak = i;
+    out.push_back(span);
+  }
+  return out;
+}
 
+}  // namespace
+
+std::vector<PhaseSpan> shearPhaseSpans(const ShearSeries& s, const SegmentationOptions& options) {
+  return spansOf(prepare(s, options));
+}
+
+std::vector<ShearPoints> segmentShearSeries(const ShearSeries& s, const SegmentationOptions& given) {
+  const Prepared prepared = prepare(s, given);
+  const SegmentationOptions& o = prepared.o;
+  const SeriesView& view = prepared.view;
   std::vector<ShearPoints> loci;
   double level = NAN;
   auto sameLevel = [&](double a, double b) { return std::abs(a - b) <= o.levelTolerance * std::max(std::abs(a), std::abs(b)); };
-  for (const auto& p : plateaus) {
-    if (p.phaseEnd - p.phaseBegin < 3) continue;
-    const auto [a, e] = activeSpan(s.shearStress, p.phaseBegin, p.phaseEnd);
-    if (e - a < 3) continue;  // never sheared (e.g. the lid resting before the test starts)
-    if (p.phase == ShearPhase::PreShear) {
+  for (const PhaseSpan& span : spansOf(prepared)) {
+    const std::size_t a = span.begin, e = span.end;
+    if (span.phase == ShearPhase::PreShear) {
       const Steady st = steadyValue(view, a, e, o.steadyFraction);
       if (loci.empty() || !sameLevel(level, st.sigma)) {
         loci.emplace_back();
@@ -314,9 +347,7 @@ std::vector<ShearPoints> segmentShearSeries(const ShearSeries& s, const Segmenta
           checkSteadyState(s.time, s.shearStress, st.begin, st.end, view.tauNoise, o.steadyTolerance));
     } else {
       if (loci.empty()) continue;  // a shear before any pre-shear has no consolidation
-      std::size_t peak = a;
-      for (std::size_t i = a; i < e; ++i)
-        if (view.tau[i] > view.tau[peak]) peak = i;
+      const std::size_t peak = span.peak;
       ShearToFailure f;
       f.tauPeak = view.tau[peak];
       f.timePeak = s.time[peak];

@@ -49,6 +49,23 @@ struct SegmentationOptions {
 inline constexpr double kInstrumentPhaseSeconds = 40.0;
 double segmentationTimeScale(const ShearSeries& series);
 
+// The standard deviation of a signal's white noise, from its second differences (robust: a
+// median, so slow trends, steps and a few jumps do not count).
+double whiteNoiseLevel(const std::vector<double>& samples);
+
+// One phase of a test in which the sample is sheared: the samples from the first to the last with
+// τ at least half the phase's maximum (the unloaded start and the unloading left out).
+struct PhaseSpan {
+  ShearPhase phase = ShearPhase::Unknown;  // PreShear or ShearToFailure
+  std::size_t begin = 0, end = 0;          // samples [begin, end)
+  std::size_t peak = 0;                    // shears: the peak of τ averaged over the peak window; pre-shears: begin
+  double sigma = 0.0;                      // Pa, the phase's normal-stress level
+};
+
+// The sheared phases of a series in order, as segmentShearSeries finds them (same options, same
+// errors for a series too short to hold a test).
+std::vector<PhaseSpan> shearPhaseSpans(const ShearSeries& series, const SegmentationOptions& options = {});
+
 // Throws std::invalid_argument with what is missing (too few samples, no pre-shear, no
 // shear points, a locus with fewer than two shear points).
 std::vector<ShearPoints> segmentShearSeries(const ShearSeries& series, const SegmentationOptions& options = {});

@@ -69,7 +69,7 @@ ShearSeries synthesizeShearTest(const std::vector<LocusTruth>& loci, const Synth
     const double c = o.unloadCreep, scale = o.creepTime;
     return [=](double x) { return c * (1 - std::exp(-x / scale)); };
   };
-  const double tauRise = 4.0;  // s, approach to steady-state flow
+  const double tauRise = o.preshearRise;
   double lastSigma = 0;
   for (std::size_t li = 0; li < loci.size(); ++li) {
     const LocusTruth& L = loci[li];

@@ -37,6 +37,7 @@ struct SynthesisOptions {
   double preshear = 45.0;          // s, each re-pre-shear
   double shear = 30.0;             // s, each shear to failure
   double peakTime = 8.0;           // s from the start of a shear to its peak
+  double preshearRise = 4.0;       // s, time constant of a pre-shear's approach to steady flow
   double unload = 4.0;             // s, shear stress back to zero
   double ramp = 2.0;               // s, normal load change
   double lidHeight = 0.012;        // m, at the start

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <numeric>
+#include <stdexcept>
 
 #include "libanalysis/common/Units.h"
 #include "libdem/core/Errors.h"
@@ -88,6 +89,17 @@ json toJson(const ShearCellSetup& s) {
 params::ParameterSet withShearCellSetup(params::ParameterSet set, const ShearCellSetup& s) {
   set.scenes["shear_cell"] = toJson(s);
   return set;
+}
+
+void matchMeasuredLoads(ShearCellSetup& setup, const shear::ShearMetadata& metadata, const shear::ShearPoints& locus) {
+  // The set load, not the measured one: the instrument's servo holds the pre-shear a few per cent
+  // off it, and so does the twin's.
+  const double sigmaPre = metadata.preshearNormalStress.value_or(locus.preshear.sigma);
+  if (!(sigmaPre > 0.0) || locus.points.empty())
+    throw std::invalid_argument("the measured locus has no pre-shear or no shear point");
+  setup.sigmaPre = sigmaPre;
+  setup.fractions.clear();
+  for (const auto& p : locus.points) setup.fractions.push_back(std::clamp(p.sigma / sigmaPre, 0.05, 1.0));
 }
 
 dem::ShearCellParameters shearCellParameters(const params::ParameterSet& set, const ShearCellSetup& s) {

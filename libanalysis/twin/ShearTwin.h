@@ -20,6 +20,7 @@
 
 #include "libanalysis/common/JsonFields.h"
 #include "libanalysis/params/ParameterSet.h"
+#include "libanalysis/shear/ShearPoints.h"
 #include "libanalysis/shear/ShearSeries.h"
 #include "libdem/scenes/ShearCellScene.h"
 
@@ -63,6 +64,12 @@ ShearCellSetup shearCellSetupFromJson(JsonFields fields, ShearCellSetup base = {
 ShearCellSetup shearCellSetup(const params::ParameterSet& set, ShearCellSetup base = {});
 nlohmann::json toJson(const ShearCellSetup& s);
 params::ParameterSet withShearCellSetup(params::ParameterSet set, const ShearCellSetup& s);
+
+// A measured test's loads in a setup: the pre-shear stress the instrument was set to (from the
+// export's metadata; else the measured consolidation stress) and each shear to failure of the
+// locus as a fraction of it. Throws std::invalid_argument when the locus has no pre-shear or no
+// shear point.
+void matchMeasuredLoads(ShearCellSetup& setup, const shear::ShearMetadata& metadata, const shear::ShearPoints& locus);
 
 // The engine's cell for a parameter set under this setup.
 dem::ShearCellParameters shearCellParameters(const params::ParameterSet& set, const ShearCellSetup& s);

@@ -223,3 +223,55 @@ TEST(ShearCommand, PlotWritesPngAndSvg) {
   EXPECT_EQ(runCli("shear plot " + data("nmc622-new_flowfunction.txt") + " --locus 9 -o '" + scratch("x.png").string() + "'").code, 2);
   EXPECT_EQ(runCli("shear plot " + data("nmc622-new_flowfunction.txt") + " -o '" + scratch("x.pdf").string() + "'").code, 2);
 }
+
+TEST(ShearCommand, CompareGivesTheR2OfTheWholeCurvesAndAnOverlay) {
+  using namespace powdertwin::shear;
+  // A twin-like run of the bundled 4 kPa test's protocol: a hundred times faster, at 100 Hz, with
+  // labelled phases, τ 10 % above the measurement's.
+  LocusTruth t = locusFromFlowability(4000, 31, 6.0, 0.9, 105);
+  t.shearFractions = {0.4, 0.6, 0.8};
+  SynthesisOptions o;
+  o.finalPreshear = true;
+  const fs::path measured = scratch("compare-measured.txt");
+  std::ofstream(measured, std::ios::binary) << writeShearSeries(synthesizeShearTest({t}, o, 1), englishTabStyle());
+  const double k = 0.01;
+  o.sampleInterval *= k, o.firstPreshear *= k, o.preshear *= k, o.shear *= k, o.peakTime *= k, o.preshearRise *= k;
+  o.unload *= k, o.ramp *= k;
+  o.labelPhases = true;
+  ShearSeries fast = synthesizeShearTest({t}, o, 2);
+  for (double& tau : fast.shearStress) tau *= 1.1;
+  ExportStyle style = englishTabStyle();
+  style.phaseColumn = true;
+  const fs::path simulated = scratch("compare-simulated.txt");
+  std::ofstream(simulated, std::ios::binary) << writeShearSeries(fast, style);
+
+  const fs::path plot = scratch("compare.png");
+  fs::remove(plot);
+  const CliRun r = runCli("shear compare '" + measured.string() + "' '" + simulated.string() + "' --json --plot '" +
+                          plot.string() + "'");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  for (const char* key : {"r2", "rms_difference_pa", "samples", "measured_phases", "simulated_phases", "phases", "warnings",
+                          "measured", "simulated", "plot"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_EQ(j.at("phases").size(), 7u);
+  EXPECT_EQ(j.at("phases").size(), j.at("measured_phases").get<std::size_t>());
+  const double r2 = j.at("r2").get<double>();
+  EXPECT_GT(r2, 0.5);
+  EXPECT_LT(r2, 0.95) << "a τ 10 % high is not a match";
+  for (const auto& p : j.at("phases"))
+    EXPECT_NEAR(p.at("tau_simulated_pa").get<double>(), 1.1 * p.at("tau_measured_pa").get<double>(),
+                0.03 * p.at("tau_measured_pa").get<double>());
+  EXPECT_GT(fs::file_size(plot), 5000u);
+  // A file against itself agrees exactly; the text output says so.
+  const CliRun self = runCli("shear compare '" + measured.string() + "' '" + measured.string() + "'");
+  ASSERT_EQ(self.code, 0) << self.out;
+  EXPECT_NE(self.out.find("R^2 1.000"), std::string::npos) << self.out;
+  // Typed points hold no curve.
+  const CliRun typed = runCli("shear compare " + data("nmc622-old_04kPa_typed-points.txt") + " '" + simulated.string() + "'");
+  EXPECT_EQ(typed.code, 2);
+  std::ifstream err(fs::temp_directory_path() / "powdertwin_shear_cli_stderr.txt");
+  const std::string message((std::istreambuf_iterator<char>(err)), std::istreambuf_iterator<char>());
+  EXPECT_NE(message.find("typed-points.txt"), std::string::npos) << message;
+  EXPECT_NE(message.find("not a time series"), std::string::npos) << message;
+}

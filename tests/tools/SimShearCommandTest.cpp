@@ -5,9 +5,12 @@
 #include <array>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "libanalysis/shear/ShearExportWriter.h"
+#include "libanalysis/shear/SyntheticShearTest.h"
 #include "tests/tools/CliRun.h"
 
 namespace fs = std::filesystem;
@@ -86,4 +89,36 @@ TEST(SimShearCli, BadInputIsRefusedNamingTheParameter) {
                            "--rolling-friction", "--rolling-model", "--cohesion", "--shear-speed", "--seed", "--threads",
                            "--params", "--quiet", "--json", "--sigma-pre", "--fractions", "--export", "--out"})
     EXPECT_NE(help.out.find(flag), std::string::npos) << flag;
+}
+
+TEST(SimShearCli, MatchRunsAtTheMeasuredLoadsAndComparesTheCurves) {
+  using namespace powdertwin::shear;
+  // An instrument's test at 3 kPa with shears at 0.3 and 0.7 of it.
+  LocusTruth t = locusFromFlowability(3000, 25, 6.0, 0.9, 105);
+  t.shearFractions = {0.3, 0.7};
+  SynthesisOptions o;
+  o.finalPreshear = true;
+  ShearSeries s = synthesizeShearTest({t}, o, 3);
+  s.metadata.preshearNormalStress = 3000.0;
+  const fs::path dir = scratch("match");
+  std::ofstream(dir / "measured.txt", std::ios::binary) << writeShearSeries(s, englishTabStyle());
+  const Result r = run("sim shear " + kSmall + " --match " + (dir / "measured.txt").string() + " --json", false);
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["parameters"]["setup"]["sigma_pre"], "3000 Pa") << "the set load, not --sigma-pre's";
+  const auto fractions = j["parameters"]["setup"]["fractions"];
+  ASSERT_EQ(fractions.size(), 2u) << "the measured shears, not --fractions'";
+  EXPECT_NEAR(fractions[0].get<double>(), 0.3, 0.02);
+  EXPECT_NEAR(fractions[1].get<double>(), 0.7, 0.02);
+  const auto& c = j["comparison"];
+  ASSERT_TRUE(c.contains("r2")) << c.dump();
+  EXPECT_TRUE(c["r2"].is_number());
+  EXPECT_LT(c["r2"].get<double>(), 1.0);
+  EXPECT_GE(c["phases"].size(), 4u);  // pre-shear, shear, pre-shear, shear
+  EXPECT_EQ(c["measured"], (dir / "measured.txt").string());
+  // Typed points cannot be matched.
+  const Result typed = run("sim shear " + kSmall + " --match " + std::string(POWDERTWIN_SOURCE_DIR) +
+                           "/data/shear/nmc622-old_04kPa_typed-points.txt --json");
+  EXPECT_EQ(typed.code, 2);
+  EXPECT_NE(typed.out.find("not a time series"), std::string::npos) << typed.out;
 }

@@ -17,6 +17,7 @@
 #include "gui/charts/ChartExport.h"
 #include "gui/charts/ShearCharts.h"
 #include "libanalysis/common/InputError.h"
+#include "libanalysis/shear/ShearCurveComparison.h"
 #include "libanalysis/shear/ShearEvaluation.h"
 #include "libanalysis/shear/ShearExportReader.h"
 #include "libdem/io/AtomicFile.h"
@@ -482,6 +483,61 @@ void runPlot(const PlotFlags& f) {
             << ")\n";
 }
 
+struct CompareFlags {
+  std::string measured, simulated, plot;
+  bool json = false;
+  ReadFlags read;  // of the measured file
+};
+
+// A simulated test against a measured one over their whole course (the paper's Table 4).
+void runCompare(const CompareFlags& f) {
+  const ShearExport measured = readShearExport(f.measured, readOptions(f.read));
+  const ShearExport simulated = readShearExport(f.simulated);
+  for (const ShearExport* ex : {&measured, &simulated})
+    if (ex->kind != ShearExport::Kind::TimeSeries)
+      throw InputError(ex->file, "holds evaluated points, not a time series: a curve comparison needs the series");
+  ShearCurveComparison c;
+  try {
+    c = compareShearCurves(measured.series, simulated.series);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("cannot compare the curves: ") + e.what());
+  }
+  if (c.phases.empty())
+    throw std::invalid_argument("no phase of " + f.simulated + " pairs with one of " + f.measured +
+                                " (pre-shears and shears in another order?)");
+  if (!f.plot.empty()) {
+    const QString ext = QFileInfo(QString::fromStdString(f.plot)).suffix().toLower();
+    if (ext != "png" && ext != "svg")
+      throw std::invalid_argument("--plot '" + f.plot + "': expected the extension .png or .svg");
+    auto app = ensureApplication();
+    const QString title = QStringLiteral("%1 against %2")
+                              .arg(QString::fromStdString(fs::path(f.simulated).filename().string()),
+                                   QString::fromStdString(fs::path(f.measured).filename().string()));
+    std::unique_ptr<QChart> chart(charts::shearComparisonChart(c, title));
+    charts::exportCharts({chart.get()}, QString::fromStdString(f.plot), QSize(1100, 560));
+  }
+  if (f.json) {
+    json j = toJson(c);
+    j["measured"] = f.measured;
+    j["simulated"] = f.simulated;
+    if (!f.plot.empty()) j["plot"] = f.plot;
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::printf("measured  %s: %zu sheared phases\n", f.measured.c_str(), c.measuredPhases);
+    std::printf("simulated %s: %zu sheared phases\n", f.simulated.c_str(), c.simulatedPhases);
+    std::printf("R^2 %.3f over %zu measured samples of %zu paired phases, rms difference %.0f Pa\n", c.r2, c.samples,
+                c.phases.size(), c.rmsDifference);
+    std::printf("\n  #  phase              sigma meas  sigma sim   tau meas   tau sim       rms  samples\n");
+    for (std::size_t k = 0; k < c.phases.size(); ++k) {
+      const auto& p = c.phases[k];
+      std::printf("%3zu  %-18s %8.0f Pa %8.0f Pa %8.0f Pa %7.0f Pa %6.0f Pa %8zu\n", k + 1, phaseName(p.phase),
+                  p.sigmaMeasured, p.sigmaSimulated, p.tauMeasured, p.tauSimulated, p.rmsDifference, p.samples);
+    }
+    if (!f.plot.empty()) std::printf("\nwrote %s\n", f.plot.c_str());
+  }
+  for (const auto& w : c.warnings) std::cerr << "powdertwin: warning: " << w << "\n";
+}
+
 }  // namespace
 
 void addShearCommands(CLI::App& app) {
@@ -515,6 +571,19 @@ void addShearCommands(CLI::App& app) {
   plot->add_option("--height", plotFlags->height, "Height in pixels")->check(CLI::Range(200, 4000));
   addReadFlags(plot, plotFlags->read);
   plot->callback([plotFlags] { runPlot(*plotFlags); });
+
+  auto compareFlags = std::make_shared<CompareFlags>();
+  auto* compare = group->add_subcommand(
+      "compare", "Compare a simulated shear test with a measured one over their whole course: the R² of every "
+                 "measured sample against the simulation at the same moment of the protocol (phases paired in "
+                 "order, time mapped through each phase's start, peak and end)");
+  compare->add_option("measured", compareFlags->measured, "Measured export (time series)")->required();
+  compare->add_option("simulated", compareFlags->simulated, "Simulated export (sim shear --export, sim import --export)")
+      ->required();
+  compare->add_flag("--json", compareFlags->json, "Machine-readable JSON (stresses in Pa)");
+  compare->add_option("--plot", compareFlags->plot, "Overlay of both curves on the measured time axis (.png or .svg)");
+  addReadFlags(compare, compareFlags->read);
+  compare->callback([compareFlags] { runCompare(*compareFlags); });
 }
 
 std::vector<std::filesystem::path> expandShearInputs(const std::vector<std::string>& inputs) {

@@ -13,7 +13,9 @@
 
 #include "libanalysis/common/InputError.h"
 #include "libanalysis/params/ParameterSetJson.h"
+#include "libanalysis/shear/ShearCurveComparison.h"
 #include "libanalysis/shear/ShearEvaluation.h"
+#include "libanalysis/shear/ShearExportReader.h"
 #include "libanalysis/shear/ShearExportWriter.h"
 #include "libanalysis/twin/ShearTwin.h"
 #include "libdem/core/Errors.h"
@@ -34,7 +36,7 @@ using nlohmann::json;
 
 struct SimShearOptions {
   int threads = 1;
-  std::string exportFile, out;
+  std::string exportFile, out, match;
   double frameInterval = 0.05;
   bool json = false, quiet = false;
 };
@@ -55,12 +57,8 @@ shear::ExportStyle twinExportStyle() {
 
 std::vector<shear::EvaluatedLocus> evaluateSimulatedSeries(const shear::ShearSeries& series, const std::string& name,
                                                            std::string& problem) {
-  shear::ShearExport ex;
-  ex.file = name;
-  ex.metadata = series.metadata;
-  ex.series = series;
   try {
-    return shear::evaluateShearExport(ex);
+    return shear::evaluateShearSeries(series, name);
   } catch (const std::exception& e) {
     problem = e.what();
     return {};
@@ -82,10 +80,24 @@ namespace {
 
 void runSimShear(const SimShearOptions& o, const ParameterFlags& flags, const SceneFlags& scene,
                  const BackendFlags& backendFlags) {
-  if (o.exportFile.empty() && o.out.empty() && !o.json)
-    throw std::invalid_argument("nothing to write: give --export OUT.txt, --out RUN.h5 and/or --json");
+  if (o.exportFile.empty() && o.out.empty() && !o.json && o.match.empty())
+    throw std::invalid_argument("nothing to write: give --export OUT.txt, --out RUN.h5, --match EXP.txt and/or --json");
   const params::ParameterSet set = resolveParameters(flags);
   twin::ShearCellSetup s = resolveShearSetup(set, scene);
+  // --match: the measured test's loads, and afterwards its whole curve against the twin's.
+  shear::ShearSeries measured;
+  if (!o.match.empty()) {
+    const shear::ShearExport ex = shear::readShearExport(o.match);
+    if (ex.kind != shear::ShearExport::Kind::TimeSeries)
+      throw InputError(o.match, "holds evaluated points, not a time series: --match needs the series");
+    const std::vector<shear::EvaluatedLocus> loci = shear::evaluateShearExport(ex);
+    try {
+      twin::matchMeasuredLoads(s, ex.metadata, loci.front().result.points);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(o.match, std::string("first locus: ") + e.what());
+    }
+    measured = shear::firstLocusSeries(ex.series);
+  }
   const exchange::Backend backend = resolveBackend(backendFlags);
   if (!exchange::isEmbeddedLocal(backend) && !o.out.empty())
     throw std::invalid_argument("--out (a trajectory) is for the embedded twin; the engine's run folder keeps its output");
@@ -140,6 +152,19 @@ void runSimShear(const SimShearOptions& o, const ParameterFlags& flags, const Sc
   const std::vector<shear::EvaluatedLocus> loci =
       evaluateSimulatedSeries(result.series, o.exportFile.empty() ? "shear cell twin" : o.exportFile, problem);
 
+  json comparison = nullptr;
+  shear::ShearCurveComparison curve;
+  if (!o.match.empty()) {
+    try {
+      curve = shear::compareShearCurves(measured, result.series);
+      comparison = shear::toJson(curve);
+      for (const auto& w : curve.warnings) std::cerr << "powdertwin: warning: " << o.match << ": " << w << "\n";
+    } catch (const std::invalid_argument& e) {
+      comparison = {{"problem", e.what()}};
+    }
+    comparison["measured"] = o.match;
+  }
+
   if (o.json) {
     json pre = json::array();
     for (const auto& p : result.preshears)
@@ -158,6 +183,7 @@ void runSimShear(const SimShearOptions& o, const ParameterFlags& flags, const Sc
            {"preshears", pre},
            {"loci", lj},
            {"evaluation_problem", problem.empty() ? json(nullptr) : json(problem)},
+           {"comparison", comparison},
            {"parameters", record},
            {"backend", exchange::backendName(backend.kind)}};
     std::cout << r.dump(2) << "\n";
@@ -170,6 +196,13 @@ void runSimShear(const SimShearOptions& o, const ParameterFlags& flags, const Sc
                   p.steady ? "steady" : "NOT steady", 100.0 * p.drift);
     }
     printLoci(loci, problem);
+    if (!o.match.empty()) {
+      if (comparison.contains("problem"))
+        std::printf("  against %s: %s\n", o.match.c_str(), comparison["problem"].get<std::string>().c_str());
+      else
+        std::printf("  against %s: R^2 %.3f over %zu samples of %zu paired phases, rms %.0f Pa\n", o.match.c_str(),
+                    curve.r2, curve.samples, curve.phases.size(), curve.rmsDifference);
+    }
     if (!o.exportFile.empty()) std::printf("  export %s\n", o.exportFile.c_str());
     if (!o.out.empty()) std::printf("  trajectory %s (%zu frames)\n", o.out.c_str(), frameTimes.size());
   }
@@ -187,6 +220,9 @@ void addSimShearCommand(CLI::App& group) {
   auto backend = addBackendFlags(*cmd);
   cmd->add_option("--export", o->exportFile, "write the series as an RST-01 export OUT.txt (read by shear analyze)");
   cmd->add_option("--out", o->out, "trajectory RUN.h5 (RUN.xdmf is written beside it)");
+  cmd->add_option("--match", o->match,
+                  "measured export EXP.txt: run at its loads (its set pre-shear stress and its shears' "
+                  "fractions, replacing --sigma-pre and --fractions) and compare the whole curves (R^2)");
   cmd->add_option("--frame-interval", o->frameInterval, "seconds between trajectory frames")->capture_default_str();
   cmd->add_flag("--json", o->json, "print the run, the evaluated points and the locus as JSON");
   cmd->add_flag("--quiet", o->quiet, "no progress bar");
