@@ -63,7 +63,7 @@ struct CalibrationProblem {
   std::vector<std::shared_ptr<const Condition>> conditions;
   std::vector<FreeParameter> free;
   std::vector<std::pair<std::string, double>> fixed;
-  std::map<std::string, double> weights{{"centroid", 1.0}, {"angle", 1.0}, {"mismatch", 1.0}, {"shear", 1.0}};
+  std::map<std::string, double> weights = defaultObjectiveWeights();
   int budget = 40;  // simulations (a candidate costs one per condition)
 };
 

@@ -6,7 +6,7 @@
 //    "shear": {"exports": ["old_04kPa_r1.txt"]},
 //    "free": {"rolling_friction": [0.0, 0.6]},
 //    "fixed": {"restitution": 0.5},
-//    "weights": {"centroid": 1, "angle": 1, "mismatch": 1, "shear": 1},
+//    "weights": {"centroid": 1, "angle": 1, "mismatch": 1, "shear": 1, "shear_curve": 1},
 //    "budget": 40, "seed": 1, "parallel": 2}
 // `start` is optional (the plain model); `drum` and `shear` each optional, at least one given;
 // `free` names are those of the parameter set (docs/parameters.md), with [low, high] bounds.
@@ -25,6 +25,12 @@
 #include "libanalysis/twin/DrumTwin.h"
 
 namespace powdertwin::calibration {
+
+// The objective's parts and their default weights: drum centroid, dynamic angle and bed
+// mismatch; shear points (tau_pre, peaks) and whole shear curves (1 − R²).
+inline std::map<std::string, double> defaultObjectiveWeights() {
+  return {{"centroid", 1.0}, {"angle", 1.0}, {"mismatch", 1.0}, {"shear", 1.0}, {"shear_curve", 1.0}};
+}
 
 struct FreeParameter {
   std::string name;
@@ -46,7 +52,7 @@ struct CalibrationConfig {
   twin::ShearCellSetup shearCell;           // the cell and protocol of every shear condition ("shear"."cell")
   std::vector<FreeParameter> free;
   std::vector<std::pair<std::string, double>> fixed;
-  std::map<std::string, double> weights{{"centroid", 1.0}, {"angle", 1.0}, {"mismatch", 1.0}, {"shear", 1.0}};
+  std::map<std::string, double> weights = defaultObjectiveWeights();
   int budget = 40;                           // simulations of candidates (each candidate runs every condition)
   std::uint64_t seed = 1;
   int parallel = 0;                          // simulations at once; 0: one per core

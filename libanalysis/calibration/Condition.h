@@ -16,6 +16,7 @@
 #include "libanalysis/drum/DrumAnalysis.h"
 #include "libanalysis/export/Backend.h"
 #include "libanalysis/params/ParameterSet.h"
+#include "libanalysis/shear/ShearSeries.h"
 #include "libanalysis/twin/DrumTwin.h"
 #include "libanalysis/twin/ShearTwin.h"
 
@@ -78,9 +79,12 @@ class DrumCondition : public Condition {
 };
 
 // A ring shear test (the first locus of an export): its consolidation tau_pre and the peak of
-// every shear to failure, simulated by the shear cell twin at the export's pre-shear stress and
-// the measured points' loads. Noise: the scatter of the export's pre-shears, at least 3 % of
-// each value (the repeatability of a ring shear tester).
+// every shear to failure (group "shear"), and the whole curve (group "shear_curve": 1 − R² of
+// the measured series against the simulated one, compareShearCurves), simulated by the shear
+// cell twin at the export's pre-shear stress and the measured points' loads. Noise: the scatter
+// of the export's pre-shears, at least 3 % of each value (the repeatability of a ring shear
+// tester); for the curve the 1 − R² a repeat would show, that scatter over the whole curve plus
+// the sensor's noise: (s² mean(τ²) + n²) / var(τ).
 class ShearCondition : public Condition {
  public:
   ShearCondition(std::filesystem::path exportFile, twin::ShearCellSetup setup, exchange::Backend backend = {});
@@ -94,6 +98,7 @@ class ShearCondition : public Condition {
  private:
   std::filesystem::path file_;
   twin::ShearCellSetup setup_;  // sigma_pre and fractions those of the measurement
+  shear::ShearSeries measuredSeries_;  // the first locus's part of the series (empty for typed points)
   std::vector<Observation> observations_;
   exchange::Backend backend_;
 };

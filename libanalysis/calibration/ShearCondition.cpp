@@ -4,6 +4,7 @@
 
 #include "libanalysis/calibration/Condition.h"
 #include "libanalysis/common/InputError.h"
+#include "libanalysis/shear/ShearCurveComparison.h"
 #include "libanalysis/shear/ShearEvaluation.h"
 #include "libanalysis/shear/ShearExportReader.h"
 
@@ -18,6 +19,12 @@ std::vector<double> pointValues(const shear::LocusEvaluation& r) {
   return v;
 }
 
+// The whole curve's misfit: sqrt(1 − R²), the rms difference over the measured τ's standard
+// deviation (a distance, zero for a perfect match; NaN when nothing could be compared).
+double curveMisfit(const shear::ShearCurveComparison& c) {
+  return std::isfinite(c.r2) ? std::sqrt(std::max(0.0, 1.0 - c.r2)) : NAN;
+}
+
 }  // namespace
 
 ShearCondition::ShearCondition(std::filesystem::path exportFile, twin::ShearCellSetup setup, exchange::Backend backend)
@@ -26,14 +33,11 @@ ShearCondition::ShearCondition(std::filesystem::path exportFile, twin::ShearCell
   const std::vector<shear::EvaluatedLocus> loci = shear::evaluateShearExport(ex);
   if (loci.empty()) throw InputError(file_.string(), "no yield locus to calibrate against");
   const shear::LocusEvaluation& r = loci.front().result;
-  // The load the instrument was set to (its servo holds the pre-shear a few per cent off it):
-  // the twin is set to the same, else to the measured consolidation stress.
-  const double sigmaPre = ex.metadata.preshearNormalStress.value_or(r.points.preshear.sigma);
-  if (!(sigmaPre > 0.0) || r.points.points.empty())
-    throw InputError(file_.string(), "the first locus has no pre-shear or no shear point");
-  setup_.sigmaPre = sigmaPre;
-  setup_.fractions.clear();
-  for (const auto& p : r.points.points) setup_.fractions.push_back(std::clamp(p.sigma / sigmaPre, 0.05, 1.0));
+  try {
+    twin::matchMeasuredLoads(setup_, ex.metadata, r.points);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(file_.string(), std::string("first locus: ") + e.what());
+  }
   // The scatter of the pre-shears (every pre-shear of a locus consolidates at the same load).
   double sd = 0.0;
   const auto& pre = r.points.preshears;
@@ -46,6 +50,17 @@ ShearCondition::ShearCondition(std::filesystem::path exportFile, twin::ShearCell
   for (std::size_t k = 0; k < values.size(); ++k) {
     const std::string name = k == 0 ? "tau_pre" : "tau_peak_" + std::to_string(k);
     observations_.push_back({name, "shear", values[k], std::max(sd, 0.03 * std::abs(values[k])), false});
+  }
+  if (ex.kind != shear::ShearExport::Kind::TimeSeries) return;  // typed points: no curve to compare
+  // The whole curve: what a repeat would show is the pre-shear scatter (relative, at least 3 %)
+  // over the whole curve plus the sensor's noise, against the curve's own variance.
+  measuredSeries_ = shear::firstLocusSeries(ex.series);
+  const shear::ShearCurveComparison self = shear::compareShearCurves(measuredSeries_, measuredSeries_);
+  const double relative = std::max(sd / std::abs(r.points.preshear.tau), 0.03);
+  if (self.tauVariance > 0.0) {
+    const double repeat = (relative * relative * self.tauMeanSquare + self.tauNoiseMeasured * self.tauNoiseMeasured) /
+                          self.tauVariance;
+    observations_.push_back({"curve_misfit", "shear_curve", 0.0, std::sqrt(repeat), true});
   }
 }
 
@@ -66,19 +81,26 @@ Simulated ShearCondition::simulate(const params::ParameterSet& set, int threads,
   if (r.cancelled) return out;
   out.values.assign(observations_.size(), NAN);
   out.noise.assign(observations_.size(), 0.0);
-  shear::ShearExport ex;
-  ex.file = "shear cell twin";
-  ex.metadata = r.series.metadata;
-  ex.series = r.series;
+  const bool curve = !observations_.empty() && observations_.back().group == "shear_curve";
+  const std::size_t points = observations_.size() - (curve ? 1 : 0);
   try {
-    const auto loci = shear::evaluateShearExport(ex);
+    const auto loci = shear::evaluateShearSeries(r.series, "shear cell twin");
     if (!loci.empty()) {
       const std::vector<double> v = pointValues(loci.front().result);
-      for (std::size_t k = 0; k < std::min(v.size(), out.values.size()); ++k) out.values[k] = v[k];
+      for (std::size_t k = 0; k < std::min(v.size(), points); ++k) out.values[k] = v[k];
       out.detail = {{"tau_pre", v.front()}, {"points", v.size() - 1}, {"problem", loci.front().result.problem}};
     }
   } catch (const InputError& e) {
     out.detail = {{"problem", e.what()}};  // the values stay NaN: not available
+  }
+  if (curve) {
+    try {
+      const shear::ShearCurveComparison c = shear::compareShearCurves(measuredSeries_, r.series);
+      out.values.back() = curveMisfit(c);
+      out.detail["curve"] = shear::toJson(c);
+    } catch (const std::invalid_argument& e) {
+      out.detail["curve"] = {{"problem", e.what()}};  // NaN: not available
+    }
   }
   return out;
 }

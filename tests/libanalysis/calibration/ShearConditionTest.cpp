@@ -1,9 +1,10 @@
 // Shear tests as calibration conditions: what a ring shear export contributes (tau_pre and the
-// peaks, with their noise), the config's "shear" section, and the twin simulating the measured
+// peaks, and the whole curve's misfit, with their noise), the config's "shear" section, and the twin simulating the measured
 // condition (its own export read back as a measurement lands within the noise of itself).
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
@@ -31,17 +32,25 @@ twin::ShearCellSetup smallCell() {
 TEST(ShearCondition, AnExportGivesTauPreAndEveryPeakWithTheirNoise) {
   const ShearCondition c(kExport, twin::ShearCellSetup{});
   const auto& obs = c.observations();
-  ASSERT_GE(obs.size(), 3u);
+  ASSERT_GE(obs.size(), 4u);
   EXPECT_EQ(obs[0].name, "tau_pre");
   EXPECT_EQ(obs[1].name, "tau_peak_1");
-  for (const auto& o : obs) {
-    EXPECT_EQ(o.group, "shear");
-    EXPECT_GT(o.measured, 0.0);
-    EXPECT_GE(o.noise, 0.03 * o.measured - 1e-9);
+  for (std::size_t k = 0; k + 1 < obs.size(); ++k) {
+    EXPECT_EQ(obs[k].group, "shear");
+    EXPECT_GT(obs[k].measured, 0.0);
+    EXPECT_GE(obs[k].noise, 0.03 * obs[k].measured - 1e-9);
   }
+  // The whole curve: a distance whose noise is what a repeat of the test would show, a few per
+  // cent of the curve's spread.
+  const Observation& curve = obs.back();
+  EXPECT_EQ(curve.name, "curve_misfit");
+  EXPECT_EQ(curve.group, "shear_curve");
+  EXPECT_TRUE(curve.distance);
+  EXPECT_GT(curve.noise, 0.01);
+  EXPECT_LT(curve.noise, 0.5);
   // The twin runs at the measurement's loads.
   EXPECT_NEAR(c.setup().sigmaPre, 4000.0, 400.0);
-  ASSERT_EQ(c.setup().fractions.size(), obs.size() - 1);
+  ASSERT_EQ(c.setup().fractions.size(), obs.size() - 2);
   for (std::size_t k = 1; k < c.setup().fractions.size(); ++k) EXPECT_GT(c.setup().fractions[k], c.setup().fractions[k - 1]);
   EXPECT_EQ(c.kind(), "shear");
 }
@@ -52,9 +61,11 @@ TEST(ShearCondition, TheConfigsShearSectionMakesShearConditions) {
   const fs::path config = dir / "calibrate.json";
   std::ofstream(config) << R"({"shear": {"exports": [")" << kExport.string()
                         << R"("], "cell": {"particles": 1500, "wall_height": "0.02 m"}},
-                            "free": {"static_friction": [0.3, 0.9]}, "budget": 8})";
+                            "free": {"static_friction": [0.3, 0.9]}, "budget": 8, "weights": {"shear_curve": 2}})";
   const CalibrationConfig cfg = readCalibrationConfig(config, true);
   EXPECT_EQ(cfg.shearCell.particles, 1500);
+  EXPECT_DOUBLE_EQ(cfg.weights.at("shear_curve"), 2.0);
+  EXPECT_DOUBLE_EQ(cfg.weights.at("shear"), 1.0);
   const CalibrationProblem p = problemOf(cfg);
   ASSERT_EQ(p.conditions.size(), 1u);
   EXPECT_EQ(p.conditions[0]->kind(), "shear");
@@ -72,13 +83,22 @@ TEST(ShearCondition, TheTwinReproducesItsOwnMeasurementWithinTheNoise) {
   style.lidHeight = style.phaseColumn = style.shearArea = true;
   std::ofstream(file) << shear::writeShearSeries(measured.series, style);
   const ShearCondition c(file, smallCell());
-  ASSERT_EQ(c.observations().size(), 3u);
+  ASSERT_EQ(c.observations().size(), 4u);
   EXPECT_DOUBLE_EQ(c.setup().sigmaPre, 3000.0) << "the twin is set to the load the measurement was set to";
   const Simulated sim = c.simulate(set, 2, nullptr);
-  ASSERT_EQ(sim.values.size(), 3u);
-  for (std::size_t k = 0; k < 3; ++k) {
+  ASSERT_EQ(sim.values.size(), 4u);
+  for (std::size_t k = 0; k < 4; ++k) {
     const Observation& o = c.observations()[k];
     ASSERT_TRUE(std::isfinite(sim.values[k])) << o.name;
     EXPECT_LT(std::abs(sim.values[k] - o.measured), 2.0 * o.noise) << o.name << ": " << sim.values[k] << " vs " << o.measured;
   }
+  std::printf("curve: R^2 %.3f, misfit %.3f (noise %.3f)\n", sim.detail["curve"]["r2"].get<double>(), sim.values[3],
+              c.observations()[3].noise);
+  // A twin of a much less frictional powder is far from the measurement over the whole curve
+  // (a small cell's curve is noisy: its own repeat misfits by about one noise unit).
+  params::ParameterSet other = set;
+  other.particleParticle.staticFriction = other.particleParticle.dynamicFriction = 0.1;
+  const Simulated off = c.simulate(other, 2, nullptr);
+  EXPECT_GT(off.values[3], sim.values[3] + 2.0 * c.observations()[3].noise)
+      << "misfit " << off.values[3] << " with particle friction 0.1";
 }
