@@ -45,27 +45,49 @@ int otsu(const cv::Mat& img, const cv::Mat& mask) {
   return bestT;
 }
 
-// Least-squares plane a + b u + c v over the pixels of img where mask != 0 (every other pixel).
-cv::Vec3d fitPlane(const cv::Mat& img, const cv::Mat& mask) {
-  cv::Matx33d ata = cv::Matx33d::zeros();
-  cv::Vec3d atb(0, 0, 0);
-  double n = 0, sum = 0;
-  for (int y = 0; y < img.rows; y += 2) {
-    const uchar* p = img.ptr<uchar>(y);
-    const uchar* m = mask.ptr<uchar>(y);
-    for (int x = 0; x < img.cols; x += 2) {
-      if (!m[x]) continue;
-      const cv::Vec3d row(1.0, x, y);
+// The light over the drum and the two classes' brightness, fitted jointly: log(1 + I) = a_k +
+// q(x, y) over the pixels of the bed (k = 0) and of the empty drum (k = 1), q a quadratic without
+// constant in the drum's own coordinates (x, y in drum radii from its centre). The light is a
+// product, as vignetting and uneven lighting are: the same q darkens bed and background alike,
+// and both classes together cover the disc, so the fit does not extrapolate a class's surface
+// into the half where it has no pixels. Every other pixel is used.
+struct Illumination {
+  double level[2] = {0, 0};      // exp(a_k) - 1: the class's brightness where q = 0 (the centre)
+  cv::Vec<double, 5> shape{};    // q: x, y, x², y², xy
+  bool valid = false;
+  double light(double x, double y) const {
+    return std::exp(shape[0] * x + shape[1] * y + shape[2] * x * x + shape[3] * y * y + shape[4] * x * y);
+  }
+};
+
+Illumination fitIllumination(const cv::Mat& img, const cv::Mat& bedMask, const cv::Mat& emptyMask, const DrumGeometry& d) {
+  cv::Matx<double, 7, 7> ata = cv::Matx<double, 7, 7>::zeros();
+  cv::Vec<double, 7> atb{};
+  long count[2] = {0, 0};
+  for (int v = 0; v < img.rows; v += 2) {
+    const uchar* p = img.ptr<uchar>(v);
+    const uchar* mb = bedMask.ptr<uchar>(v);
+    const uchar* me = emptyMask.ptr<uchar>(v);
+    const double y = (v - d.cy) / d.r;
+    for (int u = 0; u < img.cols; u += 2) {
+      const int k = mb[u] ? 0 : me[u] ? 1 : -1;
+      if (k < 0) continue;
+      const double x = (u - d.cx) / d.r;
+      const cv::Vec<double, 7> row(k == 0 ? 1.0 : 0.0, k == 1 ? 1.0 : 0.0, x, y, x * x, y * y, x * y);
       ata += row * row.t();
-      atb += row * static_cast<double>(p[x]);
-      n += 1;
-      sum += p[x];
+      atb += row * std::log1p(static_cast<double>(p[u]));
+      ++count[k];
     }
   }
-  if (n < 60) return {n > 0 ? sum / n : 0.0, 0.0, 0.0};
-  cv::Vec3d s;
-  if (!cv::solve(ata, atb, s, cv::DECOMP_CHOLESKY)) return {sum / n, 0.0, 0.0};
-  return s;
+  Illumination out;
+  if (count[0] < 60 || count[1] < 60) return out;
+  cv::Vec<double, 7> s;
+  if (!cv::solve(ata, atb, s, cv::DECOMP_SVD)) return out;
+  out.level[0] = std::expm1(s[0]);
+  out.level[1] = std::expm1(s[1]);
+  for (int j = 0; j < 5; ++j) out.shape[j] = s[j + 2];
+  out.valid = std::isfinite(out.level[0]) && std::isfinite(out.level[1]);
+  return out;
 }
 
 }  // namespace
@@ -174,17 +196,17 @@ BedModel calibrateBed(const cv::Mat& gray, const DrumGeometry& drum, const BedMa
     cv::bitwise_and(emptyCore, insideCore, emptyCore);
     const long nb = cv::countNonZero(bedCore), ne = cv::countNonZero(emptyCore);
     if (nb < 60 || ne < 60) break;  // drum (almost) empty or full: keep the global threshold
-    const cv::Vec3d pb = fitPlane(work, bedCore), pe = fitPlane(work, emptyCore);
+    const Illumination light = fitIllumination(work, bedCore, emptyCore, m.workDrum);
+    if (!light.valid || std::abs(light.level[0] - light.level[1]) < 4.0) {
+      m.threshold.setTo(cv::Scalar(t0));  // no contrast between the classes: the fit means nothing
+      break;
+    }
+    // The threshold halfway between the classes, under the light where the pixel is.
+    const double mid = 0.5 * (light.level[0] + light.level[1]);
     for (int v = 0; v < H; ++v) {
       uchar* t = m.threshold.ptr<uchar>(v);
-      for (int u = 0; u < W; ++u) {
-        const double mid = 0.5 * (pb[0] + pe[0] + (pb[1] + pe[1]) * u + (pb[2] + pe[2]) * v);
-        t[u] = cv::saturate_cast<uchar>(mid);
-      }
-    }
-    if (std::abs((pb[0] + pb[1] * W / 2.0 + pb[2] * H / 2.0) - (pe[0] + pe[1] * W / 2.0 + pe[2] * H / 2.0)) < 4.0) {
-      m.threshold.setTo(cv::Scalar(t0));  // no contrast between the classes: plane fit meaningless
-      break;
+      const double y = (v - m.workDrum.cy) / m.workDrum.r;
+      for (int u = 0; u < W; ++u) t[u] = cv::saturate_cast<uchar>((mid + 1.0) * light.light((u - m.workDrum.cx) / m.workDrum.r, y) - 1.0);
     }
     cv::compare(work, m.threshold, bed, m.darkBed ? cv::CMP_LT : cv::CMP_GT);
   }

@@ -49,9 +49,10 @@ struct BedModel {
   }
 };
 
-// Estimates the bed model from one frame (8-bit gray): Otsu split inside the drum, then a
-// plane a + b x + c y fitted to the bed and to the empty drum separately, twice, so that a
-// linear illumination gradient does not move the threshold across the bed.
+// Estimates the bed model from one frame (8-bit gray): Otsu split inside the drum, then the light
+// over the drum fitted to both classes at once, twice: log(1 + I) = a_class + q(x, y), q a
+// quadratic, so that neither a gradient nor vignetting (a radial fall-off) moves the threshold
+// across the bed.
 BedModel calibrateBed(const cv::Mat& gray, const DrumGeometry& drum, const BedMaskOptions& options = {});
 
 // The crop of a frame reduced to the working scale (blurred lightly against sensor noise).

@@ -112,6 +112,52 @@ class PrefetchedFrames {
   std::thread worker_;  // last: starts once everything above exists
 };
 
+// The first frames are held back until the drum and the bed model are known: both come from
+// several frames, so that one bad frame (a flash, a dropped frame) does not spoil the run.
+constexpr std::size_t kCalibrationFrames = 5;
+// A frame whose exposure differs from the reference frame's by more than this fraction is
+// segmented with the threshold map scaled by the ratio (an auto-exposure, a flicker); below it
+// the map is used as it is.
+constexpr double kExposureTolerance = 0.03;
+
+// The drum circle of several frames: each frame's search, then the one nearest the component-wise
+// median. Frames in which no drum is found are skipped; none found rethrows the first error.
+DrumGeometry drumOfFrames(const std::vector<cv::Mat>& frames, const std::string& source) {
+  std::vector<DrumGeometry> found;
+  std::exception_ptr first;
+  for (const cv::Mat& f : frames) {
+    try {
+      found.push_back(findDrum(f, source));
+    } catch (const InputError&) {
+      if (!first) first = std::current_exception();
+    }
+  }
+  if (found.empty()) std::rethrow_exception(first);
+  auto median = [&](auto field) {
+    std::vector<double> v;
+    for (const auto& d : found) v.push_back(field(d));
+    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+    return v[v.size() / 2];
+  };
+  const double mx = median([](const DrumGeometry& d) { return d.cx; });
+  const double my = median([](const DrumGeometry& d) { return d.cy; });
+  const double mr = median([](const DrumGeometry& d) { return d.r; });
+  return *std::min_element(found.begin(), found.end(), [&](const DrumGeometry& p, const DrumGeometry& q) {
+    return std::abs(p.cx - mx) + std::abs(p.cy - my) + std::abs(p.r - mr) <
+           std::abs(q.cx - mx) + std::abs(q.cy - my) + std::abs(q.r - mr);
+  });
+}
+
+// The brightness and spread of a frame over the drum's crop: what an exposure change scales.
+struct Exposure {
+  double mean = 0.0, spread = 0.0;
+};
+Exposure exposureOf(const cv::Mat& gray, const cv::Rect& crop) {
+  cv::Scalar mean, sd;
+  cv::meanStdDev(gray(crop), mean, sd);
+  return {mean[0], sd[0]};
+}
+
 // Streams frames through the analysis; `pull` yields the next frame in 8-bit gray or false.
 DrumAnalysis runAnalysis(const std::function<bool(cv::Mat&)>& pull, long declared, const DrumAnalysisOptions& opt,
                          const std::string& source) {
@@ -119,51 +165,87 @@ DrumAnalysis runAnalysis(const std::function<bool(cv::Mat&)>& pull, long declare
   a.source = source;
   a.rpm = opt.rpm;
   a.radiusM = opt.radiusM;
-  BedModel model;
+  BedModel model, exposed;  // exposed: the model with its threshold map scaled to a frame's exposure
+  Exposure reference;
   BedWorkspace ws;  // kept across frames: the per-frame path does not allocate
   cv::Mat frame;
   BitMask mask;
   BedOccupancy occupancy;  // in working pixels
+  long unusable = 0;       // frames too far from the reference's exposure or contrast to segment
   // Reserve what the container declares (capped: a corrupt header may declare anything).
   long expect = std::min(declared, 1L << 16);
   if (opt.maxFrames >= 0) expect = std::min(expect, opt.maxFrames);
   if (expect > 0) a.perFrame.reserve(static_cast<std::size_t>(expect));
-  while ((opt.maxFrames < 0 || a.frames < opt.maxFrames) && pull(frame)) {
-    if (a.frames == 0) {
-      const cv::Mat& gray = frame;
-      a.imageSize = gray.size();
-      a.firstFrame = gray.clone();
-      a.drum = opt.drum ? *opt.drum : findDrum(gray, source);
-      if (!a.drum.valid() || !std::isfinite(a.drum.cx) || !std::isfinite(a.drum.cy) || !std::isfinite(a.drum.r))
-        throw InputError(source, "drum geometry must have finite centre and a radius > 0");
-      if (a.drum.cx + a.drum.r < 0 || a.drum.cy + a.drum.r < 0 || a.drum.cx - a.drum.r > gray.cols ||
-          a.drum.cy - a.drum.r > gray.rows)
-        throw InputError(source, "drum circle lies outside the " + std::to_string(gray.cols) + "x" +
-                                     std::to_string(gray.rows) + " frame");
-      try {
-        model = calibrateBed(gray, a.drum, opt.bed);
-      } catch (const std::invalid_argument& e) {
-        throw InputError(source, e.what());
-      }
-      a.darkBed = model.darkBed;
-    } else if (frame.size() != a.imageSize) {
-      throw InputError(source, "frame " + std::to_string(a.frames) + " has a different size than frame 0");
+
+  std::vector<cv::Mat> head;
+  const std::size_t headFrames = opt.maxFrames >= 0 ? std::min<std::size_t>(kCalibrationFrames, static_cast<std::size_t>(opt.maxFrames))
+                                                    : kCalibrationFrames;
+  while (head.size() < headFrames && pull(frame)) {
+    if (!head.empty() && frame.size() != head.front().size())
+      throw InputError(source, "frame " + std::to_string(head.size()) + " has a different size than frame 0");
+    head.push_back(frame.clone());
+  }
+  if (!head.empty()) {
+    a.imageSize = head.front().size();
+    a.drum = opt.drum ? *opt.drum : drumOfFrames(head, source);
+    if (!a.drum.valid() || !std::isfinite(a.drum.cx) || !std::isfinite(a.drum.cy) || !std::isfinite(a.drum.r))
+      throw InputError(source, "drum geometry must have finite centre and a radius > 0");
+    if (a.drum.cx + a.drum.r < 0 || a.drum.cy + a.drum.r < 0 || a.drum.cx - a.drum.r > a.imageSize.width ||
+        a.drum.cy - a.drum.r > a.imageSize.height)
+      throw InputError(source, "drum circle lies outside the " + std::to_string(a.imageSize.width) + "x" +
+                                   std::to_string(a.imageSize.height) + " frame");
+    // The reference frame: of the held-back frames, the one of median brightness over the drum
+    // (a flash or a dark frame is never it).
+    const cv::Rect crop = a.drum.bounds(a.imageSize);
+    std::vector<std::pair<double, std::size_t>> brightness;
+    for (std::size_t k = 0; k < head.size(); ++k) brightness.emplace_back(exposureOf(head[k], crop).mean, k);
+    std::nth_element(brightness.begin(), brightness.begin() + static_cast<std::ptrdiff_t>(brightness.size() / 2),
+                     brightness.end());
+    const cv::Mat& ref = head[brightness[brightness.size() / 2].second];
+    a.referenceFrame = ref.clone();
+    try {
+      model = calibrateBed(ref, a.drum, opt.bed);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(source, e.what());
     }
-    // No view of the frame outlives this call: once its buffer goes back to the decoding thread
-    // nothing else may share it, or that thread would have to allocate a new one.
-    segmentBed(frame, model, ws, mask);
-    occupancy.add(mask);
+    a.darkBed = model.darkBed;
+    reference = exposureOf(ref, model.roi);
+    exposed = model;
+    exposed.threshold = model.threshold.clone();
+  }
+
+  const auto analyse = [&](const cv::Mat& f) {
+    if (f.size() != a.imageSize)
+      throw InputError(source, "frame " + std::to_string(a.frames) + " has a different size than frame 0");
     FrameMeasurement fm;
     fm.index = a.frames;
-    fm.moments = bedMoments(mask, model);
-    fm.surface = surfaceShape(freeSurfaceProfile(mask, model), a.drum, opt.windows);
+    const Exposure e = exposureOf(f, model.roi);
+    const double gain = reference.mean > 0.0 ? e.mean / reference.mean : 1.0;
+    if (!(gain > 0.4 && gain < 2.5) || e.spread < 0.3 * reference.spread) {
+      ++unusable;  // a flash, a dropped frame: nothing in it is measured
+    } else {
+      const bool scaled = std::abs(gain - 1.0) > kExposureTolerance;
+      if (scaled) model.threshold.convertTo(exposed.threshold, CV_8U, gain);
+      // No view of the frame outlives this call: once its buffer goes back to the decoding
+      // thread nothing else may share it, or that thread would have to allocate a new one.
+      segmentBed(f, scaled ? exposed : model, ws, mask);
+      occupancy.add(mask);
+      fm.moments = bedMoments(mask, model);
+      fm.surface = surfaceShape(freeSurfaceProfile(mask, model), a.drum, opt.windows);
+    }
     a.perFrame.push_back(fm);
     ++a.frames;
-    if (opt.progress && !opt.progress(a.frames, declared)) {
-      a.cancelled = true;
-      break;
-    }
-  }
+    return !(opt.progress && !opt.progress(a.frames, declared));
+  };
+  bool going = true;
+  for (std::size_t k = 0; k < head.size() && going; ++k) going = analyse(head[k]);
+  while (going && (opt.maxFrames < 0 || a.frames < opt.maxFrames) && pull(frame)) going = analyse(frame);
+  if (!going) a.cancelled = true;
+  if (head.size() == static_cast<std::size_t>(a.frames) && !head.empty()) frame = head.back();
+  if (unusable > 0)
+    a.warnings.push_back(std::to_string(unusable) + " of " + std::to_string(a.frames) +
+                         " frames too far from the reference frame's exposure or contrast (a flash, a dropped frame): "
+                         "not measured");
   if (a.frames == 0) throw InputError(source, "no frame could be decoded");
 
   // Time averages.
@@ -229,7 +311,7 @@ DrumAnalysis runAnalysis(const std::function<bool(cv::Mat&)>& pull, long declare
   const bool fullPixels = mask.rows == model.roi.height && mask.cols == model.roi.width;
   cv::Mat& work = fullPixels ? crop : occ;
   occupancy.scaledCounts(255.0f, work);
-  work /= (255.0 * static_cast<double>(a.frames));
+  work /= (255.0 * static_cast<double>(std::max(1L, occupancy.frames())));
   if (!fullPixels) cv::resize(occ, crop, model.roi.size(), 0, 0, cv::INTER_NEAREST);
   return a;
 }

@@ -65,7 +65,7 @@ struct DrumAnalysis {
   std::string regime;
   std::optional<double> rpm, radiusM;
 
-  cv::Mat firstFrame;                // 8-bit gray, full size
+  cv::Mat referenceFrame;            // 8-bit gray, full size: the frame the bed model was calibrated on
   cv::Mat lastFrame;                 // the last analysed frame, and its bed mask (CV_8U, full size)
   cv::Mat lastMask;
   cv::Mat occupancy;                 // CV_32F full size: fraction of frames each pixel was bed

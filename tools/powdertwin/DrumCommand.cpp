@@ -272,8 +272,8 @@ void addDrumCommands(CLI::App& app) {
       const cv::Mat sm = simulationMaskOnExperiment(e, sMapped);
       cv::Mat img;
       if (sideBySideFlag) {
-        const cv::Mat ef = frame >= 0 ? e.lastFrame : e.firstFrame;
-        cv::Mat sf = frame >= 0 ? s.lastFrame : s.firstFrame;
+        const cv::Mat ef = frame >= 0 ? e.lastFrame : e.referenceFrame;
+        cv::Mat sf = frame >= 0 ? s.lastFrame : s.referenceFrame;
         if (sf.size() != ef.size()) sf = cv::Mat(ef.size(), CV_8U, cv::Scalar(128));  // other camera: show mask only
         img = sideBySide(ef, em, sf, sm, e.drum);
       } else {

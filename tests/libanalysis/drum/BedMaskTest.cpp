@@ -202,7 +202,7 @@ TEST(BedOccupancy, AnalysisOccupancyAndLastMaskEqualAccumulatedMasks) {
   DrumAnalysisOptions opt;
   opt.drum = DrumGeometry{199.5, 199.5, 170};
   const DrumAnalysis a = analyzeFrames(frames, 25.0, opt);
-  const BedModel m = calibrateBed(frames[0], *opt.drum);
+  const BedModel m = calibrateBed(a.referenceFrame, *opt.drum);  // the frame the analysis calibrated on
   cv::Mat occ = cv::Mat::zeros(m.inside.size(), CV_32F), last;
   for (const cv::Mat& f : frames) {
     last = referenceBed(f, m);

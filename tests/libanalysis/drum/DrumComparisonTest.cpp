@@ -88,7 +88,7 @@ TEST(DrumOverlay, ColoursFollowThePaper) {
   EXPECT_EQ(img.at<cv::Vec3b>(150, 70), cv::Vec3b(0, 0, 0));
   EXPECT_EQ(img.at<cv::Vec3b>(280, 320), cv::Vec3b(200, 200, 200));
   EXPECT_EQ(img.at<cv::Vec3b>(60, 200), cv::Vec3b(255, 255, 255));  // empty drum
-  const cv::Mat three = sideBySide(e.firstFrame, e.meanMask(), s.firstFrame, s.meanMask(), e.drum);
+  const cv::Mat three = sideBySide(e.referenceFrame, e.meanMask(), s.referenceFrame, s.meanMask(), e.drum);
   EXPECT_EQ(three.cols, 3 * img.cols);
   EXPECT_EQ(three.rows, img.rows);
 }

@@ -28,6 +28,12 @@ struct Look {
   double blur = 0;         // sigma, px
   int jpegQuality = 0;     // 0: no JPEG round trip
   bool lightBed = false;   // swap powder and empty brightness
+  double vignetting = 0;   // light falls radially: x (1 - vignetting (rho / r)^2), rho from the drum centre
+  double gain = 1;         // exposure: every level times this (an auto-exposure step, a flicker)
+  double mount = -1;       // >= 0: a mount ring of this level around the rim (mountWidth px wide)
+  double mountWidth = 20;
+  int highlights = 0;      // specular spots on the bed: count, radius and level
+  double highlightRadius = 1.5, highlightLevel = 245;
   unsigned seed = 7;
 };
 
@@ -63,6 +69,9 @@ inline cv::Mat drawFrame(const Bed& b, const Look& look = {}) {
   auto up = [&](double v) { return (v + 0.5) * S - 0.5; };
   cv::Mat big(H, W, CV_8U, cv::Scalar(look.outside));
   const double powder = look.lightBed ? look.empty : look.powder, empty = look.lightBed ? look.powder : look.empty;
+  if (look.mount >= 0)
+    cv::circle(big, cv::Point2d(up(b.cx), up(b.cy)), static_cast<int>((b.r + 14 + look.mountWidth) * S), cv::Scalar(look.mount),
+               cv::FILLED);
   cv::circle(big, cv::Point2d(up(b.cx), up(b.cy)), static_cast<int>((b.r + 14) * S), cv::Scalar(look.wall), cv::FILLED);
   // Inside: per pixel test against the circle and the surface line (exact in the big grid).
   const double h = surfaceOffset(b.r, b.fill);
@@ -85,6 +94,28 @@ inline cv::Mat drawFrame(const Bed& b, const Look& look = {}) {
       for (int x = 0; x < f.cols; ++x)
         f.at<float>(y, x) *= static_cast<float>(1.0 + look.gradient * ((x - b.cx) * 0.8 + (y - b.cy) * 0.6) / (2 * b.r));
   }
+  if (look.vignetting != 0) {
+    for (int y = 0; y < f.rows; ++y)
+      for (int x = 0; x < f.cols; ++x) {
+        const double rho2 = ((x - b.cx) * (x - b.cx) + (y - b.cy) * (y - b.cy)) / (b.r * b.r);
+        f.at<float>(y, x) *= static_cast<float>(1.0 - look.vignetting * rho2);
+      }
+  }
+  if (look.highlights > 0) {
+    // Spots drawn where the bed is (at least two spot radii inside it), seeded.
+    cv::RNG rng(look.seed + 101);
+    int drawn = 0;
+    for (int tries = 0; drawn < look.highlights && tries < 100000; ++tries) {
+      const double x = b.cx + rng.uniform(-b.r, b.r), y = b.cy + rng.uniform(-b.r, b.r);
+      const double px = x - b.cx, py = y - b.cy;
+      if (std::hypot(px, py) > b.r - 3 * look.highlightRadius) continue;
+      if (px * n.x + py * n.y < h + 3 * look.highlightRadius) continue;
+      cv::circle(f, cv::Point2d(x, y), static_cast<int>(std::lround(look.highlightRadius)), cv::Scalar(look.highlightLevel),
+                 cv::FILLED, cv::LINE_AA);
+      ++drawn;
+    }
+  }
+  if (look.gain != 1) f *= look.gain;
   if (look.blur > 0) cv::GaussianBlur(f, f, cv::Size(0, 0), look.blur);
   if (look.noise > 0) {
     cv::RNG rng(look.seed);
@@ -99,6 +130,20 @@ inline cv::Mat drawFrame(const Bed& b, const Look& look = {}) {
     img = cv::imdecode(buf, cv::IMREAD_GRAYSCALE);
   }
   return img;
+}
+
+// A colour frame (BGR): each channel drawn with its own powder and empty levels, the same
+// defects on each.
+inline cv::Mat drawColourFrame(const Bed& b, Look look, cv::Vec3d powderBgr, cv::Vec3d emptyBgr) {
+  std::vector<cv::Mat> channels;
+  for (int c = 0; c < 3; ++c) {
+    look.powder = powderBgr[c];
+    look.empty = emptyBgr[c];
+    channels.push_back(drawFrame(b, look));
+  }
+  cv::Mat bgr;
+  cv::merge(channels, bgr);
+  return bgr;
 }
 
 }  // namespace drumtest

@@ -1,7 +1,9 @@
 #!/bin/sh
 # Makes the bundled drum footage in data/drum/: runs LIGGGHTS on the 27 mm drum for the
 # "experiment" (plain model plus cohesion and air drag) and the plain model at 44, 98 and 132 rpm,
-# then renders each dump through the virtual lab camera (make_drum_videos) to H.264 mp4.
+# then renders each dump through the virtual camera (make_drum_videos) to H.264 mp4: the
+# experiment through the lab camera, the plain model through both the ideal and the lab camera
+# (sim_*, sim-lab_*), so that exp_* against sim-lab_* differ by physics alone.
 #
 # usage: tools/recipes/drum/make_drum_data.sh BIN_DIR [WORK_DIR]
 #   BIN_DIR   the build's bin folder holding make_drum_videos
@@ -37,4 +39,5 @@ mkdir -p "$repo/data/drum"
 for rpm in 44 98 132; do  # camera noise seed = rpm
   "$bin/make_drum_videos" --dump "exp_${rpm}rpm.dump" --out "$repo/data/drum/exp_${rpm}rpm.mp4" --lab --seed "$rpm"
   "$bin/make_drum_videos" --dump "sim_${rpm}rpm.dump" --out "$repo/data/drum/sim_${rpm}rpm.mp4" --seed "$rpm"
+  "$bin/make_drum_videos" --dump "sim_${rpm}rpm.dump" --out "$repo/data/drum/sim-lab_${rpm}rpm.mp4" --lab --seed "$rpm"
 done
