@@ -141,7 +141,7 @@ twin::DrumTwinResult runDrumOn(const Backend& b, const params::ParameterSet& set
   dh.onState = hooks.onState;
   const ImportedDrumRun run = analyzeDrumDumps({folder / dump}, c, camera, dt, dh);
   result.analysis = run.analysis;
-  result.analysis.source = folder.string();
+  result.runFolder = folder.string();
   result.particles = run.particles;
   result.frames = run.frames;
   result.simulatedSeconds = c.spinUp + c.record;

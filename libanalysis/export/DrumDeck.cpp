@@ -13,7 +13,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr double kPad = 0.0015;  // m of box around the drum
 
 std::int64_t stepsOf(double seconds, double dt) { return static_cast<std::int64_t>(std::llround(seconds / dt)); }
 
@@ -86,8 +85,8 @@ ExportedDeck exportDrumDeck(Engine engine, const params::ParameterSet& set, cons
   const AtomTypes types{classes};
   const bool lig = engine == Engine::Liggghts;
   const double R = c.radius, L = c.length;
-  writeParticleData(folder / "particles.data", scene.sim.snapshot(), set.particles, types, lig ? 2 : 0,
-                    dem::Vec3(-R - kPad, -kPad, -R - kPad), dem::Vec3(R + kPad, L + kPad, R + kPad));
+  const DrumBox box = drumBox(c);
+  writeParticleData(folder / "particles.data", scene.sim.snapshot(), set.particles, types, lig ? 2 : 0, box.lo, box.hi);
   d.files = {d.deck, "particles.data"};
 
   const double omega = c.rpm * std::numbers::pi / 30.0;

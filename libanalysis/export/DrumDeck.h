@@ -14,6 +14,16 @@
 
 namespace powdertwin::exchange {
 
+// The simulation box of the drum's decks and dumps: the drum (axis along y from 0 to L) with
+// 1.5 mm to spare on every side.
+struct DrumBox {
+  dem::Vec3 lo, hi;
+};
+inline DrumBox drumBox(const twin::DrumConditions& c) {
+  constexpr double pad = 0.0015;  // m
+  return {dem::Vec3(-c.radius - pad, -pad, -c.radius - pad), dem::Vec3(c.radius + pad, c.length + pad, c.radius + pad)};
+}
+
 // Writes the deck and what it reads into folder (created). Throws dem::ParameterError for a
 // set the twin itself would refuse and InputError when the folder cannot be written.
 ExportedDeck exportDrumDeck(Engine engine, const params::ParameterSet& set, const twin::DrumConditions& c,

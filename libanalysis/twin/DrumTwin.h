@@ -96,6 +96,7 @@ struct DrumTwinResult {
   double simulatedSeconds = 0.0;  // rotation time
   double endTime = 0.0;           // the simulation's clock at the end (settling included)
   double wallSeconds = 0.0;
+  std::string runFolder;          // where an external engine or a SLURM job ran ("" for the embedded twin here)
   bool cancelled = false;
 };
 

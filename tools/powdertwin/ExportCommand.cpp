@@ -25,22 +25,14 @@ struct ExportOptions {
 };
 
 // Flags of one scene refused for the other, so that a mistyped --scene is not silently ignored.
-void refuseOtherScene(const CLI::App& cmd, bool drum) {
-  static const char* drumOnly[] = {"--rpm", "--spin-up", "--seconds", "--fps", "--length", "--radius", "--fill",
-                                   "--settle-seconds", "--end-wall-friction", "--drag-alpha", "--air-frame"};
-  static const char* shearOnly[] = {"--inner-radius", "--outer-radius", "--wall-height", "--floor-bars",
-                                    "--lid-bars", "--bar-height", "--bar-width", "--particles", "--sigma-pre",
-                                    "--fractions", "--shear-speed", "--sample-interval", "--preshear-max",
-                                    "--shear-max", "--preshear-min", "--peak-drop", "--relaxation",
-                                    "--steady-tolerance"};
-  const auto check = [&](const char* const* b, const char* const* e, const char* scene) {
-    for (auto p = b; p != e; ++p)
-      if (cmd.count(*p))
-        throw std::invalid_argument(std::string(*p) + " belongs to --scene " + scene + " (this export is --scene " +
-                                    (drum ? "drum" : "shear") + ")");
-  };
-  if (drum) check(std::begin(shearOnly), std::end(shearOnly), "shear");
-  else check(std::begin(drumOnly), std::end(drumOnly), "drum");
+// A flag of the other scene is refused, not ignored (the lists are those the flags were registered with).
+void refuseOtherScene(const CLI::App& cmd, bool drum, const ParameterFlags& flags, const SceneFlags& scene) {
+  std::vector<std::string> other = drum ? scene.shearOnly : scene.drumOnly;
+  if (!drum) other.insert(other.end(), flags.drumOnly.begin(), flags.drumOnly.end());
+  for (const std::string& name : other)
+    if (cmd.count(name))
+      throw std::invalid_argument(name + " belongs to --scene " + (drum ? "shear" : "drum") + " (this export is --scene " +
+                                  (drum ? "drum" : "shear") + ")");
 }
 
 void runExport(const ExportOptions& o, ParameterFlags flags, const SceneFlags& scene, const CLI::App& cmd) {
@@ -49,7 +41,7 @@ void runExport(const ExportOptions& o, ParameterFlags flags, const SceneFlags& s
     throw std::invalid_argument("give the parameter set once: as PARAMS.json or with --params");
   flags.paramsFile = o.paramsFile;
   const bool drum = o.scene == "drum";
-  refuseOtherScene(cmd, drum);
+  refuseOtherScene(cmd, drum, flags, scene);
   const params::ParameterSet set = resolveParameters(flags);
 
   exchange::ExportedDeck d;

@@ -27,10 +27,12 @@ std::shared_ptr<ParameterFlags> addParameterFlags(CLI::App& cmd, bool drum) {
   cmd.add_option("--cohesion", f->cohesion, "particle-particle SJKR cohesion energy density in J/m^3");
   cmd.add_option("--wall-cohesion", f->wallCohesion, "particle-wall cohesion energy density in J/m^3");
   if (drum) {
-    cmd.add_option("--end-wall-friction", f->endWallFriction, "particle-end-plate friction (static = dynamic)");
-    cmd.add_option("--drag-alpha", f->dragAlpha, "air drag coarse-graining factor alpha_CG (0 = off)");
-    cmd.add_option("--air-frame", f->airFrame, "air at rest in the lab, or turning with the drum")
-        ->check(CLI::IsMember({"lab", "drum"}));
+    f->drumOnly = optionsAddedBy(cmd, [&] {
+      cmd.add_option("--end-wall-friction", f->endWallFriction, "particle-end-plate friction (static = dynamic)");
+      cmd.add_option("--drag-alpha", f->dragAlpha, "air drag coarse-graining factor alpha_CG (0 = off)");
+      cmd.add_option("--air-frame", f->airFrame, "air at rest in the lab, or turning with the drum")
+          ->check(CLI::IsMember({"lab", "drum"}));
+    });
   }
   return f;
 }

@@ -23,7 +23,19 @@ struct ParameterFlags {
   double dragAlpha = 0;
   std::string airFrame;
   const CLI::App* app = nullptr;
+  std::vector<std::string> drumOnly;  // the names of the flags only a drum has (end walls, air drag)
 };
+
+// The names of the options `add` registers on cmd, in order.
+template <class Add>
+std::vector<std::string> optionsAddedBy(CLI::App& cmd, Add&& add) {
+  const std::size_t before = cmd.get_options().size();
+  add();
+  std::vector<std::string> names;
+  const auto all = cmd.get_options();
+  for (std::size_t k = before; k < all.size(); ++k) names.push_back(all[k]->get_name());
+  return names;
+}
 
 // Registers the flags on cmd; `drum` adds the end-wall and air-drag flags the shear cell lacks.
 std::shared_ptr<ParameterFlags> addParameterFlags(CLI::App& cmd, bool drum);

@@ -1,5 +1,7 @@
 #include "tools/powdertwin/SceneFlags.h"
 
+#include "tools/powdertwin/ParameterFlags.h"
+
 namespace powdertwin::cli {
 
 std::shared_ptr<SceneFlags> addSceneFlags(CLI::App& cmd, SceneFlagSet which) {
@@ -7,39 +9,43 @@ std::shared_ptr<SceneFlags> addSceneFlags(CLI::App& cmd, SceneFlagSet which) {
   f->app = &cmd;
   const bool drum = which != SceneFlagSet::Shear, shear = which != SceneFlagSet::Drum;
   if (drum) {
-    auto& c = f->drum;
-    cmd.add_option("--rpm", c.rpm, "drum speed in rev/min")->capture_default_str();
-    cmd.add_option("--spin-up", c.spinUp, "seconds of rotation before recording")->default_val(0.0);
-    cmd.add_option("--seconds", c.record, "seconds recorded (after the spin-up)")->default_val(1.0);
-    cmd.add_option("--fps", c.fps, "frames per second recorded")->capture_default_str();
-    cmd.add_option("--length", c.length, "axial drum length in m")->capture_default_str();
-    cmd.add_option("--radius", c.radius, "inner drum radius in m")->capture_default_str();
-    cmd.add_option("--fill", c.fill, "bulk fill fraction")->capture_default_str();
-    cmd.add_option("--settle-seconds", c.settleTime, "longest settling time in s")->capture_default_str();
+    f->drumOnly = optionsAddedBy(cmd, [&] {
+      auto& c = f->drum;
+      cmd.add_option("--rpm", c.rpm, "drum speed in rev/min")->capture_default_str();
+      cmd.add_option("--spin-up", c.spinUp, "seconds of rotation before recording")->default_val(0.0);
+      cmd.add_option("--seconds", c.record, "seconds recorded (after the spin-up)")->default_val(1.0);
+      cmd.add_option("--fps", c.fps, "frames per second recorded")->capture_default_str();
+      cmd.add_option("--length", c.length, "axial drum length in m")->capture_default_str();
+      cmd.add_option("--radius", c.radius, "inner drum radius in m")->capture_default_str();
+      cmd.add_option("--fill", c.fill, "bulk fill fraction")->capture_default_str();
+      cmd.add_option("--settle-seconds", c.settleTime, "longest settling time in s")->capture_default_str();
+    });
   }
   if (shear) {
-    auto& s = f->shear;
-    cmd.add_option("--inner-radius", s.innerRadius, "inner radius of the annulus in m")->capture_default_str();
-    cmd.add_option("--outer-radius", s.outerRadius, "outer radius of the annulus in m")->capture_default_str();
-    cmd.add_option("--wall-height", s.wallHeight, "trough wall height in m")->capture_default_str();
-    cmd.add_option("--floor-bars", s.floorBars, "radial bars on the trough floor")->capture_default_str();
-    cmd.add_option("--lid-bars", s.lidBars, "radial bars under the lid")->capture_default_str();
-    cmd.add_option("--bar-height", s.barHeight, "bar height in m")->capture_default_str();
-    cmd.add_option("--bar-width", s.barWidth, "bar width (tangential) in m")->capture_default_str();
-    cmd.add_option("--particles", s.particles, "number of spheres")->capture_default_str();
-    cmd.add_option("--sigma-pre", s.sigmaPre, "pre-shear normal stress in Pa")->capture_default_str();
-    cmd.add_option("--fractions", s.fractions, "shear normal stresses as fractions of sigma_pre (e.g. 0.2,0.4,0.6,0.8)")
-        ->delimiter(',');
-    cmd.add_option("--shear-speed", s.shearSpeed, "trough speed in rad/s")->capture_default_str();
-    cmd.add_option("--sample-interval", s.sampleInterval, "seconds between recorded samples")->capture_default_str();
-    cmd.add_option("--preshear-max", s.preshearMax, "longest pre-shear in s")->capture_default_str();
-    cmd.add_option("--shear-max", s.shearMax, "longest shear to failure in s")->capture_default_str();
-    cmd.add_option("--preshear-min", s.preshearMin, "shortest pre-shear in s")->capture_default_str();
-    cmd.add_option("--peak-drop", s.peakDrop, "a shear to failure stops when tau has fallen this fraction below its peak")
-        ->capture_default_str();
-    cmd.add_option("--relaxation", s.relaxation, "least time at rest after a load change in s")->capture_default_str();
-    cmd.add_option("--steady-tolerance", s.steadyTolerance, "pre-shear steady when two windows differ by less")
-        ->capture_default_str();
+    f->shearOnly = optionsAddedBy(cmd, [&] {
+      auto& s = f->shear;
+      cmd.add_option("--inner-radius", s.innerRadius, "inner radius of the annulus in m")->capture_default_str();
+      cmd.add_option("--outer-radius", s.outerRadius, "outer radius of the annulus in m")->capture_default_str();
+      cmd.add_option("--wall-height", s.wallHeight, "trough wall height in m")->capture_default_str();
+      cmd.add_option("--floor-bars", s.floorBars, "radial bars on the trough floor")->capture_default_str();
+      cmd.add_option("--lid-bars", s.lidBars, "radial bars under the lid")->capture_default_str();
+      cmd.add_option("--bar-height", s.barHeight, "bar height in m")->capture_default_str();
+      cmd.add_option("--bar-width", s.barWidth, "bar width (tangential) in m")->capture_default_str();
+      cmd.add_option("--particles", s.particles, "number of spheres")->capture_default_str();
+      cmd.add_option("--sigma-pre", s.sigmaPre, "pre-shear normal stress in Pa")->capture_default_str();
+      cmd.add_option("--fractions", s.fractions, "shear normal stresses as fractions of sigma_pre (e.g. 0.2,0.4,0.6,0.8)")
+          ->delimiter(',');
+      cmd.add_option("--shear-speed", s.shearSpeed, "trough speed in rad/s")->capture_default_str();
+      cmd.add_option("--sample-interval", s.sampleInterval, "seconds between recorded samples")->capture_default_str();
+      cmd.add_option("--preshear-max", s.preshearMax, "longest pre-shear in s")->capture_default_str();
+      cmd.add_option("--shear-max", s.shearMax, "longest shear to failure in s")->capture_default_str();
+      cmd.add_option("--preshear-min", s.preshearMin, "shortest pre-shear in s")->capture_default_str();
+      cmd.add_option("--peak-drop", s.peakDrop, "a shear to failure stops when tau has fallen this fraction below its peak")
+          ->capture_default_str();
+      cmd.add_option("--relaxation", s.relaxation, "least time at rest after a load change in s")->capture_default_str();
+      cmd.add_option("--steady-tolerance", s.steadyTolerance, "pre-shear steady when two windows differ by less")
+          ->capture_default_str();
+    });
   }
   const char* dtHelp = which == SceneFlagSet::Both ? "time step in s (default: the scene's)" : "time step in s";
   auto* dt = cmd.add_option("--dt", f->timeStep, dtHelp);

@@ -4,6 +4,8 @@
 // they spell and apply them alike: the parameter set's scene section first, then the flags given.
 #include <CLI/CLI.hpp>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "libanalysis/params/ParameterSet.h"
 #include "libanalysis/twin/DrumTwin.h"
@@ -19,6 +21,7 @@ struct SceneFlags {
   bool forceTimeStep = false;
   std::uint64_t seed = 0;
   const CLI::App* app = nullptr;
+  std::vector<std::string> drumOnly, shearOnly;  // the names of each scene's own flags
 };
 
 enum class SceneFlagSet { Drum, Shear, Both };

@@ -18,6 +18,7 @@
 #include "libanalysis/common/JsonFields.h"
 #include "libanalysis/drum/DrumAnalysis.h"
 #include "libanalysis/drum/VideoFileWriter.h"
+#include "libanalysis/export/DrumDeck.h"
 #include "libanalysis/export/EngineDump.h"
 #include "libanalysis/params/ParameterSetJson.h"
 #include "libanalysis/twin/DrumTwin.h"
@@ -140,9 +141,8 @@ void runSimDrum(const SimDrumOptions& o, const ParameterFlags& flags, const Scen
   if (!o.dump.empty()) {
     dumpFile.open(dumpTemp);
     if (!dumpFile) throw InputError(o.dump, "cannot write the dump");
-    const double pad = 0.0015;
-    const dem::Vec3 lo(-c.radius - pad, -pad, -c.radius - pad), hi(c.radius + pad, c.length + pad, c.radius + pad);
-    dumpSink = [&dumpFile, lo, hi](const dem::Snapshot& st) { exchange::writeEngineDumpSnapshot(dumpFile, st, lo, hi); };
+    const exchange::DrumBox box = exchange::drumBox(c);
+    dumpSink = [&dumpFile, box](const dem::Snapshot& st) { exchange::writeEngineDumpSnapshot(dumpFile, st, box.lo, box.hi); };
     hooks.onState = dumpSink;
     hooks.stateInterval = o.frameInterval;
   }
@@ -209,7 +209,7 @@ void runSimDrum(const SimDrumOptions& o, const ParameterFlags& flags, const Scen
     r["backend"] = {{"kind", exchange::backendName(backend.kind)},
                     {"ranks", backend.ranks},
                     {"scheduler", exchange::schedulerName(backend.scheduler)},
-                    {"run_folder", exchange::isEmbeddedLocal(backend) ? json(nullptr) : json(result.analysis.source)}};
+                    {"run_folder", exchange::isEmbeddedLocal(backend) ? json(nullptr) : json(result.runFolder)}};
     if (!o.dump.empty()) r["dump"] = o.dump;
     r["analysis"] = drum::toJson(result.analysis);
     if (!o.checkpoint.empty()) r["checkpoint"] = o.checkpoint;
