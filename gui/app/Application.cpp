@@ -1,4 +1,5 @@
 // The standard window: the views a lab works with, in the order of the workflow.
+#include "gui/app/CompareView.h"
 #include "gui/app/DrumView.h"
 #include "gui/app/MainWindow.h"
 #include "gui/app/ShearView.h"
@@ -11,6 +12,7 @@ MainWindow* createMainWindow() {
   window->addView(new ShearView(window->task()));
   window->addView(new DrumView(window->task()));
   window->addView(new SimulationView(window->task()));
+  window->addView(new CompareView(window->task()));
   return window;
 }
 

@@ -37,6 +37,10 @@ void ChartPanel::fitEqualAspect() {
   c->resize(viewport()->size());
   c->layout()->activate();
   charts::applyEqualAspect(*c);
+  // Lay the axes out again now: their tick type changed, and a chart on screen would otherwise
+  // keep the fixed ticks of its first layout until something else moves it.
+  c->layout()->invalidate();
+  c->layout()->activate();
 }
 
 void ChartPanel::setFactory(Factory factory) {

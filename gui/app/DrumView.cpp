@@ -231,7 +231,7 @@ void DrumView::analyse(const QString& path) {
     recording->analysis = drum::analyzeDrum(path.toStdString(), run);
     if (recording->analysis.cancelled) throw TaskCancelled{};
     // The same model the analysis built from the same first frame, for drawing each frame.
-    recording->model = drum::calibrateBed(recording->analysis.firstFrame, recording->analysis.drum, base.bed);
+    recording->model = drum::calibrateBed(recording->analysis.referenceFrame, recording->analysis.drum, base.bed);
     drum::FrameSource source(path.toStdString());
     cv::Mat gray;
     std::size_t bytes = 0;

@@ -17,6 +17,12 @@ QTableWidgetItem* quantityItem(double value, const QString& unit, int decimals) 
   return item;
 }
 
+QTableWidgetItem* textItem(const QString& text) {
+  auto* item = new QTableWidgetItem(text);
+  item->setFlags(item->flags() & ~Qt::ItemIsEditable);
+  return item;
+}
+
 ResultTable::ResultTable(QWidget* parent) : QTableWidget(0, 2, parent) {
   setHorizontalHeaderLabels({tr("Quantity"), tr("Value")});
   horizontalHeader()->setSectionResizeMode(0, QHeaderView::Stretch);

@@ -28,5 +28,7 @@ class ResultTable : public QTableWidget {
 
 // A cell showing value with unit in the locale, keeping the number (in that unit) in UserRole.
 QTableWidgetItem* quantityItem(double value, const QString& unit, int decimals);
+// A read-only cell of text.
+QTableWidgetItem* textItem(const QString& text);
 
 }  // namespace powdertwin::gui

@@ -67,12 +67,6 @@ QString headerWithUnit(const Column& c) {
   return c.unit.isEmpty() ? c.header : QStringLiteral("%1 [%2]").arg(c.header, c.unit);
 }
 
-QTableWidgetItem* textItem(const QString& text) {
-  auto* item = new QTableWidgetItem(text);
-  item->setFlags(item->flags() & ~Qt::ItemIsEditable);
-  return item;
-}
-
 QString meanStdText(const shear::MeanStd& m, double scale, const QString& unit, int decimals) {
   if (m.count == 0 || !std::isfinite(m.mean)) return QStringLiteral("–");
   QString s = formatNumber(m.mean * scale, decimals);
@@ -195,12 +189,16 @@ ShearView::ShearView(BackgroundTask& task, QWidget* parent) : View(task, parent)
   });
 }
 
-QString ShearView::fileFilter() const { return tr("Shear-test exports (*.txt *.csv *.tsv *.dat)"); }
-
-bool ShearView::accepts(const QFileInfo& file) const {
+bool isShearExportFile(const QFileInfo& file) {
   const QString ext = file.suffix().toLower();
   return ext == "csv" || ext == "txt" || ext == "tsv" || ext == "dat";
 }
+
+QString shearExportFilter() { return QObject::tr("Shear-test exports (*.txt *.csv *.tsv *.dat)"); }
+
+QString ShearView::fileFilter() const { return shearExportFilter(); }
+
+bool ShearView::accepts(const QFileInfo& file) const { return isShearExportFile(file); }
 
 QStringList ShearView::openFilesList() const {
   QStringList paths;

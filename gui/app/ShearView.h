@@ -19,6 +19,11 @@ namespace powdertwin::gui {
 
 class ChartPanel;
 
+// What the shear views open: ring shear tester exports (.txt .csv .tsv .dat), and the file
+// dialog's filter for them.
+bool isShearExportFile(const QFileInfo& file);
+QString shearExportFilter();
+
 class ShearView : public View {
   Q_OBJECT
  public:

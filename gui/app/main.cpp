@@ -28,7 +28,8 @@ int main(int argc, char** argv) {
   const QCommandLineOption screenshot(
       "screenshot", "Open the files, wait until they are evaluated, save the window as PNG and quit "
                     "(exit 2 when a file could not be opened).", "PNG");
-  const QCommandLineOption tab("tab", "Show this view first: shear, drum or simulation (an unknown view exits 2).", "VIEW");
+  const QCommandLineOption tab("tab", "Show this view first: shear, drum, simulation or compare (an unknown view exits 2; files open into "
+                                 "it when it takes them: compare takes a measured and a simulated shear test).", "VIEW");
   parser.addOption(screenshot);
   parser.addOption(tab);
   parser.addPositionalArgument("files", "Shear-test exports, drum videos/images or a .ptproj project to open.",
@@ -49,6 +50,9 @@ int main(int argc, char** argv) {
   window->show();
   const QString shot = parser.value(screenshot);
   QTimer::singleShot(0, window, [window, files, view, shot] {
+    // The view first, so that files it takes open into it (the compare view takes shear tests,
+    // which the shear view would take otherwise).
+    if (!view.isEmpty()) window->showView(view);
     if (!files.isEmpty()) window->openPaths(files);
     if (!view.isEmpty()) window->showView(view);
     if (shot.isEmpty()) return;

@@ -1,0 +1,218 @@
+#include "gui/app/CompareView.h"
+
+#include <QFileDialog>
+#include <QGridLayout>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QJsonArray>
+#include <QLabel>
+#include <QPushButton>
+#include <QSplitter>
+#include <QTableWidget>
+#include <QVBoxLayout>
+
+#include <cmath>
+
+#include "gui/app/BackgroundTask.h"
+#include "gui/app/ChartPanel.h"
+#include "gui/app/Quantity.h"
+#include "gui/app/ResultTable.h"
+#include "gui/app/ShearView.h"
+#include "gui/charts/ShearCharts.h"
+#include "libanalysis/common/InputError.h"
+#include "libanalysis/shear/ShearExportReader.h"
+
+namespace powdertwin::gui {
+namespace {
+
+QString phaseText(shear::ShearPhase phase) {
+  return phase == shear::ShearPhase::PreShear ? QObject::tr("pre-shear") : QObject::tr("shear to failure");
+}
+
+}  // namespace
+
+CompareView::CompareView(BackgroundTask& task, QWidget* parent) : View(task, parent) {
+  measuredLabel_ = new QLabel(tr("(none)"));
+  measuredLabel_->setObjectName("compareMeasured");
+  simulatedLabel_ = new QLabel(tr("(none)"));
+  simulatedLabel_->setObjectName("compareSimulated");
+  auto* openMeasured = new QPushButton(tr("Open measurement…"));
+  openMeasured->setObjectName("compareOpenMeasured");
+  auto* openSimulated = new QPushButton(tr("Open simulation…"));
+  openSimulated->setObjectName("compareOpenSimulated");
+  auto* swap = new QPushButton(tr("Swap"));
+  connect(openMeasured, &QPushButton::clicked, this, [this] { chooseFile(Which::Measured); });
+  connect(openSimulated, &QPushButton::clicked, this, [this] { chooseFile(Which::Simulated); });
+  connect(swap, &QPushButton::clicked, this, [this] {
+    std::swap(measured_, simulated_);
+    refresh();
+  });
+  auto* files = new QGridLayout;
+  files->addWidget(new QLabel(tr("<b>Measurement</b>")), 0, 0);
+  files->addWidget(measuredLabel_, 0, 1);
+  files->addWidget(openMeasured, 0, 2);
+  files->addWidget(new QLabel(tr("<b>Simulation</b>")), 1, 0);
+  files->addWidget(simulatedLabel_, 1, 1);
+  files->addWidget(openSimulated, 1, 2);
+  files->addWidget(swap, 0, 3, 2, 1);
+  files->setColumnStretch(1, 1);
+
+  summary_ = new QLabel;
+  summary_->setObjectName("compareSummary");
+  summary_->setWordWrap(true);
+  summary_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+
+  curvesChart_ = new ChartPanel(QStringLiteral("shear_curves"));
+  lociChart_ = new ChartPanel(QStringLiteral("yield_loci"));
+  phases_ = new QTableWidget;
+  phases_->setObjectName("comparePhases");
+  phases_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  phases_->setAlternatingRowColors(true);
+  phases_->setColumnCount(7);
+  phases_->setHorizontalHeaderLabels({tr("Phase"), tr("σ measured [kPa]"), tr("σ simulated [kPa]"), tr("τ measured [kPa]"),
+                                      tr("τ simulated [kPa]"), tr("rms [kPa]"), tr("Samples")});
+  phases_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  phases_->horizontalHeader()->setStretchLastSection(true);
+
+  auto* lower = new QSplitter(Qt::Horizontal);
+  lower->addWidget(lociChart_);
+  lower->addWidget(phases_);
+  lower->setStretchFactor(0, 1);
+  lower->setStretchFactor(1, 1);
+  auto* split = new QSplitter(Qt::Vertical);
+  split->addWidget(curvesChart_);
+  split->addWidget(lower);
+  split->setStretchFactor(0, 3);
+  split->setStretchFactor(1, 2);
+
+  auto* layout = new QVBoxLayout(this);
+  layout->addLayout(files);
+  layout->addWidget(summary_);
+  layout->addWidget(split, 1);
+  refresh();
+}
+
+QString CompareView::fileFilter() const { return shearExportFilter(); }
+
+bool CompareView::accepts(const QFileInfo& file) const { return isShearExportFile(file); }
+
+void CompareView::openFiles(const QStringList& paths) {
+  // The first file is the measurement unless one is open; then each is the simulation.
+  bool measuredNext = !measured_;
+  for (const QString& path : paths) {
+    open(path, measuredNext ? Which::Measured : Which::Simulated);
+    measuredNext = false;
+  }
+}
+
+void CompareView::chooseFile(Which which) {
+  const QString path = QFileDialog::getOpenFileName(
+      this, which == Which::Measured ? tr("Open the measured test") : tr("Open the simulated test"), QString(), fileFilter());
+  if (!path.isEmpty()) open(path, which);
+}
+
+void CompareView::open(const QString& path, Which which) {
+  task().start(tr("Reading %1").arg(QFileInfo(path).fileName()), [this, path, which](TaskContext& context) {
+    auto side = std::make_shared<Side>();
+    side->path = path;
+    side->exported = shear::readShearExport(path.toStdString());
+    if (side->exported.kind != shear::ShearExport::Kind::TimeSeries)
+      throw InputError(path.toStdString(), "holds evaluated points, not a time series: a comparison needs the series");
+    context.checkCancelled();
+    side->loci = shear::evaluateShearExport(side->exported);
+    std::shared_ptr<const Side> done = side;
+    return std::function<void()>([this, done, which] {
+      set(done, which);
+      emit fileOpened(done->path);
+    });
+  });
+}
+
+void CompareView::set(std::shared_ptr<const Side> side, Which which) {
+  (which == Which::Measured ? measured_ : simulated_) = std::move(side);
+  refresh();
+  emit contentChanged();
+}
+
+void CompareView::refresh() {
+  measuredLabel_->setText(measured_ ? QFileInfo(measured_->path).fileName() : tr("(none)"));
+  simulatedLabel_->setText(simulated_ ? QFileInfo(simulated_->path).fileName() : tr("(none)"));
+  comparison_.reset();
+  phases_->setRowCount(0);
+  if (!measured_ || !simulated_) {
+    summary_->setText(tr("Open a measured shear test and a simulated one (a twin's export, "
+                         "<tt>powdertwin sim shear --export</tt>) to compare them."));
+    curvesChart_->setFactory({});
+    lociChart_->setFactory({});
+    return;
+  }
+  try {
+    comparison_ = shear::compareShearCurves(shear::firstLocusSeries(measured_->exported.series), simulated_->exported.series);
+  } catch (const std::invalid_argument& e) {
+    summary_->setText(tr("The curves cannot be compared: %1").arg(QString::fromStdString(e.what())));
+    return;
+  }
+  const auto& c = *comparison_;
+  QString text = std::isfinite(c.r2)
+                     ? tr("<b>R² = %1</b> over %2 measured samples of %3 paired phases; rms difference %4.")
+                           .arg(formatNumber(c.r2, 3))
+                           .arg(c.samples)
+                           .arg(c.phases.size())
+                           .arg(formatQuantity(c.rmsDifference / 1e3, "kPa", 3))
+                     : tr("No phase of the two tests pairs with the other's.");
+  for (const auto& w : c.warnings) text += QStringLiteral("<br>") + tr("Note: %1").arg(QString::fromStdString(w));
+  summary_->setText(text);
+  for (const auto& p : c.phases) {
+    const int row = phases_->rowCount();
+    phases_->insertRow(row);
+    phases_->setItem(row, 0, textItem(phaseText(p.phase)));
+    phases_->setItem(row, 1, textItem(formatNumber(p.sigmaMeasured / 1e3, 3)));
+    phases_->setItem(row, 2, textItem(formatNumber(p.sigmaSimulated / 1e3, 3)));
+    phases_->setItem(row, 3, textItem(formatNumber(p.tauMeasured / 1e3, 3)));
+    phases_->setItem(row, 4, textItem(formatNumber(p.tauSimulated / 1e3, 3)));
+    phases_->setItem(row, 5, textItem(formatNumber(p.rmsDifference / 1e3, 3)));
+    phases_->setItem(row, 6, textItem(QString::number(p.samples)));
+  }
+  const QString title = tr("%1 against %2").arg(QFileInfo(simulated_->path).fileName(), QFileInfo(measured_->path).fileName());
+  const shear::ShearCurveComparison copy = c;
+  curvesChart_->setFactory([copy, title] { return charts::shearComparisonChart(copy, title); });
+  if (!measured_->loci.empty() && !simulated_->loci.empty()) {
+    const shear::LocusEvaluation m = measured_->loci.front().result, s = simulated_->loci.front().result;
+    lociChart_->setFactory([m, s] { return charts::yieldLociChart(m, s, QObject::tr("Yield loci: experiment and simulation")); });
+  } else {
+    lociChart_->setFactory({});
+  }
+}
+
+QStringList CompareView::openFilesList() const {
+  QStringList paths;
+  if (measured_) paths << measured_->path;
+  if (simulated_) paths << simulated_->path;
+  return paths;
+}
+
+QJsonObject CompareView::saveState() const {
+  QJsonObject state;
+  state["measured"] = measured_ ? measured_->path : QString();
+  state["simulated"] = simulated_ ? simulated_->path : QString();
+  if (comparison_ && std::isfinite(comparison_->r2)) state["r2"] = comparison_->r2;
+  return state;
+}
+
+void CompareView::restoreState(const QJsonObject& state) {
+  const QString measured = state.value("measured").toString(), simulated = state.value("simulated").toString();
+  if (!measured.isEmpty()) open(measured, Which::Measured);
+  if (!simulated.isEmpty()) open(simulated, Which::Simulated);
+}
+
+void CompareView::clear() {
+  measured_.reset();
+  simulated_.reset();
+  refresh();
+}
+
+QList<ChartPanel*> CompareView::charts() const { return {curvesChart_, lociChart_}; }
+
+QList<NamedTable> CompareView::tables() const { return {{QStringLiteral("phases"), phases_->model()}}; }
+
+}  // namespace powdertwin::gui
