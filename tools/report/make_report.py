@@ -85,6 +85,14 @@ def twin_shear_section(folder, start, twin):
             parts.append(f"<p>Simulated points of incipient flow (σ, τ) in Pa: {pts}; locus slope "
                          f"{l['friction']['static_locus_slope']:.3f}, τc {l['tau_c']:.0f} Pa, ffc {fmt(l['ffc'])}.</p>")
         parts.append(image(folder, "shear_twin.png", "The twin's series, evaluated like the measurement"))
+        c = twin.get("comparison")
+        if c and c.get("r2") is not None:
+            parts.append(f"<p>Against the measured test it was run for ({html.escape(os.path.basename(c['measured']))}): "
+                         f"R² {c['r2']:.3f} over {c['samples']} measured samples of {len(c['phases'])} paired phases, "
+                         f"rms difference {c['rms_difference_pa']:.0f} Pa (two repeats of a bundled test reach about "
+                         f"0.98). The start values come from the tester's friction coefficients; the drum loop "
+                         f"below calibrates the model on the drum, not on this curve.</p>")
+            parts.append(image(folder, "shear_compare.png", "Experiment (grey) and the twin (black) on the measured time axis, phase by phase"))
     else:
         parts.append("<p class='missing'>twin_shear.json is missing.</p>")
     return parts
