@@ -10,6 +10,7 @@
 
 #include "gui/app/ErrorDialog.h"
 #include "gui/charts/ChartExport.h"
+#include "gui/charts/ChartStyle.h"
 
 namespace powdertwin::gui {
 
@@ -27,6 +28,7 @@ ChartPanel::ChartPanel(const QString& name, QWidget* parent) : QChartView(parent
 
 void ChartPanel::resizeEvent(QResizeEvent* event) {
   QChartView::resizeEvent(event);
+  if (chart()) charts::fitToSize(*chart(), QSizeF(viewport()->size()));
   if (chart() && chart()->property("equalAspect").toBool()) refit_.start();
 }
 
@@ -58,6 +60,7 @@ void ChartPanel::rebuild() {
   }
   setChart(fresh);  // the view owns the new chart; the old one is ours to delete
   delete old;
+  charts::fitToSize(*fresh, QSizeF(viewport()->size()));
   fitEqualAspect();
 }
 

@@ -15,6 +15,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include "gui/charts/ChartStyle.h"
 #include "libdem/io/AtomicFile.h"
 
 namespace powdertwin::charts {
@@ -74,6 +75,7 @@ void exportCharts(const std::vector<QChart*>& charts, const QString& path, QSize
     view->resize(size);
     chart->setPos(0, 0);
     chart->resize(size);
+    fitToSize(*chart, QSizeF(size));
     view->scene()->setSceneRect(QRectF(QPointF(0, 0), size));
     view->setRenderHint(QPainter::Antialiasing);
     chart->layout()->activate();

@@ -2,10 +2,16 @@
 
 #include <QChart>
 #include <QFont>
+#include <QFontMetricsF>
+#include <QGraphicsLayout>
 #include <QLegend>
+#include <QLegendMarker>
+#include <QMargins>
 #include <QPen>
+#include <QVariant>
 #include <QValueAxis>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -29,6 +35,84 @@ void styleChart(QChart& chart, const QString& title) {
   chart.setMargins(QMargins(6, 6, 6, 6));
   chart.legend()->setAlignment(Qt::AlignBottom);
   chart.setAnimationOptions(QChart::NoAnimation);
+}
+
+void setTitleWithDetails(QChart& chart, const QString& title, const QStringList& details) {
+  chart.setProperty("titleText", title);
+  chart.setProperty("titleDetails", details);
+  chart.setTitle(details.isEmpty() ? title
+                                   : title + QStringLiteral("<br><span style='font-weight:normal'>") +
+                                         details.join(QStringLiteral(", ")) + QStringLiteral("</span>"));
+}
+
+void fitToSize(QChart& chart, const QSizeF& size) {
+  // The chart's own margins, before any legend rows were added below them.
+  if (!chart.property("baseMargins").isValid()) chart.setProperty("baseMargins", QVariant::fromValue(chart.margins()));
+  const QMargins base = chart.property("baseMargins").value<QMargins>();
+  const double room = size.width() - base.left() - base.right() - 24.0;
+  if (room <= 0) return;
+  const QStringList details = chart.property("titleDetails").toStringList();
+  if (!details.isEmpty()) {
+    QFont plain = chart.titleFont();
+    plain.setBold(false);
+    const QFontMetricsF fm(plain);
+    QStringList lines;
+    QString current;
+    for (const QString& item : details) {
+      const QString joined = current.isEmpty() ? item : current + QStringLiteral(", ") + item;
+      if (!current.isEmpty() && fm.horizontalAdvance(joined + QStringLiteral(",")) > room) {
+        lines << current + QStringLiteral(",");
+        current = item;
+      } else {
+        current = joined;
+      }
+    }
+    lines << current;
+    // Centred as a block of lines: a rich-text title aligns its lines to the left otherwise.
+    chart.setTitle(QStringLiteral("<center>") + chart.property("titleText").toString() +
+                   QStringLiteral("<br><span style='font-weight:normal'>") + lines.join(QStringLiteral("<br>")) +
+                   QStringLiteral("</span></center>"));
+  }
+  QLegend* legend = chart.legend();
+  if (!legend || !legend->isVisible()) return;
+  // Rows of entries (marker, gap, label, space to the next), filled left to right.
+  const QFontMetricsF fm(legend->font());
+  const double entryHeight = std::max(fm.height(), 12.0) + 8.0;
+  const double legendWidth = size.width() - base.left() - base.right() - 12.0;
+  int rows = 1;
+  double x = 0.0;
+  for (QLegendMarker* m : legend->markers()) {
+    if (!m->isVisible()) continue;
+    const double w = fm.height() + 14.0 + fm.horizontalAdvance(m->label());
+    if (x > 0.0 && x + w > legendWidth) {
+      ++rows;
+      x = 0.0;
+    }
+    x += w;
+  }
+  if (rows == 1) {
+    // One row fits: the legend takes its place in the chart's layout.
+    if (!legend->isAttachedToChart()) legend->attachToChart();
+    chart.setMargins(base);
+    legend->setAlignment(Qt::AlignBottom);
+    return;
+  }
+  // More rows: a detached legend wraps its entries; the chart keeps a strip free for it below.
+  const double strip = rows * entryHeight + 6.0;
+  legend->detachFromChart();
+  legend->setAlignment(Qt::AlignTop);  // detached, rows fill from the strip's top in the entries' order
+  legend->setBackgroundVisible(false);
+  // The strip starts a gap below the axis title; the rows' estimate errs on the generous side.
+  const double gap = 12.0;
+  chart.setMargins(QMargins(base.left(), base.top(), base.right(), base.bottom() + static_cast<int>(std::ceil(strip + gap))));
+  legend->setGeometry(QRectF(base.left() + 6.0, size.height() - base.bottom() - strip, legendWidth, strip));
+  legend->update();
+  // Lay out now: a chart that is not rebuilt after a resize would keep its old layout until
+  // something else moved it.
+  if (QGraphicsLayout* layout = chart.layout()) {
+    layout->invalidate();
+    layout->activate();
+  }
 }
 
 QValueAxis* addValueAxis(QChart& chart, Qt::Alignment side, const QString& title) {

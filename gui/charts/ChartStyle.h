@@ -2,7 +2,9 @@
 // The look shared by the application's charts (and their PNG/SVG exports): white plot area,
 // light grid, axis titles with units, one colour per quantity.
 #include <QColor>
+#include <QSizeF>
 #include <QString>
+#include <QStringList>
 
 class QChart;
 class QValueAxis;
@@ -15,6 +17,15 @@ QColor paletteColour(int index);
 
 // Title, white background, legend at the bottom.
 void styleChart(QChart& chart, const QString& title);
+
+// A title with a line of details below it in normal weight ("σ1 = 7.80 kPa, σ2 = ..."): the
+// details are kept apart (chart properties) so that fitToSize can wrap them between items.
+void setTitleWithDetails(QChart& chart, const QString& title, const QStringList& details);
+
+// Lays the chart's text out for its size on screen or in an export: the title's details wrapped
+// into as many lines as they need, and the legend's entries into as many rows below the plot,
+// so that no label is cut short.
+void fitToSize(QChart& chart, const QSizeF& size);
 
 // A value axis with its title ("Time [s]") and a light grid, attached to chart and series.
 QValueAxis* addValueAxis(QChart& chart, Qt::Alignment side, const QString& title);

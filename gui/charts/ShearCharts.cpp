@@ -13,6 +13,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "gui/charts/ChartStyle.h"
+
 namespace powdertwin::charts {
 
 namespace {
@@ -145,14 +147,12 @@ QChart* shearSeriesChart(const shear::ShearSeries& series, const std::vector<she
 }
 
 QChart* shearComparisonChart(const shear::ShearCurveComparison& c, const QString& title) {
-  QString full = title;
+  QChart* chart = newChart(title);
   if (std::isfinite(c.r2))
-    full += QStringLiteral("<br><span style='font-weight:normal'>R² = %1 over %2 samples of %3 paired phases, rms %4</span>")
-                .arg(c.r2, 0, 'f', 3)
-                .arg(c.samples)
-                .arg(c.phases.size())
-                .arg(kPaText(c.rmsDifference));
-  QChart* chart = newChart(full);
+    setTitleWithDetails(*chart, title,
+                        {QStringLiteral("R² = %1 over %2 samples").arg(c.r2, 0, 'f', 3).arg(c.samples),
+                         QStringLiteral("%1 paired phases").arg(c.phases.size()),
+                         QStringLiteral("rms %1").arg(kPaText(c.rmsDifference))});
   QValueAxis* x = axis(chart, Qt::AlignBottom, QStringLiteral("Time t [s] (measured)"));
   x->setLabelFormat("%.0f");
   QValueAxis* y = axis(chart, Qt::AlignLeft, QStringLiteral("Shear stress τ [kPa]"));
@@ -180,14 +180,14 @@ QChart* shearComparisonChart(const shear::ShearCurveComparison& c, const QString
 }
 
 QChart* yieldLocusChart(const shear::LocusEvaluation& e, const QString& title) {
-  QString full = title;
+  QChart* chart = newChart(title);
   if (e.valid())
-    full += QStringLiteral("<br><span style='font-weight:normal'>σ1 = %1, σ2 = %2, σc = %3, φe = %4°, φlin = %5°, τc = %6</span>")
-                .arg(kPaText(e.sigma1), kPaText(e.sigma2), kPaText(e.sigmaC))
-                .arg(e.phiE * kDeg, 0, 'f', 1)
-                .arg(e.phiLin * kDeg, 0, 'f', 1)
-                .arg(kPaText(e.tauC));
-  QChart* chart = newChart(full);
+    setTitleWithDetails(*chart, title,
+                        {QStringLiteral("σ1 = %1").arg(kPaText(e.sigma1)), QStringLiteral("σ2 = %1").arg(kPaText(e.sigma2)),
+                         QStringLiteral("σc = %1").arg(kPaText(e.sigmaC)),
+                         QStringLiteral("φe = %1°").arg(e.phiE * kDeg, 0, 'f', 1),
+                         QStringLiteral("φlin = %1°").arg(e.phiLin * kDeg, 0, 'f', 1),
+                         QStringLiteral("τc = %1").arg(kPaText(e.tauC))});
   QValueAxis* x = axis(chart, Qt::AlignBottom, QStringLiteral("Normal stress σ [kPa]"));
   QValueAxis* y = axis(chart, Qt::AlignLeft, QStringLiteral("Shear stress τ [kPa]"));
   const auto& L = e.locus;
