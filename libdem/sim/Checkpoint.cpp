@@ -1,5 +1,6 @@
 // Checkpoints of a Simulation: a small binary file (little-endian doubles and integers in a
 // fixed order behind a magic tag) holding the complete dynamic state, written atomically.
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -7,6 +8,7 @@
 #include <type_traits>
 #include <variant>
 
+#include "libdem/contact/TangentialHistory.h"
 #include "libdem/core/Errors.h"
 #include "libdem/io/AtomicFile.h"
 #include "libdem/sim/Simulation.h"
@@ -77,7 +79,7 @@ struct In {
     if (n > bytes.size()) fail(std::string(what) + ": impossible entry count");
     need(n * sizeof(T), what);
     v.resize(n);
-    std::memcpy(v.data(), bytes.data() + pos, n * sizeof(T));
+    if (n > 0) std::memcpy(v.data(), bytes.data() + pos, n * sizeof(T));  // an empty vector has no data()
     pos += n * sizeof(T);
   }
   Vec3 get3(const char* what) {
@@ -99,6 +101,10 @@ struct In {
     return s;
   }
 };
+
+bool allFinite(const std::vector<Vec3>& v) {
+  return std::all_of(v.begin(), v.end(), [](const Vec3& x) { return x.allFinite(); });
+}
 
 In openCheckpoint(const fs::path& path) {
   std::ifstream f(path, std::ios::binary);
@@ -203,8 +209,24 @@ void Simulation::loadCheckpoint(const fs::path& path) {
       in.fail("particle ids are not a permutation of this simulation's particles");
     seen[static_cast<std::size_t>(id)] = 1;
   }
-  for (double r : P.radius)
-    if (!(r > 0.0)) in.fail("a radius is not positive");
+  if (step < 0 || !(std::isfinite(time) && time >= 0.0)) in.fail("the step and time must be non-negative");
+  // The checkpoint continues this set-up: each particle keeps its material and radius.
+  std::vector<std::size_t> setupIndex(n);
+  for (std::size_t j = 0; j < n; ++j) {
+    const auto id = particles_.id[j];
+    if (id >= 0 && static_cast<std::uint64_t>(id) < n) setupIndex[static_cast<std::size_t>(id)] = j;
+  }
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t j = setupIndex[static_cast<std::size_t>(P.id[k])];
+    if (P.material[k] != particles_.material[j] || P.radius[k] != particles_.radius[j])
+      in.fail("particle " + std::to_string(P.id[k]) +
+              ": material or radius differs from this simulation's (a checkpoint of another set-up?)");
+    const auto finite = [](const Vec3& v) { return v.allFinite(); };
+    if (!finite(P.position[k]) || !finite(P.velocity[k]) || !finite(P.angularVelocity[k]) || !finite(P.force[k]) ||
+        !finite(P.torque[k]) || !(P.mass[k] > 0.0) || !std::isfinite(P.mass[k]) || !(P.invMass[k] >= 0.0) ||
+        !std::isfinite(P.invMass[k]) || !(P.invInertia[k] >= 0.0) || !std::isfinite(P.invInertia[k]))
+      in.fail("particle " + std::to_string(P.id[k]) + ": a position, velocity, force or mass is not finite");
+  }
   const std::uint64_t nw = in.count("walls", walls_.size());
   std::vector<Wall> walls = walls_;
   std::vector<WallLoad> loads(nw);
@@ -216,14 +238,18 @@ void Simulation::loadCheckpoint(const fs::path& path) {
           using G = std::decay_t<decltype(g)>;
           if constexpr (std::is_same_v<G, PlaneWall>) {
             g.point = in.get3("wall position");
+            if (!g.point.allFinite()) in.fail("wall '" + walls[w].name + "': its position is not finite");
           } else if constexpr (std::is_same_v<G, CylinderWall>) {
             g.axisPoint = in.get3("wall position");
+            if (!g.axisPoint.allFinite()) in.fail("wall '" + walls[w].name + "': its position is not finite");
           } else {
             double q[4];
             for (double& c : q) c = in.get<double>("mesh rotation");
             const MeshRotation rotation(q[0], q[1], q[2], q[3]);
             if (!(std::fabs(rotation.norm() - 1.0) <= 1e-9)) in.fail("mesh rotation is not a unit quaternion");
-            g.pose = MeshPose(rotation, in.get3("mesh translation"));
+            const Vec3 translation = in.get3("mesh translation");
+            if (!translation.allFinite()) in.fail("wall '" + walls[w].name + "': its position is not finite");
+            g.pose = MeshPose(rotation, translation);
           }
         },
         walls[w].geometry);
@@ -241,7 +267,25 @@ void Simulation::loadCheckpoint(const fs::path& path) {
     in.array(c.state, "wall contact state", entries);
     in.vecs(c.rolling, "wall rolling history", entries);
     in.array(c.feature, "wall contact features", c.perParticle > 1 ? entries : 0);
+    for (std::uint8_t st : c.state)
+      if (st & ~(kContactActive | kContactSliding)) in.fail("wall '" + walls[w].name + "': a contact state other than free, active or sliding");
+    if (auto* mesh = std::get_if<TriangleMesh>(&walls[w].geometry); mesh && !c.feature.empty()) {
+      if (!mesh->topology) prepareMesh(*mesh, settings_.skin);  // the features' counts; rebuilt with the reach below
+      const MeshTopology& t = *mesh->topology;
+      for (MeshFeatureKey key : c.feature) {
+        const std::uint32_t i = meshFeatureIndex(key);
+        const bool ok = (meshFeatureKind(key) == MeshFeature::Face && i < t.faceVertices.size()) ||
+                        (meshFeatureKind(key) == MeshFeature::Edge && i < t.edgeVertices.size()) ||
+                        (meshFeatureKind(key) == MeshFeature::Vertex && i < t.vertices.size());
+        if (!ok) in.fail("wall '" + walls[w].name + "': a contact names a face, edge or vertex the mesh does not have");
+      }
+    }
     travel[w] = in.get<double>("wall travel");
+    const Vec3 motion[] = {walls[w].motion.velocity, walls[w].motion.angularVelocity, walls[w].motion.origin,
+                           loads[w].force, loads[w].torque};
+    if (!std::all_of(std::begin(motion), std::end(motion), [](const Vec3& x) { return x.allFinite(); }) ||
+        !allFinite(c.tangential) || !allFinite(c.rolling) || !std::isfinite(travel[w]))
+      in.fail("wall '" + walls[w].name + "': a motion, load or contact history is not finite");
   }
   std::vector<std::uint8_t> nearWalls;
   in.array(nearWalls, "wall candidates");
@@ -249,14 +293,22 @@ void Simulation::loadCheckpoint(const fs::path& path) {
   NeighbourList list;
   in.array(list.start, "neighbour rows", n + 1);
   in.array(list.neighbour, "neighbours");
-  if (list.start.back() != list.neighbour.size()) in.fail("neighbour rows do not match the neighbour count");
+  if (list.start.front() != 0 || list.start.back() != list.neighbour.size() ||
+      !std::is_sorted(list.start.begin(), list.start.end()))
+    in.fail("neighbour rows do not match the neighbour count");
   for (auto j : list.neighbour)
     if (j >= n) in.fail("neighbour index out of range");
   in.vecs(list.tangential, "pair tangential history", list.neighbour.size());
   in.array(list.state, "pair contact state", list.neighbour.size());
   in.vecs(list.rolling, "pair rolling history");
+  if (!list.rolling.empty() && list.rolling.size() != list.neighbour.size())
+    in.fail("pair rolling history does not match the neighbour count");
+  for (std::uint8_t st : list.state)
+    if (st & ~(kContactActive | kContactSliding)) in.fail("a pair contact state other than free, active or sliding");
+  if (!allFinite(list.tangential) || !allFinite(list.rolling)) in.fail("a pair contact history is not finite");
   std::vector<Vec3> reference;
   in.vecs(reference, "reference positions", n);
+  if (!allFinite(reference)) in.fail("a reference position is not finite");
   const auto builds = in.get<std::uint64_t>("build count");
   in.need(sizeof kMagic, "the trailer");
   if (std::memcmp(in.bytes.data() + in.pos, kMagic, sizeof kMagic) != 0) in.fail("bad trailer (corrupt checkpoint)");

@@ -32,6 +32,13 @@ struct LanePair {
   double rollingFriction, rollingCode, cohesionEnergyDensity;
 };
 
+// The coordinates of a vector of Vec3 as one array of doubles (nullptr when empty: no element
+// to take the address of).
+template <class V>
+auto flatCoordinates(V& v) -> decltype(v.data()->data()) {
+  return v.empty() ? nullptr : v.data()->data();
+}
+
 inline RollingModel rollingModel(const LanePair& c) { return static_cast<RollingModel>(static_cast<int>(c.rollingCode)); }
 
 }  // namespace
@@ -45,16 +52,16 @@ void PairScratch::reserve() {
 template <bool Rolling, bool Cohesion, bool Update>
 void addPairForces(const ParticleSet& P, NeighbourList& list, const PairModel& model, std::uint32_t rowBegin,
                    std::uint32_t rowEnd, Vec3* F, Vec3* M, PairScratch& scratch) {
-  const double* X = P.position.data()->data();
-  const double* V = P.velocity.data()->data();
-  const double* W = P.angularVelocity.data()->data();
+  const double* X = flatCoordinates(P.position);
+  const double* V = flatCoordinates(P.velocity);
+  const double* W = flatCoordinates(P.angularVelocity);
   const double* rad = P.radius.data();
   const double* mass = P.mass.data();
   const std::uint16_t* mat = P.material.data();
   const std::uint32_t* start = list.start.data();
   const std::uint32_t* nb = list.neighbour.data();
-  double* T = list.tangential.data()->data();
-  double* R = list.rolling.empty() ? nullptr : list.rolling.data()->data();
+  double* T = flatCoordinates(list.tangential);
+  double* R = flatCoordinates(list.rolling);
   std::uint8_t* state = list.state.data();
   const PairCoefficients* coeff = model.table;
   const auto nm = static_cast<std::size_t>(model.materials);

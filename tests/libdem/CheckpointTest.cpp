@@ -127,6 +127,32 @@ TEST(Checkpoint, TruncatedOrForeignFilesAreRefusedByName) {
   EXPECT_THROW(small.loadCheckpoint(dir / "good.ck"), FileFormatError);
 }
 
+TEST(Checkpoint, ASetUpThatDiffersInOneParticleIsRefusedNamingIt) {
+  // Same counts everywhere, one radius different: the state would load and run, wrongly.
+  const fs::path dir = scratch("ck-other");
+  const auto build = [](double lastRadius) {
+    OneMaterial m = oneMaterial(props(0.5, 0.5));
+    Simulation sim(m.table, quiet());
+    sim.addWall(floorWall(m.id));
+    sim.addParticle(Vec3(0, 0, 1e-3), 1e-3, m.id);
+    sim.addParticle(Vec3(3e-3, 0, 1e-3), lastRadius, m.id);
+    return sim;
+  };
+  Simulation a = build(1e-3);
+  a.run(5);
+  a.saveCheckpoint(dir / "a.ck", "");
+  Simulation same = build(1e-3);
+  EXPECT_NO_THROW(same.loadCheckpoint(dir / "a.ck"));
+  Simulation other = build(1.2e-3);
+  try {
+    other.loadCheckpoint(dir / "a.ck");
+    FAIL() << "a checkpoint of another set-up was accepted";
+  } catch (const FileFormatError& e) {
+    EXPECT_NE(std::string(e.what()).find("particle 1: material or radius differs"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(other.stepCount(), 0);  // nothing of it was taken
+}
+
 TEST(Trajectory, FramesHoldTheSnapshotsAndXdmfPointsAtThem) {
   const fs::path dir = scratch("traj");
   Simulation sim = scene(1);
