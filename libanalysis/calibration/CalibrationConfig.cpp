@@ -17,10 +17,15 @@ CalibrationConfig readCalibrationConfig(const fs::path& file, bool requireFree) 
   c.file = file;
   const fs::path base = file.parent_path();
   const auto resolve = [&](const std::string& p) { return fs::path(p).is_absolute() ? fs::path(p) : base / p; };
+  // A name the system cannot look up (too long, a loop of links) is as missing as an absent file.
+  const auto exists = [](const fs::path& p) {
+    std::error_code ec;
+    return fs::exists(p, ec);
+  };
   const std::string start = top.string("start", "");
   if (!start.empty()) {
     c.startFile = resolve(start);
-    if (!fs::exists(*c.startFile)) top.fail("start", "no such file: " + c.startFile->string());
+    if (!exists(*c.startFile)) top.fail("start", "no such file: " + c.startFile->string());
     c.start = params::readParameterSet(*c.startFile);
   } else {
     c.start = params::plainModel();
@@ -41,7 +46,7 @@ CalibrationConfig readCalibrationConfig(const fs::path& file, bool requireFree) 
       const std::string f = v.string("file", "");
       if (f.empty()) v.fail("file", "every video needs its file");
       dv.file = resolve(f);
-      if (!fs::exists(dv.file)) v.fail("file", "no such file: " + dv.file.string());
+      if (!exists(dv.file)) v.fail("file", "no such file: " + dv.file.string());
       dv.rpm = v.number("rpm", NAN);
       if (!(std::isfinite(dv.rpm) && dv.rpm > 0.0)) v.fail("rpm", "every video needs the drum speed in rpm (> 0)");
       v.finish();
@@ -54,7 +59,7 @@ CalibrationConfig readCalibrationConfig(const fs::path& file, bool requireFree) 
     if (auto cell = s->object("cell")) c.shearCell = twin::shearCellSetupFromJson(std::move(*cell), c.shearCell);
     for (const auto& e : s->strings("exports")) {
       c.exports.push_back(resolve(e));
-      if (!fs::exists(c.exports.back())) s->fail("exports", "no such file: " + c.exports.back().string());
+      if (!exists(c.exports.back())) s->fail("exports", "no such file: " + c.exports.back().string());
     }
     if (c.exports.empty()) s->fail("exports", "expected a list of shear exports");
     s->finish();
@@ -86,6 +91,12 @@ CalibrationConfig readCalibrationConfig(const fs::path& file, bool requireFree) 
       if (!params::findParameter(it.key()))
         throw InputError(file.string(), "'fixed." + it.key() + "': unknown parameter (known: " + params::parameterNameList() + ")");
       if (!it->is_number()) throw InputError(file.string(), "'fixed." + it.key() + "': expected a number");
+      const params::ParameterInfo* info = params::findParameter(it.key());
+      const double v = it->get<double>();
+      if (v < info->lower || v > info->upper)
+        throw InputError(file.string(), "'fixed." + it.key() + "': " + std::to_string(v) + " lies outside " +
+                                            std::to_string(info->lower) + " .. " + std::to_string(info->upper) + " (" +
+                                            info->meaning + ")");
       c.fixed.emplace_back(it.key(), it->get<double>());
     }
   }
@@ -101,7 +112,9 @@ CalibrationConfig readCalibrationConfig(const fs::path& file, bool requireFree) 
   c.budget = static_cast<int>(budget);
   c.seed = top.unsignedInteger("seed", c.seed);
   c.drum.seed = top.has("seed") ? c.seed : c.drum.seed;
-  c.parallel = static_cast<int>(top.unsignedInteger("parallel", 0));
+  const std::uint64_t parallel = top.unsignedInteger("parallel", 0);
+  if (parallel > 1024) top.fail("parallel", "expected 0 (one per core) to 1024 simulations at once");
+  c.parallel = static_cast<int>(parallel);
   top.finish();
   return c;
 }

@@ -20,6 +20,17 @@ json parseJsonText(const std::string& text, const std::string& source) {
     std::string what = e.what();
     const auto colon = what.find(": ", what.find("parse error"));
     throw InputError(source, line, col, "not valid JSON" + (colon == std::string::npos ? "" : what.substr(colon)));
+  } catch (const json::out_of_range& e) {
+    // A number beyond a double ("1e999"): the library names the text but not where it stands.
+    const std::string what = e.what();
+    const auto open = what.find('\''), close = what.rfind('\'');
+    const std::string number = open != std::string::npos && close > open ? what.substr(open + 1, close - open - 1) : "";
+    const auto at = number.empty() ? std::string::npos : text.find(number);
+    const std::string problem = "not valid JSON: the number " + (number.empty() ? std::string("") : number + " ") +
+                                "is out of the range of a double";
+    if (at == std::string::npos) throw InputError(source, problem);
+    const auto [line, col] = lineAndColumn(text, at);
+    throw InputError(source, line, col, problem);
   }
 }
 

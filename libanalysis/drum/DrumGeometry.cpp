@@ -2,13 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <optional>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgproc.hpp>
-#include <sstream>
 
 #include "libanalysis/common/InputError.h"
+#include "libanalysis/common/JsonFields.h"
 #include "libdem/io/AtomicFile.h"
 #include "powdertwin/Version.h"
 
@@ -352,27 +351,7 @@ DrumGeometry findDrum(const cv::Mat& gray, const std::string& source) {
 }
 
 DrumGeometry loadDrumCalibration(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  if (!in) throw InputError(file.string(), "cannot open drum calibration");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(ss.str());
-  } catch (const nlohmann::json::parse_error& e) {
-    // byte offset -> line/column
-    const std::string text = ss.str();
-    std::size_t line = 1, col = 1;
-    for (std::size_t i = 0; i < std::min<std::size_t>(e.byte ? e.byte - 1 : 0, text.size()); ++i) {
-      if (text[i] == '\n') {
-        ++line;
-        col = 1;
-      } else {
-        ++col;
-      }
-    }
-    throw InputError(file.string(), line, col, "invalid JSON in drum calibration");
-  }
+  const nlohmann::json j = readJsonFile(file);  // names the file, line and column of broken JSON
   DrumGeometry d;
   for (auto [key, dst] : {std::pair{"cx", &d.cx}, std::pair{"cy", &d.cy}, std::pair{"r", &d.r}}) {
     if (!j.contains(key) || !j[key].is_number())

@@ -179,4 +179,15 @@ TEST(CalibrationConfig, ErrorsNameTheKey) {
   EXPECT_NE(errorOf(R"({"drum": {"videos": [{"file": "v.mp4", "rpm": 44}]}})").find("'free'"), std::string::npos);
   EXPECT_NE(errorOf(R"({"drum": {"videos": [{"file": "v.mp4", "rpm": 44}]}, "free": {"drag_alpha": [0, 200]}, "budgett": 3})").find("unknown key 'budgett'"),
             std::string::npos);
+  // A name the system cannot even look up is a missing file too, not a crash of the reader.
+  const std::string overlong(300, 'v');
+  EXPECT_NE(errorOf(R"({"drum": {"videos": [{"file": ")" + overlong + R"(.mp4", "rpm": 44}]}, "free": {"drag_alpha": [0, 200]}})")
+                .find("drum.videos[0].file': no such file"),
+            std::string::npos);
+  EXPECT_NE(errorOf(R"({"drum": {"videos": [{"file": "v.mp4", "rpm": 44}]}, "free": {"drag_alpha": [0, 200]}, "fixed": {"restitution": 1.5}})")
+                .find("'fixed.restitution': 1.500000 lies outside"),
+            std::string::npos);
+  EXPECT_NE(errorOf(R"({"drum": {"videos": [{"file": "v.mp4", "rpm": 44}]}, "free": {"drag_alpha": [0, 200]}, "parallel": 4294967297})")
+                .find("'parallel'"),
+            std::string::npos);
 }
