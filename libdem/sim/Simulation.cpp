@@ -259,6 +259,18 @@ void permuteBlocks(std::vector<T>& a, const std::vector<std::uint32_t>& newToOld
 void Simulation::rebuild() {
   double rmax = 0.0;
   for (double r : particles_.radius) rmax = std::max(rmax, r);
+  // The cell grid spans every particle: one that is nowhere (NaN) or astronomically far (a state
+  // read from a corrupt checkpoint, a blow-up below the speed limit's notice) would make a grid
+  // of no finite size. Stop the run and name it instead.
+  for (std::size_t i = 0; i < particles_.size(); ++i)
+    if (!(particles_.position[i].cwiseAbs().maxCoeff() < 1e150)) {
+      std::ostringstream s;
+      s.precision(4);
+      const Vec3& x = particles_.position[i];
+      s << "run stopped at step " << step_ << " (t = " << time_ << " s): particle " << particles_.id[i]
+        << " is at (" << x.x() << ", " << x.y() << ", " << x.z() << ") m, outside any geometry";
+      throw DivergenceError(s.str(), step_, particles_.id[i]);
+    }
   std::vector<std::uint32_t> newToOld;
   const CellGrid grid = makeCellGrid(particles_.position, 2.0 * rmax + settings_.skin, newToOld);
   bool identity = true;

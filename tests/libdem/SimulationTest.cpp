@@ -123,6 +123,24 @@ TEST(Divergence, NaNStopsTheRun) {
   }
 }
 
+TEST(Divergence, AParticleOutsideAnyFiniteGridStopsTheRunNamingIt) {
+  // Found by the checkpoint fuzzer: a position far beyond any geometry made the neighbour grid's
+  // extent infinite and its cell count undefined.
+  OneMaterial m = oneMaterial(props(0.5, 0.5));
+  Simulation sim(m.table, quiet());
+  sim.addParticle(Vec3(0, 0, 0), 1e-3, m.id);
+  sim.addParticle(Vec3(5e-3, 0, 0), 1e-3, m.id);
+  sim.run(2);
+  sim.setParticleState(1, Vec3(1e300, 0, -1e300), Vec3::Zero(), Vec3::Zero());
+  try {
+    sim.run(10);
+    FAIL() << "a particle at 1e300 m went unnoticed";
+  } catch (const DivergenceError& e) {
+    EXPECT_EQ(e.particleId(), 1);
+    EXPECT_NE(std::string(e.what()).find("outside any geometry"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Determinism, IdenticalRunToRunForAFixedThreadCount) {
   for (int threads : {1, 2}) {
     SimulationSettings s = quiet(1e-6);
