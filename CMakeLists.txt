@@ -21,6 +21,7 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
 option(POWDERTWIN_BUILD_TESTS "Build the test suites" ON)
 option(POWDERTWIN_BUILD_BENCH "Build the benchmarks" ON)
 option(POWDERTWIN_BUILD_FUZZERS "Build the libFuzzer targets in tests/fuzz (clang only)" OFF)
+option(POWDERTWIN_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(PowderTwinWarnings)
@@ -36,6 +37,16 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 # Qt serves the desktop application and the one chart path (gui/charts) that the CLI shares.
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Charts Svg Test Concurrent)
+
+# Sanitizers on every target, so a report points into our code wherever it happens. A fuzz build
+# also instruments the libraries for the fuzzer's coverage (the targets add -fsanitize=fuzzer).
+if(POWDERTWIN_SANITIZE OR POWDERTWIN_BUILD_FUZZERS)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(POWDERTWIN_BUILD_FUZZERS AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 configure_file(cmake/Version.h.in ${PROJECT_BINARY_DIR}/generated/powdertwin/Version.h @ONLY)
 

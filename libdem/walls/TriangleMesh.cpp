@@ -16,13 +16,13 @@ namespace fs = std::filesystem;
 
 namespace {
 
-[[noreturn]] void fail(const fs::path& path, const std::string& where, const std::string& what) {
-  throw FileFormatError(path.string() + ":" + where + ": " + what);
+[[noreturn]] void fail(const std::string& source, const std::string& where, const std::string& what) {
+  throw FileFormatError(source + ":" + where + ": " + what);
 }
 
-TriangleMesh readAsciiStl(const fs::path& path, const std::string& text, double scale) {
+TriangleMesh readAsciiStl(const std::string& path, std::string_view text, double scale) {
   TriangleMesh mesh;
-  std::istringstream in(text);
+  std::istringstream in{std::string(text)};
   std::string line;
   int lineNo = 0;
   std::vector<Vec3> vertices;
@@ -56,7 +56,7 @@ TriangleMesh readAsciiStl(const fs::path& path, const std::string& text, double 
   return mesh;
 }
 
-TriangleMesh readBinaryStl(const fs::path& path, const std::string& data, double scale) {
+TriangleMesh readBinaryStl(const std::string& path, std::string_view data, double scale) {
   if (data.size() < 84) fail(path, "byte 0", "binary STL shorter than its 84-byte header");
   std::uint32_t count;
   std::memcpy(&count, data.data() + 80, 4);
@@ -103,12 +103,7 @@ void writeStl(const fs::path& path, const TriangleMesh& mesh) {
   if (!out) throw FileFormatError(path.string() + ": writing the STL file failed (disk full?)");
 }
 
-TriangleMesh readStl(const fs::path& path, double scale) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw FileFormatError(path.string() + ": cannot open STL file");
-  std::ostringstream s;
-  s << in.rdbuf();
-  const std::string data = s.str();
+TriangleMesh parseStl(std::string_view data, const std::string& source, double scale) {
   // "solid" starts ASCII files, but some binary exporters write it too: trust the size check.
   bool binary = true;
   if (data.rfind("solid", 0) == 0) {
@@ -119,7 +114,15 @@ TriangleMesh readStl(const fs::path& path, double scale) {
       if (84 + static_cast<std::size_t>(count) * 50 == data.size()) binary = true;
     }
   }
-  return binary ? readBinaryStl(path, data, scale) : readAsciiStl(path, data, scale);
+  return binary ? readBinaryStl(source, data, scale) : readAsciiStl(source, data, scale);
+}
+
+TriangleMesh readStl(const fs::path& path, double scale) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw FileFormatError(path.string() + ": cannot open STL file");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return parseStl(s.str(), path.string(), scale);
 }
 
 MeshPose::MeshPose(const MeshRotation& rotation, const Vec3& translation)

@@ -29,6 +29,8 @@
 #include <filesystem>
 #include <memory>
 #include <numbers>
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include "libdem/core/Vec3.h"
@@ -100,6 +102,8 @@ struct TriangleMesh {
 // Reads an ASCII or binary STL (scale converts the file's unit to metres, e.g. 1e-3 for mm).
 // Throws FileFormatError naming the file, line (ASCII) or byte offset (binary) and the problem.
 TriangleMesh readStl(const std::filesystem::path& path, double scale = 1.0);
+// The same from the file's bytes; `source` names them in the messages.
+TriangleMesh parseStl(std::string_view data, const std::string& source, double scale = 1.0);
 
 // Writes an ASCII STL of the triangles as the pose places them (world frame); throws
 // FileFormatError when the file cannot be written.
