@@ -88,16 +88,16 @@ CalibrationConfig readCalibrationConfig(const fs::path& file, bool requireFree) 
   if (const json* fixed = top.raw("fixed")) {
     if (!fixed->is_object()) top.fail("fixed", "expected {\"name\": value, ...}");
     for (auto it = fixed->begin(); it != fixed->end(); ++it) {
-      if (!params::findParameter(it.key()))
+      const params::ParameterInfo* info = params::findParameter(it.key());
+      if (!info)
         throw InputError(file.string(), "'fixed." + it.key() + "': unknown parameter (known: " + params::parameterNameList() + ")");
       if (!it->is_number()) throw InputError(file.string(), "'fixed." + it.key() + "': expected a number");
-      const params::ParameterInfo* info = params::findParameter(it.key());
       const double v = it->get<double>();
       if (v < info->lower || v > info->upper)
         throw InputError(file.string(), "'fixed." + it.key() + "': " + std::to_string(v) + " lies outside " +
                                             std::to_string(info->lower) + " .. " + std::to_string(info->upper) + " (" +
                                             info->meaning + ")");
-      c.fixed.emplace_back(it.key(), it->get<double>());
+      c.fixed.emplace_back(it.key(), v);
     }
   }
   if (auto w = top.object("weights")) {
