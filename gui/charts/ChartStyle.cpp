@@ -95,18 +95,18 @@ void fitToSize(QChart& chart, const QSizeF& size) {
     if (!legend->isAttachedToChart()) legend->attachToChart();
     chart.setMargins(base);
     legend->setAlignment(Qt::AlignBottom);
-    return;
+  } else {
+    // More rows: a detached legend wraps its entries; the chart keeps a strip free for it below.
+    const double strip = rows * entryHeight + 6.0;
+    legend->detachFromChart();
+    legend->setAlignment(Qt::AlignTop);  // detached, rows fill from the strip's top in the entries' order
+    legend->setBackgroundVisible(false);
+    // The strip starts a gap below the axis title; the rows' estimate errs on the generous side.
+    const double gap = 12.0;
+    chart.setMargins(QMargins(base.left(), base.top(), base.right(), base.bottom() + static_cast<int>(std::ceil(strip + gap))));
+    legend->setGeometry(QRectF(base.left() + 6.0, size.height() - base.bottom() - strip, legendWidth, strip));
+    legend->update();
   }
-  // More rows: a detached legend wraps its entries; the chart keeps a strip free for it below.
-  const double strip = rows * entryHeight + 6.0;
-  legend->detachFromChart();
-  legend->setAlignment(Qt::AlignTop);  // detached, rows fill from the strip's top in the entries' order
-  legend->setBackgroundVisible(false);
-  // The strip starts a gap below the axis title; the rows' estimate errs on the generous side.
-  const double gap = 12.0;
-  chart.setMargins(QMargins(base.left(), base.top(), base.right(), base.bottom() + static_cast<int>(std::ceil(strip + gap))));
-  legend->setGeometry(QRectF(base.left() + 6.0, size.height() - base.bottom() - strip, legendWidth, strip));
-  legend->update();
   // Lay out now: a chart that is not rebuilt after a resize would keep its old layout until
   // something else moved it.
   if (QGraphicsLayout* layout = chart.layout()) {
