@@ -12,18 +12,24 @@ namespace {
 struct PhaseMap {
   std::vector<double> from, to;
   double operator()(double t) const {
-    std::size_t k = 1;
-    while (k + 1 < from.size() && t > from[k]) ++k;
+    const std::size_t k = segment(t);
     const double span = from[k] - from[k - 1];
     const double u = span > 0.0 ? (t - from[k - 1]) / span : 0.0;
     return to[k - 1] + u * (to[k] - to[k - 1]);
   }
   // How long the other phase's stretch is per second of this one's, around t.
   double rate(double t) const {
-    std::size_t k = 1;
-    while (k + 1 < from.size() && t > from[k]) ++k;
+    const std::size_t k = segment(t);
     const double span = from[k] - from[k - 1];
     return span > 0.0 ? (to[k] - to[k - 1]) / span : 0.0;
+  }
+
+ private:
+  // The anchor interval [from[k-1], from[k]] holding t (the first or last beyond the ends).
+  std::size_t segment(double t) const {
+    std::size_t k = 1;
+    while (k + 1 < from.size() && t > from[k]) ++k;
+    return k;
   }
 };
 
@@ -157,7 +163,7 @@ ShearCurveComparison compareShearCurves(const ShearSeries& measured, const Shear
   out.tauMeanSquare = sq / n;
   out.tauNoiseMeasured = whiteNoiseLevel(tm);
   out.tauNoiseSimulated = whiteNoiseLevel(ts);
-  out.rmsDifference = std::sqrt(res / static_cast<double>(tm.size()));
+  out.rmsDifference = std::sqrt(res / n);
   out.r2 = tot > 0.0 ? 1.0 - res / tot : NAN;
   return out;
 }
