@@ -9,18 +9,23 @@
 #include <random>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 #include <thread>
 
 #include "libanalysis/calibration/QuadraticModel.h"
 #include "libanalysis/params/ParameterNames.h"
 #include "libanalysis/params/ParameterSetJson.h"
 #include "libdem/core/Errors.h"
+#include "libdem/io/AtomicFile.h"
 
 namespace powdertwin::calibration {
 
 using nlohmann::json;
 
 params::ParameterSet candidateSet(const CalibrationProblem& p, const std::vector<double>& x) {
+  if (x.size() != p.free.size())
+    throw std::invalid_argument("calibration: a candidate of " + std::to_string(x.size()) + " values for " +
+                                std::to_string(p.free.size()) + " free parameters");
   std::vector<std::pair<std::string, double>> values = p.fixed;
   for (std::size_t k = 0; k < p.free.size(); ++k) values.emplace_back(p.free[k].name, x[k]);
   return params::withParameters(p.start, values);
@@ -77,7 +82,7 @@ std::size_t SimulationCache::size() const {
 
 std::vector<Trial> simulateCandidates(const CalibrationProblem& p, const std::vector<std::vector<double>>& xs,
                                       int parallel, const std::atomic<bool>* cancel, SimulationCache* cache,
-                                      int* simulated) {
+                                      int* simulated, SimulationJournal* journal) {
   const std::size_t nc = p.conditions.size();
   std::vector<Trial> trials(xs.size());
   for (std::size_t k = 0; k < xs.size(); ++k) {
@@ -105,11 +110,19 @@ std::vector<Trial> simulateCandidates(const CalibrationProblem& p, const std::ve
       if (trials[k].failed || (cancel && cancel->load())) continue;
       try {
         Simulated s;
-        const std::string key = cache ? simulationKey(sets[k], *p.conditions[c]) : "";
-        if (!cache || !cache->find(key, s)) {
+        const std::string key = cache || journal ? simulationKey(sets[k], *p.conditions[c]) : "";
+        if (cache && cache->find(key, s)) {
+          // shared with another calibration: free
+        } else if (journal && journal->kept.find(key, s)) {
+          journal->taken.fetch_add(1);
+        } else {
           s = p.conditions[c]->simulate(sets[k], 1, cancel);
           if (cancel && cancel->load()) continue;
           if (cache) cache->store(key, s);
+          if (journal && journal->append) {
+            const std::lock_guard<std::mutex> lock(mutex);
+            journal->append(key, s);
+          }
           ran.fetch_add(1);
         }
         const std::lock_guard<std::mutex> lock(mutex);
@@ -264,6 +277,14 @@ std::vector<double> minimise(const Surfaces& s, const CalibrationProblem& p, std
   return best;
 }
 
+// A number the history wrote: NaN and infinities are not JSON and were written as null.
+double storedNumber(const json& j) { return j.is_number() ? j.get<double>() : std::nan(""); }
+std::vector<double> storedNumbers(const json& j) {
+  std::vector<double> v;
+  for (const json& x : j) v.push_back(storedNumber(x));
+  return v;
+}
+
 // Appended JSON lines: a header, then one line per trial.
 class History {
  public:
@@ -271,49 +292,83 @@ class History {
     if (file.empty()) return;
     std::ifstream in(file);
     std::string line;
-    bool first = true;
+    bool first = true, cut = false;
     while (std::getline(in, line)) {
       json j;
       try {
         j = json::parse(line);
       } catch (const json::exception&) {
-        break;  // a line cut by a kill: the trials before it stand
+        cut = true;  // a line cut by a kill: the trials before it stand
+        break;
       }
       if (first) {
         first = false;
-        if (j != header) {
-          loaded_.clear();
-          break;
-        }
+        if (j != header) break;
         matches_ = true;
         continue;
       }
-      loaded_.push_back(j);
+      (j.contains("simulation") ? simulations_ : loaded_).push_back(j);
     }
-    if (!matches_) {
-      // A new or different calibration: start the file afresh.
-      std::ofstream out(file, std::ios::trunc);
-      out << header.dump() << "\n";
-      loaded_.clear();
+    in.close();
+    if (!matches_) loaded_.clear(), simulations_.clear();
+    // A new or different calibration starts the file afresh; a cut line is dropped, so that
+    // the trials appended next start on a line of their own. Atomic: a kill now loses nothing.
+    if (!matches_ || cut) {
+      std::string text = header.dump() + "\n";
+      for (const auto* lines : {&simulations_, &loaded_})
+        for (const json& j : *lines) text += j.dump(-1, ' ', false, json::error_handler_t::replace) + "\n";
+      writeTextAtomically(file, text);
     }
   }
   // The stored trial with this index and these parameters, if any.
+  // A line that parses but lacks a field (edited by hand) is simulated again.
   bool take(int index, const std::vector<double>& x, Trial& t) const {
+    try {
+      return takeStored(index, x, t);
+    } catch (const json::exception&) {
+      return false;
+    }
+  }
+  bool takeStored(int index, const std::vector<double>& x, Trial& t) const {
     if (static_cast<std::size_t>(index) >= loaded_.size()) return false;
     const json& j = loaded_[static_cast<std::size_t>(index)];
-    const auto stored = j.at("x").get<std::vector<double>>();
+    const auto storedX = j.at("x").get<std::vector<double>>();
+    if (storedX.size() != x.size()) return false;
     for (std::size_t k = 0; k < x.size(); ++k)
-      if (std::fabs(stored[k] - x[k]) > 1e-12 * std::max(1.0, std::fabs(x[k]))) return false;
-    t.x = x;
-    t.failed = j.at("failed").get<bool>();
-    t.error = j.value("error", "");
-    t.values = j.at("values").get<std::vector<std::vector<double>>>();
-    t.noise = j.at("noise").get<std::vector<std::vector<double>>>();
-    t.objective = j.at("objective").get<double>();
-    t.parts = j.at("parts").get<std::map<std::string, double>>();
-    t.wallSeconds = j.at("wall_seconds").get<double>();
-    t.source = "history";
+      if (std::fabs(storedX[k] - x[k]) > 1e-12 * std::max(1.0, std::fabs(x[k]))) return false;
+    Trial read = t;  // filled completely before t is touched
+    read.x = x;
+    read.failed = j.at("failed").get<bool>();
+    read.error = j.value("error", "");
+    read.values.clear(), read.noise.clear(), read.parts.clear();
+    for (const json& v : j.at("values")) read.values.push_back(storedNumbers(v));
+    for (const json& v : j.at("noise")) read.noise.push_back(storedNumbers(v));
+    read.objective = storedNumber(j.at("objective"));
+    for (const auto& [k, v] : j.at("parts").items()) read.parts[k] = storedNumber(v);
+    read.wallSeconds = storedNumber(j.at("wall_seconds"));
+    read.source = "history";
+    t = std::move(read);
     return true;
+  }
+  // The single simulations kept, into a journal (those a line cut short cannot give are skipped).
+  void restore(SimulationJournal& journal) const {
+    for (const json& j : simulations_) {
+      try {
+        Simulated s;
+        s.values = storedNumbers(j.at("values"));
+        s.noise = storedNumbers(j.at("noise"));
+        s.wallSeconds = storedNumber(j.at("wall_seconds"));
+        journal.kept.store(j.at("simulation").get<std::string>(), s);
+      } catch (const json::exception&) {
+      }
+    }
+  }
+  void appendSimulation(const std::string& key, const Simulated& s) {
+    if (file_.empty()) return;
+    const json j = {{"simulation", key}, {"values", s.values}, {"noise", s.noise}, {"wall_seconds", s.wallSeconds}};
+    std::ofstream out(file_, std::ios::app);
+    out << j.dump(-1, ' ', false, json::error_handler_t::replace) << "\n";
+    out.flush();
   }
   void append(const Trial& t) {
     if (file_.empty()) return;
@@ -328,7 +383,8 @@ class History {
 
  private:
   std::filesystem::path file_;
-  std::vector<json> loaded_;
+  std::vector<json> loaded_;      // trials, in index order
+  std::vector<json> simulations_;  // single simulations
   bool matches_ = false;
 };
 
@@ -374,10 +430,10 @@ std::string separatingMeasurement(const std::string& a, const std::string& b, co
 
 json headerOf(const CalibrationProblem& p) {
   json conditions = json::array();
-  for (const auto& c : p.conditions) conditions.push_back(c->label());
+  for (const auto& c : p.conditions) conditions.push_back({{"label", c->label()}, {"setup", c->simulationSetup()}});
   json free = json::array();
   for (const auto& f : p.free) free.push_back({f.name, f.lower, f.upper});
-  return {{"history", "powdertwin-calibration"}, {"version", 1}, {"start", params::toJson(p.start)},
+  return {{"history", "powdertwin-calibration"}, {"version", 2}, {"start", params::toJson(p.start)},
           {"fixed", p.fixed}, {"free", free}, {"conditions", conditions}, {"weights", p.weights},
           {"budget", p.budget}};
 }
@@ -393,6 +449,9 @@ CalibrationResult calibrate(const CalibrationProblem& p, const CalibrationOption
   const int parallel = options.parallel > 0 ? options.parallel : std::max(1u, std::thread::hardware_concurrency());
   const Scale scale{p.free};
   History history(options.history, headerOf(p));
+  SimulationJournal journal;
+  history.restore(journal);
+  journal.append = [&history](const std::string& key, const Simulated& s) { history.appendSimulation(key, s); };
   CalibrationResult result;
   const auto log = [&](const std::string& s) {
     if (options.log) options.log(s);
@@ -416,7 +475,8 @@ CalibrationResult calibrate(const CalibrationProblem& p, const CalibrationOption
     }
     if (!todo.empty()) {
       int count = 0;
-      auto fresh = simulateCandidates(p, todo, parallel, options.cancel, options.cache, &count);
+      auto fresh = simulateCandidates(p, todo, parallel, options.cancel, options.cache, &count,
+                                      options.history.empty() ? nullptr : &journal);
       for (std::size_t k = 0; k < fresh.size(); ++k) {
         fresh[k].index = batch[where[k]].index;
         batch[where[k]] = std::move(fresh[k]);
@@ -431,7 +491,7 @@ CalibrationResult calibrate(const CalibrationProblem& p, const CalibrationOption
     }
   };
   // Simulations spent: run now, or taken from the history (a shared cache's are free).
-  const auto spent = [&] { return result.simulations + result.resumed * perCandidate; };
+  const auto spent = [&] { return result.simulations + result.resumed * perCandidate + journal.taken.load(); };
 
   // Start: the start set's values (clipped into the bounds) and 2n axial points around them.
   std::vector<double> u0(n);
@@ -637,6 +697,7 @@ CalibrationResult calibrate(const CalibrationProblem& p, const CalibrationOption
     for (std::size_t k = 0; k < n; ++k) d += (u[k] - uBest[k]) * (u[k] - uBest[k]);
     if (d < nearest) nearest = d, result.bestTrial = t.index;
   }
+  result.resumedSimulations = journal.taken.load();
   result.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;
 }
@@ -646,6 +707,7 @@ json toJson(const CalibrationResult& r, const CalibrationProblem& p) {
   j["parameters"] = params::toJson(r.parameters);
   j["simulations"] = r.simulations;
   j["resumed_trials"] = r.resumed;
+  j["resumed_simulations"] = r.resumedSimulations;
   j["candidates"] = r.trials.size();
   j["wall_seconds"] = r.wallSeconds;
   j["objective"] = {{"value", r.objective}, {"parts", r.parts}, {"observations", r.observations},

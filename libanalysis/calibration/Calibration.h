@@ -97,6 +97,7 @@ struct CalibrationResult {
   std::vector<Trial> trials;
   int simulations = 0;                      // run now (trials from a history not counted)
   int resumed = 0;                          // trials taken from the history
+  int resumedSimulations = 0;               // single simulations taken from it (of a batch cut short)
   double wallSeconds = 0.0;
   double objective = 0.0;                   // the surface's value at the optimum
   std::map<std::string, double> parts;
@@ -118,11 +119,20 @@ params::ParameterSet candidateSet(const CalibrationProblem& p, const std::vector
 // The cache's key of a parameter set under a condition.
 std::string simulationKey(const params::ParameterSet& set, const Condition& condition);
 
+// The simulations a calibration's history kept one by one (so that a kill in the middle of a
+// batch loses only the simulations still running): taken instead of simulating again, and
+// counted as spent, unlike a shared cache's.
+struct SimulationJournal {
+  SimulationCache kept;
+  std::function<void(const std::string& key, const Simulated& s)> append;  // called under a lock
+  std::atomic<int> taken{0};
+};
+
 // Runs every candidate under every condition, `parallel` simulations at once, each on one
 // thread; results in input order. Failures are recorded in the trial, not thrown.
 std::vector<Trial> simulateCandidates(const CalibrationProblem& p, const std::vector<std::vector<double>>& xs,
                                       int parallel, const std::atomic<bool>* cancel, SimulationCache* cache = nullptr,
-                                      int* simulated = nullptr);
+                                      int* simulated = nullptr, SimulationJournal* journal = nullptr);
 
 // The conditions of a config: its drum videos (analysed now) and shear exports.
 std::vector<std::shared_ptr<const Condition>> conditionsOf(const CalibrationConfig& config);

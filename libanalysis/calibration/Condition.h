@@ -47,6 +47,9 @@ class Condition {
   virtual std::string kind() const = 0;            // "drum" or "shear"
   virtual double speed() const { return 0.0; }     // rpm (drum), for signatures over conditions
   virtual const std::vector<Observation>& observations() const = 0;
+  // Everything a simulation of this condition depends on besides the parameter set (the twin's
+  // set-up and its measurement file): a calibration's history is valid only for the same.
+  virtual nlohmann::json simulationSetup() const = 0;
   // Runs the twin; throws what the twin throws. Single-threaded unless threads > 1.
   virtual Simulated simulate(const params::ParameterSet& set, int threads, const std::atomic<bool>* cancel) const = 0;
 };
@@ -61,6 +64,7 @@ class DrumCondition : public Condition {
   std::string kind() const override { return "drum"; }
   double speed() const override { return conditions_.rpm; }
   const std::vector<Observation>& observations() const override { return observations_; }
+  nlohmann::json simulationSetup() const override;
   Simulated simulate(const params::ParameterSet& set, int threads, const std::atomic<bool>* cancel) const override;
 
   const drum::DrumAnalysis& measurement() const { return measured_; }
@@ -91,6 +95,7 @@ class ShearCondition : public Condition {
   std::string label() const override;
   std::string kind() const override { return "shear"; }
   const std::vector<Observation>& observations() const override { return observations_; }
+  nlohmann::json simulationSetup() const override;
   Simulated simulate(const params::ParameterSet& set, int threads, const std::atomic<bool>* cancel) const override;
 
   const twin::ShearCellSetup& setup() const { return setup_; }

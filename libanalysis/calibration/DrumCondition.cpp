@@ -22,6 +22,10 @@ DrumCondition::DrumCondition(std::filesystem::path video, double rpm, twin::Drum
                    {"mismatch", "mismatch", 0.0, kMismatchScale, true}};
 }
 
+nlohmann::json DrumCondition::simulationSetup() const {
+  return {{"video", video_.string()}, {"conditions", twin::toJson(conditions_)}, {"backend", exchange::backendName(backend_.kind)}};
+}
+
 std::string DrumCondition::label() const {
   char rpm[32];
   std::snprintf(rpm, sizeof rpm, "%g", conditions_.rpm);

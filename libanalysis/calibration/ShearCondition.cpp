@@ -64,6 +64,10 @@ ShearCondition::ShearCondition(std::filesystem::path exportFile, twin::ShearCell
   }
 }
 
+nlohmann::json ShearCondition::simulationSetup() const {
+  return {{"export", file_.string()}, {"cell", twin::toJson(setup_)}, {"backend", exchange::backendName(backend_.kind)}};
+}
+
 std::string ShearCondition::label() const {
   char pre[48];
   std::snprintf(pre, sizeof pre, " (%.0f Pa pre-shear)", setup_.sigmaPre);

@@ -73,7 +73,10 @@ DiagnosisResult diagnose(const CalibrationProblem& base, const DiagnosisOptions&
   };
   const auto cancelled = [&] { return options.cancel && options.cancel->load(); };
   const int parallel = options.parallel;
-  const params::ParameterSet start = calibration::candidateSet(base, {});
+  // The start set with the fixed values; the problem's free parameters are not the diagnosis'.
+  CalibrationProblem startProblem = base;
+  startProblem.free.clear();
+  const params::ParameterSet start = calibration::candidateSet(startProblem, {});
 
   // 1. The starting model and its residual.
   log("simulating the starting model under " + std::to_string(base.conditions.size()) + " condition(s)");
@@ -114,6 +117,10 @@ DiagnosisResult diagnose(const CalibrationProblem& base, const DiagnosisOptions&
     o.parallel = parallel;
     o.cancel = options.cancel;
     o.cache = &cache;
+    if (!options.historyDir.empty()) {
+      std::filesystem::create_directories(options.historyDir);
+      o.history = options.historyDir / (name + ".jsonl");
+    }
     const calibration::CalibrationResult c = calibration::calibrate(p, o);
     CandidateScore s;
     s.effect = name;
@@ -123,6 +130,8 @@ DiagnosisResult diagnose(const CalibrationProblem& base, const DiagnosisOptions&
     s.simulations = c.simulations;
     s.warnings = c.warnings;
     r.simulations += c.simulations;
+    r.resumed += c.resumed;
+    r.resumedSimulations += c.resumedSimulations;
     log(name + ": objective " + std::to_string(c.objective) + " (" + std::to_string(c.simulations) + " simulations)");
     return std::make_pair(s, c.parameters);
   };
@@ -227,6 +236,8 @@ json toJson(const DiagnosisResult& r) {
                    {"simulated", f.simulated}, {"noise", f.noise}, {"z", f.z()}});
   j["residual"] = res;
   j["simulations"] = r.simulations;
+  j["resumed_trials"] = r.resumed;
+  j["resumed_simulations"] = r.resumedSimulations;
   j["wall_seconds"] = r.wallSeconds;
   j["cancelled"] = r.cancelled;
   return j;

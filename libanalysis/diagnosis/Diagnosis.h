@@ -19,6 +19,7 @@
 //    axis), with the per-condition table.
 // All calibrations share one simulation cache: the starting model is simulated once.
 #include <atomic>
+#include <filesystem>
 #include <functional>
 #include <optional>
 #include <string>
@@ -64,6 +65,9 @@ struct DiagnosisOptions {
   int parallel = 0;
   const std::atomic<bool>* cancel = nullptr;
   std::function<void(const std::string&)> log;
+  // Where each calibration of the diagnosis keeps its trials (NAME.jsonl): a diagnosis run
+  // again after a stop or a kill takes them from there and simulates only what is missing.
+  std::filesystem::path historyDir;
 };
 
 struct DiagnosisResult {
@@ -80,6 +84,8 @@ struct DiagnosisResult {
   double errorBefore = 0.0, errorAfter = 0.0;  // RMS centroid shift, % of R
   std::string verdict;                     // in words
   int simulations = 0;
+  int resumed = 0;                         // trials its calibrations took from their histories
+  int resumedSimulations = 0;              // and single simulations (of batches cut short)
   double wallSeconds = 0.0;
   bool cancelled = false;
   // The time-averaged analyses per condition: starting model and final model (for overlays).

@@ -128,8 +128,9 @@ void runCalibrate(const CalibrateFlags& f, const BackendFlags& backend) {
   if (f.json) {
     std::cout << result.dump(2) << "\n";
   } else {
-    std::printf("calibration of %s: %d simulations (%d candidates, %d from the history) in %.1f s\n", f.config.c_str(),
-                r.simulations, static_cast<int>(r.trials.size()), r.resumed, r.wallSeconds);
+    std::printf("calibration of %s: %d simulations (%d candidates, %d from the history, and %d single simulations) in %.1f s\n",
+                f.config.c_str(), r.simulations, static_cast<int>(r.trials.size()), r.resumed, r.resumedSimulations,
+                r.wallSeconds);
     std::printf("  objective %.3g at the start, %.3g calibrated (%d observations; ~1 per observation is within the noise)\n",
                 r.startObjective, r.objective, r.observations);
     std::printf("  %-28s %12s %12s %12s %12s\n", "parameter", "start", "calibrated", "95% low", "95% high");

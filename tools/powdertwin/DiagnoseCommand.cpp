@@ -58,7 +58,11 @@ void printReport(const diagnosis::DiagnosisResult& r) {
     std::printf("  %-18s %6.1f rpm   x %6.2f -> %6.2f   y %6.2f -> %6.2f   angle %+5.1f -> %+5.1f deg\n",
                 e.label.c_str(), e.speed, e.dxBefore, e.dxAfter, e.dyBefore, e.dyAfter, e.angleBefore, e.angleAfter);
   std::printf("error (RMS centroid shift, %% of R): %.2f before, %.2f after\n", r.errorBefore, r.errorAfter);
-  std::printf("%d simulations in %.1f s\n", r.simulations, r.wallSeconds);
+  std::printf("%d simulations in %.1f s", r.simulations, r.wallSeconds);
+  if (r.resumed + r.resumedSimulations > 0)
+    std::printf(" (%d trials and %d single simulations taken from the histories of an earlier run)", r.resumed,
+                r.resumedSimulations);
+  std::printf("\n");
 }
 
 void runDiagnose(const DiagnoseFlags& f, const BackendFlags& backend) {
@@ -85,12 +89,17 @@ void runDiagnose(const DiagnoseFlags& f, const BackendFlags& backend) {
     }
   }
   options.effects = f.effects;
+  // A config's `free` names the existing parameters to recalibrate (default: the friction).
+  if (!problem.free.empty()) options.existing = problem.free;
+  options.historyDir = out / "history";
   if (!f.quiet) options.log = [](const std::string& s) { std::fprintf(stderr, "%s\n", s.c_str()); };
   fs::create_directories(out);
   std::signal(SIGINT, onDiagnoseStop);
   std::signal(SIGTERM, onDiagnoseStop);
   diagnosis::DiagnosisResult r = diagnosis::diagnose(problem, options);
-  if (r.cancelled) throw Interrupted("interrupted: nothing written");
+  if (r.cancelled)
+    throw Interrupted("interrupted: the trials so far are kept in " + (out / "history").string() +
+                      "; run the same command again to continue");
 
   r.parameters.name = (config.start.name.empty() ? std::string("diagnosed") : config.start.name + ", diagnosed");
   auto& prov = r.parameters.provenance;

@@ -33,11 +33,13 @@ class AnalyticCondition : public Condition {
   std::string label() const override { return "analytic"; }
   std::string kind() const override { return "drum"; }
   const std::vector<Observation>& observations() const override { return obs_; }
+  nlohmann::json simulationSetup() const override { return {{"analytic", setupTag}}; }
   Simulated simulate(const params::ParameterSet& s, int, const std::atomic<bool>*) const override {
     ++calls;
     const double a = s.particleParticle.rollingFriction, b = s.particleParticle.cohesionEnergyDensity;
     Simulated out;
     out.values = f_(a, b);
+    if (unmeasurableLast) out.values.back() = std::nan("");
     std::mt19937_64 rng(static_cast<std::uint64_t>(std::llround(a * 1e6 + b * 1e3)));
     std::normal_distribution<double> jitter(0.0, obs_.front().noise * 0.5);
     for (double& v : out.values) v += jitter(rng);
@@ -45,6 +47,8 @@ class AnalyticCondition : public Condition {
     return out;
   }
   mutable std::atomic<int> calls{0};
+  int setupTag = 0;               // stands for the twin's set-up (spin-up, scene...)
+  bool unmeasurableLast = false;  // the twin could not measure the last value (NaN)
 
  private:
   std::function<std::vector<double>(double, double)> f_;
@@ -139,6 +143,41 @@ TEST(Calibration, ResumesFromItsHistoryWithoutSimulatingAgain) {
   EXPECT_EQ(again.resumed, static_cast<int>(first.trials.size()));
   EXPECT_EQ(again.simulations, 0);
   EXPECT_DOUBLE_EQ(again.estimates[0].value, first.estimates[0].value);
+  // The cut line is gone, so trials appended later start on a line of their own.
+  std::ifstream in(o.history);
+  int lines = 0, trials = 0;
+  for (std::string line; std::getline(in, line); ++lines) {
+    nlohmann::json j;
+    EXPECT_NO_THROW(j = nlohmann::json::parse(line)) << "line " << lines + 1 << ": " << line;
+    trials += j.contains("index") ? 1 : 0;
+  }
+  EXPECT_EQ(trials, static_cast<int>(first.trials.size()));
+  EXPECT_EQ(lines, 1 + 2 * trials);  // the header, then per trial its simulation and the trial
+}
+
+TEST(Calibration, HistoryOfAnotherSetUpIsNotTakenAndUnmeasuredValuesReadBack) {
+  const fs::path dir = fs::temp_directory_path() / "powdertwin-calibration-setup";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const auto f = [](double a, double) { return std::vector<double>{0.2 * a, 30.0 + 20.0 * a, 1.0}; };
+  auto c = std::make_shared<AnalyticCondition>(f, f(0.4, 0.0), 0.01);
+  c->unmeasurableLast = true;
+  CalibrationOptions o;
+  o.parallel = 1;
+  o.history = dir / "history.jsonl";
+  const CalibrationResult first = calibrate(problemWith(c, {{"rolling_friction", 0.0, 0.6}}, 8), o);
+  // NaN was written as null and comes back as NaN, not as an error.
+  const CalibrationResult same = calibrate(problemWith(c, {{"rolling_friction", 0.0, 0.6}}, 8), o);
+  EXPECT_EQ(same.simulations, 0);
+  ASSERT_FALSE(same.trials.empty());
+  EXPECT_TRUE(std::isnan(same.trials.front().values[0].back()));
+  // Another set-up of the twin (say a longer spin-up): the old trials do not apply.
+  c->setupTag = 1;
+  const int before = c->calls;
+  const CalibrationResult other = calibrate(problemWith(c, {{"rolling_friction", 0.0, 0.6}}, 8), o);
+  EXPECT_EQ(other.resumed, 0);
+  EXPECT_EQ(c->calls - before, other.simulations);
+  EXPECT_GT(other.simulations, 0);
 }
 
 TEST(DrumFeatures, BlockStandardErrorSeesCorrelatedNoise) {
