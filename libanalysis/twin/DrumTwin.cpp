@@ -150,33 +150,57 @@ DrumTwinResult runDrumTwin(const params::ParameterSet& set, const DrumConditions
   DrumTwinResult result;
   result.particles = scene.sim.particleCount();
   const double dt = c.timeStep;
-  const auto phase = [&](const char* name) {
+  // Progress and checkpoints of a phase whose first `offset` steps ran before (a resumed run).
+  const auto phase = [&](const char* name, std::int64_t offset = 0, bool saves = false) {
     dem::RunControl rc;
     rc.cancel = hooks.cancel;
     rc.progressInterval = 250;
-    if (hooks.progress || hooks.watch) rc.progress = [&hooks, &scene, name](std::int64_t done, std::int64_t total) {
-      if (hooks.progress)
-        hooks.progress(name, static_cast<double>(done) / static_cast<double>(std::max<std::int64_t>(1, total)));
-      if (hooks.watch) hooks.watch(scene.sim, name);
-    };
+    const bool keep = saves && hooks.checkpoint;
+    if (hooks.progress || hooks.watch || keep)
+      rc.progress = [&hooks, &scene, name, offset, keep](std::int64_t done, std::int64_t total) {
+        if (hooks.progress)
+          hooks.progress(name, static_cast<double>(done) / static_cast<double>(std::max<std::int64_t>(1, total)));
+        if (hooks.watch) hooks.watch(scene.sim, name);
+        if (keep) hooks.checkpoint(scene.sim, DrumRunPoint{name, offset + done}, false);
+      };
     return rc;
   };
   const auto cancelled = [&] { return hooks.cancel && hooks.cancel->load(); };
 
+  DrumRunPoint at;
   if (hooks.restore) {
     hooks.restore(scene);
-  } else {
+    at.phase = "recording";
+  } else if (hooks.resume) {
+    at = hooks.resume(scene);
+    if (at.phase != "settling" && scene.params.airTurnsWithDrum) dem::turnAirWithDrum(scene, c.rpm);
+  }
+  const auto stopBeforeRecording = [&](const char* name, std::int64_t steps) {
+    if (hooks.checkpoint) hooks.checkpoint(scene.sim, DrumRunPoint{name, steps}, true);
+    result.cancelled = true;
+  };
+  const auto spin = static_cast<std::int64_t>(std::llround(c.spinUp / dt));
+  std::int64_t spinSteps = 0;  // of the spin-up, run now
+  if (at.phase == "settling") {
     if (hooks.settled) {
       hooks.settled(scene);
     } else {
-      result.steps += dem::settleDrum(scene, phase("settling"));
+      const std::int64_t n = dem::settleDrum(scene, phase("settling", 0, true), at.steps);
+      result.steps += n;
+      if (cancelled()) return stopBeforeRecording("settling", at.steps + n), result;
     }
     if (cancelled()) return result.cancelled = true, result;
     dem::startRotation(scene, c.rpm);
-    const auto spin = static_cast<std::int64_t>(std::llround(c.spinUp / dt));
-    result.steps += scene.sim.run(spin, phase("spin-up")).steps;
-    if (cancelled()) return result.cancelled = true, result;
+    at = {"spin-up", 0};
   }
+  if (at.phase == "spin-up") {
+    const std::int64_t from = std::min(at.steps, spin);
+    spinSteps = scene.sim.run(spin - from, phase("spin-up", from, true)).steps;
+    result.steps += spinSteps;
+    if (cancelled()) return stopBeforeRecording("spin-up", from + spinSteps), result;
+    at = {"recording", 0};
+  }
+  if (hooks.checkpoint && !hooks.restore) hooks.checkpoint(scene.sim, DrumRunPoint{"recording", 0}, true);
   scene.sim.prepare();
 
   // Frames of the camera every videoSteps, states every stateSteps: the loop stops at every
@@ -202,7 +226,7 @@ DrumTwinResult runDrumTwin(const params::ParameterSet& set, const DrumConditions
   result.steps += r.steps;
   result.frames = index;
   result.endTime = scene.sim.time();
-  result.simulatedSeconds = (hooks.restore ? 0.0 : c.spinUp) + static_cast<double>(r.steps) * dt;
+  result.simulatedSeconds = static_cast<double>(spinSteps + r.steps) * dt;
   if (r.cancelled) return result.cancelled = true, result;
   if (hooks.finished) hooks.finished(scene);
 

@@ -67,6 +67,15 @@ drum::DrumCamera defaultTwinCamera(double drumRadiusM = 0.027);
 // and the bed's polarity (light bed on a dark drum when the lab's is).
 drum::DrumCamera matchedCamera(const drum::DrumAnalysis& lab, double drumRadiusM);
 
+// Where a run stands: its phase ("settling", "spin-up", "recording") and the steps of that phase
+// already run. A run continues from a checkpoint of such a point exactly as it would have gone
+// on. The recorded part is kept only whole (its frames and states go to files that are
+// written whole), so a run stopped while recording continues from the start of the recording.
+struct DrumRunPoint {
+  std::string phase = "settling";
+  std::int64_t steps = 0;
+};
+
 struct DrumTwinHooks {
   // Every recorded frame of the camera as rendered (gray, or BGR for a colour camera).
   std::function<void(const cv::Mat& frame, long index)> onFrame;
@@ -86,6 +95,13 @@ struct DrumTwinHooks {
   std::function<void(dem::DrumScene& scene)> settled;
   // Called with the scene at the end of the recording (e.g. to write a checkpoint).
   std::function<void(const dem::DrumScene& scene)> finished;
+  // Crash safety: called every few hundred steps of settling and spin-up with `mustWrite`
+  // false (the hook writes when it is due, e.g. every minute), and with `mustWrite` true at the
+  // start of the recording and when the run is cancelled before it.
+  std::function<void(const dem::Simulation& sim, const DrumRunPoint& at, bool mustWrite)> checkpoint;
+  // Instead of starting afresh: load what `checkpoint` wrote and say where it stood; the run
+  // goes on from there (not combined with restore or settled).
+  std::function<DrumRunPoint(dem::DrumScene& scene)> resume;
 };
 
 struct DrumTwinResult {

@@ -155,8 +155,9 @@ DrumScene buildDrum(const DrumParameters& p) {
   return scene;
 }
 
-std::int64_t settleDrum(DrumScene& scene, const RunControl& control) {
-  return settleUntilAtRest(scene.sim, scene.params.settleTime, scene.params.settleEnergyPerParticle, control);
+std::int64_t settleDrum(DrumScene& scene, const RunControl& control, std::int64_t alreadyDone) {
+  return settleUntilAtRest(scene.sim, scene.params.settleTime, scene.params.settleEnergyPerParticle, control,
+                           alreadyDone);
 }
 
 void startRotation(DrumScene& scene, double rpm) {

@@ -60,8 +60,9 @@ struct DrumScene {
 // Builds the drum and places the particles (seeded) on a jittered lattice in its lower part,
 // at rest. Call settleDrum next.
 DrumScene buildDrum(const DrumParameters& p);
-// Lets the bed fall and come to rest with the walls still. Returns the steps run.
-std::int64_t settleDrum(DrumScene& scene, const RunControl& control = {});
+// Lets the bed fall and come to rest with the walls still. Returns the steps run; alreadyDone
+// as in settleUntilAtRest (a settling continued from a checkpoint).
+std::int64_t settleDrum(DrumScene& scene, const RunControl& control = {}, std::int64_t alreadyDone = 0);
 // Mean particle volume of the size distribution (m^3).
 double drumMeanParticleVolume(const DrumParameters& p);
 // Sets all three walls turning at rpm about +y and starts their contact springs at zero; with

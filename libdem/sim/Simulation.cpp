@@ -834,21 +834,26 @@ std::size_t Simulation::memoryBytes() const {
   return b;
 }
 
-std::int64_t settleUntilAtRest(Simulation& sim, double maxTime, double energyPerParticle, const RunControl& control) {
+std::int64_t settleUntilAtRest(Simulation& sim, double maxTime, double energyPerParticle, const RunControl& control,
+                               std::int64_t alreadyDone) {
+  constexpr std::int64_t kChunk = 500;
   const double dt = sim.timeStep();
   const auto total = static_cast<std::int64_t>(std::ceil(maxTime / dt));
   const double threshold = energyPerParticle * static_cast<double>(sim.particleCount());
-  std::int64_t done = 0;
+  std::int64_t done = std::max<std::int64_t>(0, alreadyDone);
   RunControl inner;
   inner.cancel = control.cancel;
   while (done < total) {
-    const RunResult r = sim.run(std::min<std::int64_t>(500, total - done), inner);
+    // The test at the top sees the state a chunk ended with, which a checkpoint may have kept.
+    if (done % kChunk == 0 && static_cast<double>(done) * dt >= 0.05 &&
+        sim.kineticEnergy() + sim.rotationalEnergy() < threshold)
+      break;
+    const RunResult r = sim.run(std::min(kChunk - done % kChunk, total - done), inner);
     done += r.steps;
     if (control.progress) control.progress(done, total);
     if (r.cancelled) break;
-    if (static_cast<double>(done) * dt >= 0.05 && sim.kineticEnergy() + sim.rotationalEnergy() < threshold) break;
   }
-  return done;
+  return done - std::max<std::int64_t>(0, alreadyDone);
 }
 
 }  // namespace powdertwin::dem

@@ -1,8 +1,11 @@
 // powdertwin sim drum: runs the embedded DEM twin of the rotating drum from a parameter set and
 // renders the recorded part through the virtual camera into a video that `drum analyze` reads;
 // optionally an HDF5 trajectory (with an XDMF file beside it for ParaView) and a checkpoint
-// from which a later run continues bit-identically.
+// from which a later run continues bit-identically. While it runs it keeps a checkpoint of its
+// progress (every --checkpoint-every s, and on Ctrl-C or SIGTERM): the same command run again
+// after a stop or a kill continues from it.
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
@@ -42,12 +45,47 @@ using nlohmann::json;
 struct SimDrumOptions {
   int threads = 1;
   double frameInterval = 0.01;  // s between trajectory frames
+  double checkpointEvery = 60.0;  // wall s between progress checkpoints
   std::string out, video, match, checkpoint, resume, dump;
   bool json = false, quiet = false;
 };
 
 std::atomic<bool> gInterrupted{false};
 extern "C" void onInterrupt(int) { gInterrupted.store(true); }
+
+// Where the run keeps its progress: --checkpoint, else beside its first output (removed when
+// the run ends well). Empty when the run writes no file (nothing a stop could lose).
+fs::path progressCheckpoint(const SimDrumOptions& o) {
+  if (!o.checkpoint.empty()) return o.checkpoint;
+  for (const std::string& f : {o.out, o.video, o.dump})
+    if (!f.empty()) return fs::path(f + ".checkpoint");
+  return {};
+}
+
+// The point a progress checkpoint of this same run stands at; nothing when the file is missing,
+// finished or of another run (which starts afresh and replaces it).
+std::optional<twin::DrumRunPoint> unfinishedRun(const fs::path& file, const json& record) {
+  std::error_code ec;
+  if (file.empty() || !fs::exists(file, ec)) return std::nullopt;
+  json meta;
+  try {
+    meta = json::parse(dem::Simulation::readCheckpointMetadata(file));
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "note: %s is not a readable checkpoint (%s); starting afresh\n", file.c_str(), e.what());
+    return std::nullopt;
+  }
+  if (!meta.is_object() || !meta.contains("progress")) return std::nullopt;
+  json run = meta;
+  run.erase("progress");
+  if (run != record) {
+    std::fprintf(stderr, "note: %s holds another run; starting afresh\n", file.c_str());
+    return std::nullopt;
+  }
+  const json& p = meta["progress"];
+  const std::string phase = p.value("phase", "");
+  if (phase != "settling" && phase != "spin-up" && phase != "recording") return std::nullopt;
+  return twin::DrumRunPoint{phase, p.value("steps", std::int64_t{0})};
+}
 
 // What a run records about itself (JSON summary, trajectory header, checkpoint metadata).
 json runRecord(const params::ParameterSet& set, const twin::DrumConditions& c) {
@@ -105,6 +143,7 @@ void runSimDrum(const SimDrumOptions& o, const ParameterFlags& flags, const Scen
 
   ProgressBar bar(!o.quiet && !o.json);
   std::signal(SIGINT, onInterrupt);
+  std::signal(SIGTERM, onInterrupt);
   const json record = runRecord(set, c);
   std::optional<drum::VideoFileWriter> video;
   if (!o.video.empty()) video.emplace(o.video, c.fps, camera.image, camera.colour);
@@ -131,8 +170,38 @@ void runSimDrum(const SimDrumOptions& o, const ParameterFlags& flags, const Scen
       if (scene.params.airTurnsWithDrum) dem::turnAirWithDrum(scene, c.rpm);
     };
   }
+  const auto withProgress = [&record](const std::string& phase, std::int64_t steps) {
+    json meta = record;
+    meta["progress"] = {{"phase", phase}, {"steps", steps}};
+    return meta.dump();
+  };
+  // Progress checkpoints (not for a run continued with --resume: it starts recording at once).
+  const fs::path progress = o.resume.empty() && exchange::isEmbeddedLocal(backend) ? progressCheckpoint(o) : fs::path();
+  std::string stopped;  // where a stopped run's progress was kept
+  if (!progress.empty()) {
+    if (const auto at = unfinishedRun(progress, record)) {
+      std::fprintf(stderr, "continuing from %s (%s, step %lld of the phase)\n", progress.c_str(), at->phase.c_str(),
+                   static_cast<long long>(at->steps));
+      hooks.resume = [progress, at](dem::DrumScene& scene) {
+        try {
+          scene.sim.loadCheckpoint(progress);
+        } catch (const dem::FileFormatError& e) {
+          throw InputError(progress.string(), e.what());
+        }
+        return *at;
+      };
+    }
+    auto last = std::chrono::steady_clock::now();
+    hooks.checkpoint = [&, last](const dem::Simulation& sim, const twin::DrumRunPoint& at, bool mustWrite) mutable {
+      const auto now = std::chrono::steady_clock::now();
+      if (!mustWrite && std::chrono::duration<double>(now - last).count() < o.checkpointEvery) return;
+      sim.saveCheckpoint(progress, withProgress(at.phase, at.steps));
+      last = now;
+      if (gInterrupted.load()) stopped = at.phase;
+    };
+  }
   if (!o.checkpoint.empty())
-    hooks.finished = [&](const dem::DrumScene& scene) { scene.sim.saveCheckpoint(o.checkpoint, record.dump()); };
+    hooks.finished = [&](const dem::DrumScene& scene) { scene.sim.saveCheckpoint(o.checkpoint, withProgress("finished", 0)); };
 
   // --dump: the states in the engines' dump format, written beside and renamed at the end.
   std::ofstream dumpFile;
@@ -152,7 +221,11 @@ void runSimDrum(const SimDrumOptions& o, const ParameterFlags& flags, const Scen
     result = exchange::runDrumOn(backend, set, c, camera, hooks);
     if (result.cancelled) {
       if (!o.dump.empty()) fs::remove(dumpTemp);
-      throw Interrupted("interrupted: nothing written");
+      if (progress.empty()) throw Interrupted("interrupted: nothing written");
+      throw Interrupted("interrupted: the run's state " +
+                        (stopped.empty() ? std::string("at the start of the recording")
+                                         : "during " + stopped) +
+                        " is kept in " + progress.string() + "; run the same command again to continue");
     }
   };
   if (!o.out.empty()) {
@@ -178,6 +251,8 @@ void runSimDrum(const SimDrumOptions& o, const ParameterFlags& flags, const Scen
   }
   bar.done();
   if (video) video->finish();
+  // A progress checkpoint the user did not ask for has served once the outputs are whole.
+  if (!progress.empty() && o.checkpoint.empty()) fs::remove(progress);
   if (!o.dump.empty()) {
     dumpFile.close();
     if (!dumpFile) throw InputError(o.dump, "writing the dump failed (disk full?)");
@@ -242,7 +317,13 @@ void addSimCommands(CLI::App& app) {
   drum->add_option("--out", o->out, "trajectory RUN.h5 of the recorded part (RUN.xdmf is written beside it)");
   drum->add_option("--threads", o->threads, "OpenMP threads")->capture_default_str();
   drum->add_option("--frame-interval", o->frameInterval, "seconds between trajectory frames")->capture_default_str();
-  drum->add_option("--checkpoint", o->checkpoint, "write a checkpoint here at the end of the run");
+  drum->add_option("--checkpoint", o->checkpoint,
+                   "write a checkpoint here at the end of the run; while running, the progress is kept in it "
+                   "(default: OUTPUT.checkpoint beside the first output, removed at the end) and the same "
+                   "command run again after a stop or a kill continues from it");
+  drum->add_option("--checkpoint-every", o->checkpointEvery, "wall seconds between progress checkpoints")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   drum->add_option("--resume", o->resume, "continue from a checkpoint (its parameters are used)");
   drum->add_option("--dump", o->dump, "the recorded states as a LIGGGHTS/LAMMPS text dump (every --frame-interval)");
   auto backend = addBackendFlags(*drum);
