@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <numeric>
 #include <stdexcept>
 
@@ -235,6 +236,21 @@ ShearTwinResult runShearTwin(const params::ParameterSet& set, const ShearCellSet
       const double speed = scene.sim.wall(scene.lid).motion.velocity.norm();
       const double error = std::fabs(series.normalStress.back() - s.sigmaPre) / s.sigmaPre;
       if (series.time.back() >= 0.05 && speed < 0.02 * scene.params.servoSpeed && error < 0.05) break;
+    }
+    // A lid that never found the bed, or a bed that cannot bear the load, makes every point
+    // after meaningless: refuse it here rather than report a locus of noise.
+    const std::size_t k = std::min<std::size_t>(series.size(), 5);
+    const double held = mean(series.normalStress, series.size() - k, series.size());
+    if (!(held >= 0.5 * s.sigmaPre && held <= 2.0 * s.sigmaPre)) {
+      char msg[512];
+      std::snprintf(msg, sizeof msg,
+                    "shear cell: the lid's servo did not reach its load: after the consolidation's %.3g s the lid "
+                    "holds %.4g Pa of the %.4g Pa pre-shear stress (lid %.3g mm above the floor, moving at %.3g mm/s, "
+                    "servo top speed %.3g mm/s). Give a longer consolidation (consolidation) or more particles "
+                    "(particles), so that the bed fills the cell up to the lid",
+                    s.consolidation, held, s.sigmaPre, 1e3 * dem::lidHeight(scene),
+                    1e3 * scene.sim.wall(scene.lid).motion.velocity.norm(), 1e3 * scene.params.servoSpeed);
+      throw dem::ParameterError(msg);
     }
   }
 

@@ -209,6 +209,7 @@ void Simulation::setup() {
   if (anyEpsd2_ && list_.rolling.size() != list_.neighbour.size()) needRebuild_ = true;
   if (needRebuild_ || list_.start.size() != particles_.size() + 1) rebuild();
   needRebuild_ = false;
+  if (step_ == 0) checkInitialOverlaps();
   balanceThreads();
   ready_ = true;
   // Forces of the current state; histories are not advanced by this evaluation.
@@ -810,6 +811,31 @@ double Simulation::normalElasticEnergy() const {
     }
   }
   return e;
+}
+
+void Simulation::checkInitialOverlaps() const {
+  const double limit = settings_.maxInitialOverlap;
+  const ParticleSet& P = particles_;
+  if (!(limit > 0.0) || list_.start.size() != P.size() + 1) return;
+  double worst = limit;
+  std::size_t a = 0, b = 0;
+  for (std::size_t i = 0; i < P.size(); ++i)
+    for (std::uint32_t k = list_.start[i]; k < list_.start[i + 1]; ++k) {
+      const std::uint32_t j = list_.neighbour[k];
+      const double overlap = P.radius[i] + P.radius[j] - (P.position[i] - P.position[j]).norm();
+      const double fraction = overlap / std::min(P.radius[i], P.radius[j]);
+      if (fraction > worst) worst = fraction, a = i, b = j;
+    }
+  if (worst <= limit) return;
+  const Vec3 at = 0.5 * (P.position[a] + P.position[b]);
+  std::ostringstream s;
+  s.precision(3);
+  s << "particles " << P.id[a] << " and " << P.id[b] << " overlap by " << 100.0 * worst
+    << " % of the smaller radius before the first step, at (" << at.x() << ", " << at.y() << ", " << at.z()
+    << ") m; the limit is " << 100.0 * limit
+    << " %: the stored elastic energy would throw them apart. Place the particles further apart (a looser "
+       "lattice, fewer particles or a smaller fill)";
+  throw ParameterError(s.str());
 }
 
 std::size_t Simulation::contactCount() const {

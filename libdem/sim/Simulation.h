@@ -35,6 +35,9 @@ struct SimulationSettings {
   double skin = 1e-3;                  // Verlet skin, m
   int threads = 1;
   double maxSpeed = 100.0;             // m/s; a faster particle means the run has blown up
+  // Two particles overlapping by more than this fraction of the smaller radius before the first
+  // step are refused: the stored Hertz energy would throw them apart at once. 0: no check.
+  double maxInitialOverlap = 0.25;
 };
 
 // Everything a viewer needs, in particle-id order, copied out in one go.
@@ -191,6 +194,7 @@ class Simulation {
   void setup();
   void resolveModel();
   void validateTimeStep() const;
+  void checkInitialOverlaps() const;  // before the first step (maxInitialOverlap)
   void rebuild();
   void balanceThreads();
   void findWallCandidates();

@@ -141,6 +141,36 @@ TEST(Divergence, AParticleOutsideAnyFiniteGridStopsTheRunNamingIt) {
   }
 }
 
+TEST(InitialOverlap, ParticlesPlacedInsideEachOtherAreRefusedNamingThem) {
+  OneMaterial m = oneMaterial(props(0.5, 0.5));
+  Simulation sim(m.table, quiet());
+  sim.addParticle(Vec3(0, 0, 0), 1e-3, m.id);
+  sim.addParticle(Vec3(4e-3, 0, 0), 1e-3, m.id);
+  sim.addParticle(Vec3(1.4e-3, 0, 0), 1e-3, m.id);  // 0.6 mm into particle 0: 60 % of its radius
+  try {
+    sim.step();
+    FAIL() << "a 60 % overlap before the first step was accepted";
+  } catch (const ParameterError& e) {
+    const std::string what = e.what();
+    EXPECT_TRUE(what.find("particles 0 and 2") != std::string::npos || what.find("particles 2 and 0") != std::string::npos)
+        << what;
+    EXPECT_NE(what.find("overlap by 60 %"), std::string::npos) << what;
+    EXPECT_NE(what.find("(0.0007, 0, 0) m"), std::string::npos) << what;  // where
+  }
+  // An ordinary contact (5 %) starts, and so does a deep overlap once the run is under way
+  // (the check is for the set-up, not for a bed under load).
+  Simulation ok(m.table, quiet());
+  ok.addParticle(Vec3(0, 0, 0), 1e-3, m.id);
+  ok.addParticle(Vec3(1.95e-3, 0, 0), 1e-3, m.id);
+  EXPECT_NO_THROW(ok.run(5));
+  SimulationSettings off = quiet();
+  off.maxInitialOverlap = 0.0;
+  Simulation unchecked(m.table, off);
+  unchecked.addParticle(Vec3(0, 0, 0), 1e-3, m.id);
+  unchecked.addParticle(Vec3(1.4e-3, 0, 0), 1e-3, m.id);
+  EXPECT_NO_THROW(unchecked.step());
+}
+
 TEST(Determinism, IdenticalRunToRunForAFixedThreadCount) {
   for (int threads : {1, 2}) {
     SimulationSettings s = quiet(1e-6);

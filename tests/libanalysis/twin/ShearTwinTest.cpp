@@ -85,6 +85,20 @@ TEST(ShearTwin, BadSetupsAreRefusedBeforeAnyStep) {
   EXPECT_THROW(twin::runShearTwin(material(0.6), s), dem::ParameterError);
 }
 
+TEST(ShearTwin, AServoThatCannotReachItsLoadStopsTheRunSayingSo) {
+  twin::ShearCellSetup s = smallCell();
+  s.consolidation = 0.002;  // the lid cannot come down onto the bed in 2 ms
+  try {
+    twin::runShearTwin(material(0.6), s);
+    FAIL() << "a lid that never reached its load went on to shear";
+  } catch (const dem::ParameterError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("did not reach its load"), std::string::npos) << what;
+    EXPECT_NE(what.find("of the 3000 Pa pre-shear stress"), std::string::npos) << what;
+    EXPECT_NE(what.find("consolidation"), std::string::npos) << what;
+  }
+}
+
 TEST(ShearTwin, ServoHoldsTheLoadAndPreshearsReachSteadyFlow) {
   const TwinRun& run = smallRun();
   const auto& series = run.result.series;
