@@ -6,13 +6,24 @@ namespace powdertwin::text {
 
 std::vector<Field> splitFields(std::string_view line, char delimiter) {
   std::vector<Field> fields;
+  splitFieldsInto(line, delimiter, fields);
+  return fields;
+}
+
+void splitFieldsInto(std::string_view line, char delimiter, std::vector<Field>& fields) {
+  std::size_t n = 0;
+  // The next field's storage: one of an earlier row's (its string keeps its capacity) or a new one.
+  const auto next = [&]() -> Field& {
+    if (n == fields.size()) fields.emplace_back();
+    return fields[n++];
+  };
   std::size_t i = 0;
   while (true) {
-    Field f;
     std::size_t start = i;
     // Skip leading blanks to find the field's first character (for its column).
     while (start < line.size() && (line[start] == ' ' || line[start] == '\t') && line[start] != delimiter) ++start;
     if (start < line.size() && line[start] == '"') {
+      Field& f = next();
       f.column = characterColumn(line, start);
       std::size_t j = start + 1;
       std::string value;
@@ -29,8 +40,7 @@ std::vector<Field> splitFields(std::string_view line, char delimiter) {
         value.push_back(line[j++]);
       }
       while (j < line.size() && line[j] != delimiter) ++j;
-      f.text = std::string(trim(value));
-      fields.push_back(std::move(f));
+      f.text.assign(trim(value));
       if (j >= line.size()) break;
       i = j + 1;
       continue;
@@ -40,13 +50,13 @@ std::vector<Field> splitFields(std::string_view line, char delimiter) {
     std::string_view raw = line.substr(i, end - i);
     std::string_view t = trim(raw);
     const std::size_t offset = t.empty() ? i : static_cast<std::size_t>(t.data() - line.data());
+    Field& f = next();
     f.column = characterColumn(line, offset);
-    f.text = std::string(t);
-    fields.push_back(std::move(f));
+    f.text.assign(t);
     if (end >= line.size()) break;
     i = end + 1;
   }
-  return fields;
+  fields.resize(n);
 }
 
 char detectDelimiter(const std::vector<TextLine>& lines) {

@@ -17,6 +17,8 @@ struct Field {
 
 // Splits at `delimiter`; double-quoted fields may hold the delimiter ("" is a quote).
 std::vector<Field> splitFields(std::string_view line, char delimiter);
+// The same into `fields`, reusing its storage (a reader of many rows allocates nothing per row).
+void splitFieldsInto(std::string_view line, char delimiter, std::vector<Field>& fields);
 
 // Picks tab, semicolon or comma: the candidate that splits the most of `lines` into the same
 // number (>= 2) of fields. Returns '\0' when none does.

@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <deque>
+#include <fstream>
 #include <map>
+#include <optional>
 
 #include "libanalysis/common/DelimitedFields.h"
 #include "libanalysis/common/InputError.h"
@@ -148,20 +151,30 @@ ShearPhase parsePhase(std::string_view v) {
 
 }  // namespace
 
-ShearExport parseShearExport(std::string_view bytes, const std::string& file, const ReadOptions& options) {
-  ShearExport out;
-  out.file = file;
-  const text::DecodedText decoded = text::decodeText(bytes, file);
-  out.dialect.encoding = text::encodingName(decoded.encoding);
-  out.dialect.lineEnding = text::dominantLineEnding(decoded.utf8);
-  std::vector<TextLine> lines = text::splitLines(decoded.utf8);
-  std::vector<TextLine> nonEmpty;
-  for (const auto& l : lines)
-    if (!text::trim(l.text).empty()) nonEmpty.push_back(l);
-  // decodeText refuses blank text by the same rule; kept so that no path below meets an
-  // empty table.
-  if (nonEmpty.empty()) throw InputError(file, "the file holds only white space: expected a shear-test text export");
+namespace {
 
+// ---- the table: its layout from the head of the file, then its rows one at a time ----------
+
+// Non-empty lines the layout is read from: the metadata block, the header, and enough data rows
+// to tell the decimal separator. The rows after them are parsed as they come and not kept, so
+// an export of any length is read in memory proportional to its samples.
+constexpr std::size_t kHeadLines = 2000;
+
+struct Layout {
+  char delimiter = ';';
+  char decimal = '.';
+  std::vector<Column> used;  // time, normal, shear (, lid) — or the four point columns (, steady)
+  std::optional<Column> phase, test;
+  std::size_t required = 0;  // fields a row needs
+  std::string expectedNames;
+  std::size_t firstData = 0;  // index of the first data row among the head's non-empty lines
+  double area = 0.0;          // m², for force columns
+};
+
+// Reads the layout from the head's non-empty lines (metadata and dialect into `out`).
+// `headComplete`: the head holds the whole file.
+Layout layoutOf(const std::vector<TextLine>& nonEmpty, bool headComplete, ShearExport& out, const std::string& file,
+                const ReadOptions& options) {
   const char delimiter = text::detectDelimiter(nonEmpty);
   if (delimiter == '\0')
     throw InputError(file, nonEmpty.front().number, 1,
@@ -366,113 +379,339 @@ ShearExport parseShearExport(std::string_view bytes, const std::string& file, co
 
   if (firstData >= split.size())
     throw InputError(file, headerLineNo ? headerLineNo : nonEmpty.back().number, 1,
-                     "the header is not followed by any data rows");
+                     headComplete ? "the header is not followed by any data rows"
+                                  : "no data row in the first " + std::to_string(kHeadLines) + " lines after the header");
 
-  // Rows.
-  const double area = out.metadata.shearArea.value_or(0.0);
-  auto valueOf = [&](const std::vector<Field>& row, const Column& c, std::size_t lineNo) {
-    double v = text::parseNumberField(row[c.index], decimal, file, lineNo, c.label) * c.factor;
-    if (c.role == ColumnRole::ShearForce || c.role == ColumnRole::NormalForce) v /= area;
-    return v;
-  };
-  std::vector<std::size_t> blankBefore;  // typed tables: blank lines separate loci
-  {
-    std::size_t k = 0;
-    for (const auto& l : lines) {
-      if (k < nonEmpty.size() && l.number == nonEmpty[k].number) {
-        ++k;
-        continue;
-      }
-      blankBefore.push_back(l.number);
+  Layout L;
+  L.delimiter = delimiter;
+  L.decimal = decimal;
+  for (const auto* c : used) L.used.push_back(*c);
+  if (phaseColumn) L.phase = *phaseColumn;
+  if (testColumn) L.test = *testColumn;
+  L.required = required;
+  L.expectedNames = expectedNames;
+  L.firstData = firstData;
+  L.area = out.metadata.shearArea.value_or(0.0);
+  return L;
+
+}
+
+// Turns the data rows into the series or the points, one row at a time.
+class RowReader {
+ public:
+  RowReader(const Layout& layout, ShearExport& out, const std::string& file) : L_(layout), out_(out), file_(file) {}
+
+  // A non-empty line after the header; `blankBefore`: a blank line came since the last one.
+  void take(const TextLine& line, bool blankBefore) {
+    if (inTrailer_) {
+      trailer_ += std::string(line.text) + "\n";
+      return;
     }
-  }
-  // blankBefore is in line order: one binary search per row (a scan made files with many
-  // blank lines quadratic).
-  auto blankBetween = [&](std::size_t a, std::size_t b) {
-    const auto it = std::upper_bound(blankBefore.begin(), blankBefore.end(), a);
-    return it != blankBefore.end() && *it < b;
-  };
-
-  std::size_t previousLine = 0;
-  std::string previousTest;
-  for (std::size_t i = firstData; i < split.size(); ++i) {
-    const auto& row = split[i];
-    const std::size_t lineNo = nonEmpty[i].number;
+    text::splitFieldsInto(line.text, L_.delimiter, row_);
+    const std::size_t lineNo = line.number;
+    const bool blankBetween = previousLine_ && (blankBefore || blankSinceRow_);
     // Instrument software may append a block of results after a blank line ("Ergebnisse",
     // "Results ..."): the series ends there, and the block is kept as metadata text.
-    if (out.kind == ShearExport::Kind::TimeSeries && previousLine && blankBetween(previousLine, lineNo) &&
-        !isDataRow(row) && !row.empty() && !text::looksNumeric(row.front().text)) {
-      std::string trailer;
-      for (std::size_t k = i; k < split.size(); ++k) trailer += std::string(nonEmpty[k].text) + "\n";
-      out.metadata.other["trailer (line " + std::to_string(lineNo) + ")"] = trailer;
-      break;
+    if (out_.kind == ShearExport::Kind::TimeSeries && blankBetween && !isDataRow(row_) && !row_.empty() &&
+        !text::looksNumeric(row_.front().text)) {
+      inTrailer_ = true;
+      trailerLine_ = lineNo;
+      trailer_ = std::string(line.text) + "\n";
+      return;
     }
-    if (row.size() < required) {
-      const std::size_t endColumn = text::characterColumn(nonEmpty[i].text, nonEmpty[i].text.size());
-      throw InputError(file, lineNo, endColumn,
-                       "truncated row: it has " + std::to_string(row.size()) + " field(s), expected at least " +
-                           std::to_string(required) + " (" + expectedNames + ")");
+    if (row_.size() < L_.required) {
+      const std::size_t endColumn = text::characterColumn(line.text, line.text.size());
+      throw InputError(file_, lineNo, endColumn,
+                       "truncated row: it has " + std::to_string(row_.size()) + " field(s), expected at least " +
+                           std::to_string(L_.required) + " (" + L_.expectedNames + ")");
     }
-    if (out.kind == ShearExport::Kind::TimeSeries) {
-      auto& s = out.series;
-      const double t = valueOf(row, *used[0], lineNo);
+    const auto& used = L_.used;
+    if (out_.kind == ShearExport::Kind::TimeSeries) {
+      auto& s = out_.series;
+      const double t = valueOf(used[0], lineNo);
       if (!s.time.empty() && t < s.time.back()) {
         char buf[160];
-        std::snprintf(buf, sizeof buf, "time goes backwards: %g s here after %g s on line %zu", t, s.time.back(), previousLine);
-        throw InputError(file, lineNo, row[used[0]->index].column, buf);
+        std::snprintf(buf, sizeof buf, "time goes backwards: %g s here after %g s on line %zu", t, s.time.back(), previousLine_);
+        throw InputError(file_, lineNo, row_[used[0].index].column, buf);
       }
       s.time.push_back(t);
-      s.normalStress.push_back(valueOf(row, *used[1], lineNo));
-      s.shearStress.push_back(valueOf(row, *used[2], lineNo));
-      if (used.size() > 3) s.lidHeight.push_back(valueOf(row, *used[3], lineNo));
-      if (phaseColumn) s.phase.push_back(phaseColumn->index < row.size() ? parsePhase(row[phaseColumn->index].text) : ShearPhase::Unknown);
+      s.normalStress.push_back(valueOf(used[1], lineNo));
+      s.shearStress.push_back(valueOf(used[2], lineNo));
+      if (used.size() > 3) s.lidHeight.push_back(valueOf(used[3], lineNo));
+      if (L_.phase) s.phase.push_back(L_.phase->index < row_.size() ? parsePhase(row_[L_.phase->index].text) : ShearPhase::Unknown);
     } else {
-      const StressPoint pre{valueOf(row, *used[0], lineNo), valueOf(row, *used[1], lineNo)};
+      const StressPoint pre{valueOf(used[0], lineNo), valueOf(used[1], lineNo)};
       ShearToFailure f;
-      f.sigma = valueOf(row, *used[2], lineNo);
-      f.tauPeak = valueOf(row, *used[3], lineNo);
+      f.sigma = valueOf(used[2], lineNo);
+      f.tauPeak = valueOf(used[3], lineNo);
       f.preshear = pre;
-      if (used.size() > 4 && !row[used[4]->index].text.empty()) {
-        f.tauSteady = valueOf(row, *used[4], lineNo);
+      if (used.size() > 4 && !row_[used[4].index].text.empty()) {
+        f.tauSteady = valueOf(used[4], lineNo);
         f.hasSteady = true;
       }
-      const std::string test = testColumn && testColumn->index < row.size() ? row[testColumn->index].text : "";
-      bool newLocus = out.loci.empty() || (previousLine && blankBetween(previousLine, lineNo));
-      if (!newLocus && testColumn) newLocus = test != previousTest;
-      if (!newLocus && !testColumn) {
-        const double level = out.loci.back().preshears.front().sigma;
+      const std::string test = L_.test && L_.test->index < row_.size() ? row_[L_.test->index].text : "";
+      bool newLocus = out_.loci.empty() || blankBetween;
+      if (!newLocus && L_.test) newLocus = test != previousTest_;
+      if (!newLocus && !L_.test) {
+        const double level = out_.loci.back().preshears.front().sigma;
         newLocus = std::abs(pre.sigma - level) > 0.04 * std::max(std::abs(level), std::abs(pre.sigma));
       }
-      if (newLocus) out.loci.emplace_back();
-      out.loci.back().preshears.push_back(pre);
-      out.loci.back().preshearTimes.push_back(0.0);
-      out.loci.back().preshearChecks.emplace_back();  // a table cannot tell whether it was steady
-      out.loci.back().points.push_back(f);
-      previousTest = test;
+      if (newLocus) out_.loci.emplace_back();
+      out_.loci.back().preshears.push_back(pre);
+      out_.loci.back().preshearTimes.push_back(0.0);
+      out_.loci.back().preshearChecks.emplace_back();  // a table cannot tell whether it was steady
+      out_.loci.back().points.push_back(f);
+      previousTest_ = test;
       if (!(f.sigma > 0 && pre.sigma > 0))
-        throw InputError(file, lineNo, row[used[0]->index].column, "normal stresses must be positive");
+        throw InputError(file_, lineNo, row_[used[0].index].column, "normal stresses must be positive");
       if (!(f.sigma < pre.sigma))
-        throw InputError(file, lineNo, row[used[2]->index].column,
+        throw InputError(file_, lineNo, row_[used[2].index].column,
                          "the shear point's normal stress must be below its pre-shear normal stress");
     }
-    previousLine = lineNo;
-    ++out.dialect.rows;
+    previousLine_ = lineNo;
+    blankSinceRow_ = false;
+    ++out_.dialect.rows;
   }
-  if (out.kind == ShearExport::Kind::EvaluatedPoints) {
-    for (auto& l : out.loci) {
-      l.preshear = meanOf(l.preshears);
+  // A blank line (it separates the loci of a typed table, or a trailer from the series).
+  void blank() { blankSinceRow_ = previousLine_ != 0; }
+
+  void finish(std::size_t lastLine) {
+    if (inTrailer_) out_.metadata.other["trailer (line " + std::to_string(trailerLine_) + ")"] = trailer_;
+    if (out_.kind == ShearExport::Kind::EvaluatedPoints) {
+      for (auto& l : out_.loci) l.preshear = meanOf(l.preshears);
+    } else if (out_.series.size() < 3) {
+      throw InputError(file_, lastLine, 1,
+                       "only " + std::to_string(out_.series.size()) + " data row(s): a shear test needs a time series");
     }
-  } else {
-    const auto& s = out.series;
-    if (s.size() < 3)
-      throw InputError(file, nonEmpty.back().number, 1,
-                       "only " + std::to_string(s.size()) + " data row(s): a shear test needs a time series");
   }
+
+ private:
+  double valueOf(const Column& c, std::size_t lineNo) const {
+    double v = text::parseNumberField(row_[c.index], L_.decimal, file_, lineNo, c.label) * c.factor;
+    if (c.role == ColumnRole::ShearForce || c.role == ColumnRole::NormalForce) v /= L_.area;
+    return v;
+  }
+
+  const Layout& L_;
+  ShearExport& out_;
+  const std::string& file_;
+  std::vector<Field> row_;  // reused: a row allocates nothing once the fields have grown
+  std::size_t previousLine_ = 0;
+  bool blankSinceRow_ = false;
+  std::string previousTest_;
+  bool inTrailer_ = false;
+  std::size_t trailerLine_ = 0;
+  std::string trailer_;
+};
+
+// Reads a table from its decoded lines, given in order: the head is kept until the layout is
+// known, every line after it goes straight to the rows.
+class TableReader {
+ public:
+  TableReader(const std::string& file, const ReadOptions& options, ShearExport& out)
+      : file_(file), options_(options), out_(out) {}
+
+  void line(const TextLine& l) {
+    const bool isBlank = text::trim(l.text).empty();
+    if (!isBlank) lastNonEmpty_ = l.number;
+    if (rows_) {
+      if (isBlank) rows_->blank();
+      else rows_->take(l, false);
+      return;
+    }
+    if (isBlank) {
+      pendingBlank_ = true;
+      return;
+    }
+    headText_.emplace_back(l.text);
+    head_.push_back({l.number, {}});
+    blankBefore_.push_back(pendingBlank_);
+    pendingBlank_ = false;
+    if (head_.size() >= kHeadLines) startRows(false);
+  }
+
+  void finish() {
+    if (!rows_) {
+      // decodeText refuses blank text by the same rule; kept so that no path below meets an
+      // empty table.
+      if (head_.empty()) throw InputError(file_, "the file holds only white space: expected a shear-test text export");
+      startRows(true);
+    }
+    rows_->finish(lastNonEmpty_);
+  }
+
+ private:
+  void startRows(bool headComplete) {
+    for (std::size_t i = 0; i < head_.size(); ++i) head_[i].text = headText_[i];
+    layout_ = layoutOf(head_, headComplete, out_, file_, options_);
+    rows_.emplace(layout_, out_, file_);
+    for (std::size_t i = layout_.firstData; i < head_.size(); ++i) {
+      if (blankBefore_[i]) rows_->blank();
+      rows_->take(head_[i], false);
+    }
+    if (pendingBlank_) rows_->blank();
+    head_.clear(), headText_.clear(), blankBefore_.clear();
+  }
+
+  const std::string& file_;
+  const ReadOptions& options_;
+  ShearExport& out_;
+  std::deque<std::string> headText_;  // stable storage for the head's views
+  std::vector<TextLine> head_;
+  std::vector<bool> blankBefore_;
+  bool pendingBlank_ = false;
+  std::size_t lastNonEmpty_ = 0;
+  Layout layout_;
+  std::optional<RowReader> rows_;
+};
+
+// Feeds the lines of decoded text to a reader, numbered as splitLines numbers them.
+void feedLines(std::string_view text, std::size_t& number, TableReader& reader) {
+  std::size_t start = 0;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if (text[i] == '\n' || text[i] == '\r') {
+      reader.line({number++, text.substr(start, i - start)});
+      if (text[i] == '\r' && i + 1 < text.size() && text[i + 1] == '\n') ++i;
+      start = i + 1;
+    }
+  }
+  if (start < text.size()) reader.line({number++, text.substr(start)});
+}
+
+// The file in blocks that end after a line break (so no line and no UTF-8 sequence is cut).
+class LineBlocks {
+ public:
+  explicit LineBlocks(const std::filesystem::path& path, std::size_t blockBytes) : in_(path, std::ios::binary), block_(blockBytes) {}
+  bool good() const { return static_cast<bool>(in_); }
+  // The next block, or false at the end.
+  bool next(std::string& out) {
+    out.swap(carry_);
+    carry_.clear();
+    while (true) {
+      const std::size_t had = out.size();
+      out.resize(had + block_);
+      in_.read(out.data() + had, static_cast<std::streamsize>(block_));
+      out.resize(had + static_cast<std::size_t>(in_.gcount()));
+      if (!in_) return !out.empty();  // the end: the rest, line break or not
+      // Cut after the last LF; in a file of lone CRs, after the last CR that is not the final byte
+      // (which could be the first half of a CRLF).
+      std::size_t cut = out.rfind('\n');
+      if (cut == std::string::npos && out.size() >= 2) {
+        cut = out.rfind('\r', out.size() - 2);
+      }
+      if (cut != std::string::npos) {
+        carry_.assign(out, cut + 1, std::string::npos);
+        out.resize(cut + 1);
+        return true;
+      }
+      // A line longer than a block: read on.
+    }
+  }
+
+ private:
+  std::ifstream in_;
+  std::size_t block_;
+  std::string carry_;
+};
+
+// What decodeText decides for a whole file, from its blocks: binary bytes and UTF-16 refused
+// (with the line and column), the encoding (UTF-8 when every block is, else Latin-1), the
+// dominant line ending.
+struct FileText {
+  text::TextEncoding encoding = text::TextEncoding::Utf8;
+  bool bom = false;  // a UTF-8 byte-order mark, dropped (even when the rest turns out Latin-1)
+  const char* lineEnding = "LF";
+};
+
+FileText scanFile(const std::filesystem::path& path, const std::string& file, std::size_t blockBytes) {
+  LineBlocks blocks(path, blockBytes);
+  if (!blocks.good()) throw InputError(file, "cannot open the file for reading");
+  FileText ft;
+  std::string b;
+  std::size_t line = 1, column = 1, lf = 0, crlf = 0, cr = 0;
+  bool first = true, utf8 = true;
+  while (blocks.next(b)) {
+    std::string_view v(b);
+    if (first) {
+      if (v.size() >= 2 && ((v[0] == '\xFF' && v[1] == '\xFE') || (v[0] == '\xFE' && v[1] == '\xFF')))
+        throw InputError(file, 1, 1, "the file is UTF-16 text: save the export as UTF-8 or ANSI (Latin-1)");
+      if (v.substr(0, 3) == "\xEF\xBB\xBF") {
+        v.remove_prefix(3);
+        ft.encoding = text::TextEncoding::Utf8WithBom;
+        ft.bom = true;
+      }
+      first = false;
+    }
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      const auto c = static_cast<unsigned char>(v[i]);
+      if (c == '\r') {
+        if (i + 1 < v.size() && v[i + 1] == '\n') ++crlf;
+        else ++cr;
+      } else if (c == '\n') {
+        if (!(i > 0 && v[i - 1] == '\r')) ++lf;
+      } else if (c < 0x20 && c != '\t' && c != '\f') {
+        char hex[8];
+        std::snprintf(hex, sizeof hex, "0x%02X", static_cast<unsigned>(c));
+        throw InputError(file, line, column,
+                         std::string("binary data (byte ") + hex + "): expected a text export (tab, semicolon or comma separated)");
+      }
+      // Counted as decodeText counts (lineAndColumn): LF ends a line, every other byte is a column.
+      if (c == '\n') ++line, column = 1;
+      else ++column;
+    }
+    if (utf8 && !text::isValidUtf8(v)) utf8 = false;
+  }
+  if (!utf8) ft.encoding = text::TextEncoding::Latin1;
+  if (crlf >= lf && crlf >= cr && crlf > 0) ft.lineEnding = "CRLF";
+  else if (cr > lf) ft.lineEnding = "CR";
+  return ft;
+}
+
+}  // namespace
+
+ShearExport parseShearExport(std::string_view bytes, const std::string& file, const ReadOptions& options) {
+  ShearExport out;
+  out.file = file;
+  const text::DecodedText decoded = text::decodeText(bytes, file);
+  out.dialect.encoding = text::encodingName(decoded.encoding);
+  out.dialect.lineEnding = text::dominantLineEnding(decoded.utf8);
+  TableReader reader(file, options, out);
+  std::size_t number = 1;
+  feedLines(decoded.utf8, number, reader);
+  reader.finish();
   return out;
 }
 
 ShearExport readShearExport(const std::filesystem::path& path, const ReadOptions& options) {
-  return parseShearExport(text::readFileBytes(path), path.string(), options);
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(path, ec);
+  if (ec || size <= options.streamAbove || options.blockBytes == 0)
+    return parseShearExport(text::readFileBytes(path), path.string(), options);
+  // A large export: scanned once for its encoding, then decoded and parsed block by block.
+  const std::string file = path.string();
+  const std::size_t blockBytes = options.blockBytes;
+  const FileText ft = scanFile(path, file, blockBytes);
+  ShearExport out;
+  out.file = file;
+  out.dialect.encoding = text::encodingName(ft.encoding);
+  out.dialect.lineEnding = ft.lineEnding;
+  TableReader reader(file, options, out);
+  LineBlocks blocks(path, blockBytes);
+  std::string b, utf8;
+  std::size_t number = 1;
+  bool first = true;
+  while (blocks.next(b)) {
+    std::string_view v(b);
+    if (first && ft.bom) v.remove_prefix(3);
+    first = false;
+    if (ft.encoding == text::TextEncoding::Latin1) {
+      utf8 = text::latin1ToUtf8(v);
+      v = utf8;
+    }
+    feedLines(v, number, reader);
+  }
+  reader.finish();
+  return out;
 }
 
 }  // namespace powdertwin::shear

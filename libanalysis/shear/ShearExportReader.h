@@ -5,6 +5,7 @@
 // semicolon / comma delimiters, decimal point or comma, UTF-8 (± BOM) or Latin-1, LF or CRLF.
 // Also reads a typed table of evaluated points (σ_pre, τ_pre, σ_sh, τ_sh per row).
 // Any problem throws powdertwin::InputError with file, line, column and what was expected.
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -20,6 +21,10 @@ namespace powdertwin::shear {
 struct ReadOptions {
   ColumnMapping columns;              // empty: recognise the columns by their names
   std::optional<double> shearArea;    // m²; overrides the metadata (for force columns)
+  // A file larger than this is read in blocks of `blockBytes` whole lines, its rows parsed as
+  // they come: memory grows with the samples, not with the text (the result is the same).
+  std::uintmax_t streamAbove = std::uintmax_t(8) << 20;
+  std::size_t blockBytes = std::size_t(4) << 20;
 };
 
 // How a file was read, for the record and for error hints.

@@ -21,6 +21,7 @@
 
 #include "libanalysis/drum/DrumAnalysis.h"
 #include "libanalysis/drum/DrumCamera.h"
+#include "tools/bench/SyntheticFootage.h"
 
 namespace fs = std::filesystem;
 using namespace powdertwin::drum;
@@ -30,35 +31,12 @@ namespace {
 constexpr int kFrames = 100;
 std::map<std::string, double> gDecodeFps, gAnalyseFps, gGivenFps;
 
-// A bed of 2 mm spheres below an inclined surface, turned a little each frame.
-std::vector<DrumParticle> bed(double surfaceDeg) {
-  std::vector<DrumParticle> p;
-  const double R = 0.027, d = 0.002, t = surfaceDeg * M_PI / 180;
-  for (double y = 0.001; y < 0.012; y += d)
-    for (double z = -R; z <= R; z += d * 0.87)
-      for (double x = -R; x <= R; x += d) {
-        const double xs = x + (std::lround(z / (d * 0.87)) % 2 ? d / 2 : 0);
-        if (std::hypot(xs, z) > R - d / 2) continue;
-        if (-xs * std::sin(t) - z * std::cos(t) < 0) continue;  // above the surface
-        p.push_back({xs, y, z, d / 2});
-      }
-  return p;
-}
-
 fs::path makeVideo(const fs::path& dir, cv::Size size) {
   const fs::path path = dir / ("drum_" + std::to_string(size.width) + "x" + std::to_string(size.height) + ".mp4");
-  DrumCamera cam;
-  cam.image = size;
-  cam.centrePx = {(size.width - 1) / 2.0, (size.height - 1) / 2.0};
-  cam.drumRadiusPx = 0.42 * std::min(size.width, size.height);
-  cam.rimWidthPx = 0.03 * std::min(size.width, size.height);
-  cam.gradient = 0.3;
-  cam.noiseSigma = 4;
-  cam.blurSigmaPx = 0.8;
-  cam.colour = true;
+  const DrumCamera cam = powdertwin::benchfootage::camera(size);
   cv::VideoWriter w(path.string(), cv::CAP_FFMPEG, cv::VideoWriter::fourcc('a', 'v', 'c', '1'), 25.0, size, true);
   if (!w.isOpened()) throw std::runtime_error("cannot write H.264 " + path.string());
-  for (int i = 0; i < kFrames; ++i) w.write(renderDrumFrame(bed(32 + 3 * std::sin(i * 0.7)), cam, i));
+  for (int i = 0; i < kFrames; ++i) w.write(powdertwin::benchfootage::frame(cam, i));
   w.release();
   return path;
 }
