@@ -99,10 +99,13 @@ class ShearCondition : public Condition {
   Simulated simulate(const params::ParameterSet& set, int threads, const std::atomic<bool>* cancel) const override;
 
   const twin::ShearCellSetup& setup() const { return setup_; }
+  // The relative scatter of the export's pre-shears (at least 3 %): a repeat's noise on τ.
+  double relativeScatter() const { return relativeScatter_; }
 
  private:
   std::filesystem::path file_;
   twin::ShearCellSetup setup_;  // sigma_pre and fractions those of the measurement
+  double relativeScatter_ = 0.03;
   shear::ShearSeries measuredSeries_;  // the first locus's part of the series (empty for typed points)
   std::vector<Observation> observations_;
   exchange::Backend backend_;

@@ -5,6 +5,7 @@
 #include "libanalysis/calibration/Condition.h"
 #include "libanalysis/common/InputError.h"
 #include "libanalysis/shear/ShearCurveComparison.h"
+#include "libanalysis/shear/ShearCurveFeatures.h"
 #include "libanalysis/shear/ShearEvaluation.h"
 #include "libanalysis/shear/ShearExportReader.h"
 
@@ -62,6 +63,7 @@ ShearCondition::ShearCondition(std::filesystem::path exportFile, twin::ShearCell
                           self.tauVariance;
     observations_.push_back({"curve_misfit", "shear_curve", 0.0, std::sqrt(repeat), true});
   }
+  relativeScatter_ = relative;
 }
 
 nlohmann::json ShearCondition::simulationSetup() const {
@@ -102,6 +104,11 @@ Simulated ShearCondition::simulate(const params::ParameterSet& set, int threads,
       const shear::ShearCurveComparison c = shear::compareShearCurves(measuredSeries_, r.series);
       out.values.back() = curveMisfit(c);
       out.detail["curve"] = shear::toJson(c);
+      // The curve's shape, for a diagnosis' residual (NaN, written as null, where there is none).
+      const shear::CurveFeaturePair f = shear::curveFeatures(c);
+      out.detail["features"] = {
+          {"preshear_overshoot", {{"measured", f.measured.preshearOvershoot}, {"simulated", f.simulated.preshearOvershoot}}},
+          {"peak_steady_ratio", {{"measured", f.measured.peakSteadyRatio}, {"simulated", f.simulated.peakSteadyRatio}}}};
     } catch (const std::invalid_argument& e) {
       out.detail["curve"] = {{"problem", e.what()}};  // NaN: not available
     }

@@ -35,6 +35,35 @@ std::vector<ResidualFeature> residualOf(const calibration::DrumCondition& c, con
   return out;
 }
 
+// A shear test's residual: τpre and the incipient-flow points (the condition's observations, with
+// their noise), the pre-shear overshoot and the peak/steady ratio of the curves. The shape
+// features' noise: the relative scatter of the pre-shears, on a ratio of two such values.
+std::vector<ResidualFeature> residualOf(const calibration::ShearCondition& c, const calibration::Simulated& sim) {
+  std::vector<ResidualFeature> out;
+  const auto& obs = c.observations();
+  for (std::size_t k = 0; k < obs.size() && k < sim.values.size(); ++k) {
+    if (obs[k].distance) continue;  // the curve's misfit is no feature of its own
+    const double simNoise = k < sim.noise.size() ? sim.noise[k] : 0.0;
+    out.push_back({c.label(), 0.0, obs[k].name, obs[k].measured, sim.values[k],
+                   std::sqrt(obs[k].noise * obs[k].noise + simNoise * simNoise)});
+  }
+  // Both are ratios of two τ's (the overshoot less one): a relative scatter s on each gives the
+  // ratio about sqrt(2) s of itself.
+  const auto shape = [&](const char* name, double offset) {
+    if (!sim.detail.contains("features") || !sim.detail["features"].contains(name)) return;
+    const nlohmann::json& f = sim.detail["features"][name];
+    const auto number = [&](const char* key) {
+      return f.contains(key) && f[key].is_number() ? f[key].get<double>() : std::nan("");
+    };
+    const double m = number("measured"), s = number("simulated");
+    if (!std::isfinite(m) || !std::isfinite(s)) return;
+    out.push_back({c.label(), 0.0, name, m, s, std::sqrt(2.0) * c.relativeScatter() * std::fabs(m + offset)});
+  };
+  shape("preshear_overshoot", 1.0);
+  shape("peak_steady_ratio", 0.0);
+  return out;
+}
+
 // The simulated analyses of a set under every condition (from the cache, simulating what is missing).
 std::vector<std::optional<drum::DrumAnalysis>> analysesOf(const CalibrationProblem& p, const params::ParameterSet& set,
                                                           calibration::SimulationCache& cache, int parallel,
@@ -95,6 +124,13 @@ DiagnosisResult diagnose(const CalibrationProblem& base, const DiagnosisOptions&
       if (dc && r.before[c]) {
         const auto f = residualOf(*dc, *r.before[c]);
         r.residual.insert(r.residual.end(), f.begin(), f.end());
+      }
+      if (const auto* sc = dynamic_cast<const calibration::ShearCondition*>(base.conditions[c].get())) {
+        calibration::Simulated s;
+        if (cache.find(calibration::simulationKey(start, *sc), s)) {
+          const auto f = residualOf(*sc, s);
+          r.residual.insert(r.residual.end(), f.begin(), f.end());
+        }
       }
     }
     bool complete = true;

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "libanalysis/shear/ShearCurveComparison.h"
+#include "libanalysis/shear/ShearCurveFeatures.h"
 #include "libanalysis/shear/SyntheticShearTest.h"
 
 using namespace powdertwin::shear;
@@ -119,4 +120,26 @@ TEST(ShearCurveComparison, PhasesOneSideLacksAreSaid) {
       synthesizeShearTest({locus(4000)}, instrument(), 1), synthesizeShearTest({other}, twinRate(), 2));
   ASSERT_FALSE(off.warnings.empty());
   EXPECT_NE(off.warnings.front().find("differs from the measured"), std::string::npos) << off.warnings.front();
+}
+
+// The shape features a diagnosis reads: a pre-shear that overshoots by 15 % and shears whose
+// steady τ is 80 % of the peak, against a curve without overshoot that flows at 95 % of its peak.
+TEST(ShearCurveFeatures, OvershootAndPeakOverSteadyOfBothCurves) {
+  LocusTruth peaky = locus();
+  peaky.steadyRatio = 0.8;
+  SynthesisOptions measuredOptions = instrument();
+  measuredOptions.preshearOvershoot = 0.15;
+  LocusTruth flat = locus();
+  flat.steadyRatio = 0.95;
+  const ShearSeries measured = synthesizeShearTest({peaky}, measuredOptions, 1);
+  const ShearSeries simulated = synthesizeShearTest({flat}, twinRate(), 2);
+  const CurveFeaturePair f = curveFeatures(compareShearCurves(measured, simulated));
+  // The bump rides on τ's rise towards τpre and is averaged over five samples: what shows of
+  // the 15 % is about a third; without it the measure stays within 2.5 %.
+  EXPECT_GT(f.measured.preshearOvershoot, 0.04);
+  EXPECT_LT(f.simulated.preshearOvershoot, 0.025);
+  EXPECT_GT(f.measured.preshearOvershoot, f.simulated.preshearOvershoot + 0.025);
+  EXPECT_NEAR(f.measured.peakSteadyRatio, 1.0 / 0.8, 0.08);
+  EXPECT_NEAR(f.simulated.peakSteadyRatio, 1.0 / 0.95, 0.05);
+  EXPECT_GT(f.measured.peakSteadyRatio, f.simulated.peakSteadyRatio + 0.1);
 }
