@@ -20,6 +20,8 @@
 #include <thread>
 #include <vector>
 
+#include "tests/tools/CliRun.h"
+
 extern char** environ;
 
 namespace fs = std::filesystem;
@@ -27,12 +29,7 @@ using nlohmann::json;
 
 namespace {
 
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("powdertwin-crash-" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path scratch(const std::string& name) { return powdertwin::clitest::scratchFolder("crash", name); }
 
 std::string readFile(const fs::path& f) {
   std::ifstream in(f, std::ios::binary);

@@ -16,12 +16,7 @@ using powdertwin::clitest::run;
 
 namespace {
 
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("powdertwin-cli-export-" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path scratch(const std::string& name) { return powdertwin::clitest::scratchFolder("cli-export", name); }
 
 fs::path plainSet(const fs::path& dir) {
   const fs::path p = dir / "plain.json";

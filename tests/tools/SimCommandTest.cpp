@@ -16,12 +16,7 @@ using powdertwin::clitest::run;
 
 namespace {
 
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("powdertwin-cli-sim-" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path scratch(const std::string& name) { return powdertwin::clitest::scratchFolder("cli-sim", name); }
 
 // A small drum (104 particles) so each run takes a fraction of a second.
 const std::string kSmall = "--radius 0.012 --length 0.004 --fill 0.4 --settle-seconds 0.04 --quiet";

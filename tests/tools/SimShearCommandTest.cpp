@@ -19,12 +19,7 @@ using powdertwin::clitest::run;
 
 namespace {
 
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("powdertwin-cli-simshear-" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path scratch(const std::string& name) { return powdertwin::clitest::scratchFolder("cli-simshear", name); }
 
 // A small cell on a short protocol (two shear points): about ten seconds.
 const std::string kSmall =
