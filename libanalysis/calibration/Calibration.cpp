@@ -612,10 +612,26 @@ CalibrationResult calibrate(const CalibrationProblem& p, const CalibrationOption
   if (ok >= 2) {
     const Surfaces surfaces = Surfaces::fit(p, result.trials, scale);
     uBest = minimise(surfaces, p, std::vector<double>(n, 0.0), std::vector<double>(n, 1.0), optimum);
-    const std::vector<double> r = surfaces.residuals(p, uBest);
+    std::vector<double> r = surfaces.residuals(p, uBest);
     result.objective = 0.0;
     for (double v : r) result.objective += v * v;
     result.observations = static_cast<int>(r.size());
+    // A simulated candidate better than the surface's promise at its minimum is a measured fact
+    // the surface missed (it averages over a region): the estimate is then that candidate, and
+    // the objective its simulated one, so that a verdict on the noise band (diagnosis) and the
+    // interval's inflation rest on what was simulated.
+    const Trial* bestSimulated = nullptr;
+    for (const auto& t : result.trials)
+      if (!t.failed && std::isfinite(t.objective) && (!bestSimulated || t.objective < bestSimulated->objective))
+        bestSimulated = &t;
+    if (bestSimulated && bestSimulated->objective < result.objective) {
+      uBest = scale.toUnit(bestSimulated->x);
+      r = surfaces.residuals(p, uBest);
+      result.objective = bestSimulated->objective;
+      result.objectiveFrom = "trial";
+      log("the best simulated candidate (trial " + std::to_string(bestSimulated->index + 1) + ", objective " +
+          std::to_string(bestSimulated->objective) + ") beats the surface's minimum: it is the estimate");
+    }
     // Jacobian of the residuals in physical units by central differences on the surface.
     const std::vector<double> xBest = scale.toPhysical(uBest);
     Eigen::MatrixXd J(static_cast<Eigen::Index>(r.size()), static_cast<Eigen::Index>(n));
@@ -670,11 +686,15 @@ CalibrationResult calibrate(const CalibrationProblem& p, const CalibrationOption
                                     "): raising one and " + (result.correlation[a][b] > 0 ? "raising" : "lowering") +
                                     " the other fits equally well; " + separatingMeasurement(p.free[a].name, p.free[b].name, p));
         }
-    // Parts at the optimum, from the surface.
+    // Parts at the optimum: the simulated candidate's, or the surface's.
     result.parts.clear();
-    std::size_t i = 0;
-    for (const auto& c : p.conditions)
-      for (const auto& o : c->observations()) result.parts[o.group] += r[i] * r[i], ++i;
+    if (result.objectiveFrom == "trial") {
+      result.parts = bestSimulated->parts;
+    } else {
+      std::size_t i = 0;
+      for (const auto& c : p.conditions)
+        for (const auto& o : c->observations()) result.parts[o.group] += r[i] * r[i], ++i;
+    }
   } else {
     for (std::size_t k = 0; k < n; ++k) {
       const double v = params::getParameter(p.start, p.free[k].name);
@@ -711,7 +731,7 @@ json toJson(const CalibrationResult& r, const CalibrationProblem& p) {
   j["candidates"] = r.trials.size();
   j["wall_seconds"] = r.wallSeconds;
   j["objective"] = {{"value", r.objective}, {"parts", r.parts}, {"observations", r.observations},
-                    {"start", r.startObjective}};
+                    {"start", r.startObjective}, {"from", r.objectiveFrom}};
   json unc = json::object();
   for (const auto& e : r.estimates)
     unc[e.name] = {{"value", e.value}, {"low", e.low}, {"high", e.high},

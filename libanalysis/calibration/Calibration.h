@@ -99,7 +99,9 @@ struct CalibrationResult {
   int resumed = 0;                          // trials taken from the history
   int resumedSimulations = 0;               // single simulations taken from it (of a batch cut short)
   double wallSeconds = 0.0;
-  double objective = 0.0;                   // the surface's value at the optimum
+  double objective = 0.0;                   // at the optimum: the surface's value, or the
+                                            // simulated one of a candidate that beat it
+  std::string objectiveFrom = "surface";    // "surface" or "trial"
   std::map<std::string, double> parts;
   double startObjective = 0.0;              // of the first (start) candidate
   int observations = 0;
