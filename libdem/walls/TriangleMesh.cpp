@@ -40,7 +40,13 @@ TriangleMesh readAsciiStl(const std::string& path, std::string_view text, double
     } else if (word == "vertex") {
       if (!inFacet) fail(path, col(), "'vertex' outside a facet");
       double x, y, z;
-      if (!(ls >> x >> y >> z)) fail(path, col(), "expected three numbers after 'vertex'");
+      if (!(ls >> x >> y >> z)) {
+        // What stood there instead, so that the user sees "nan" or "1,5" and not only where.
+        std::string rest = line.substr(std::min(line.size(), line.find(word) + word.size()));
+        rest.erase(0, rest.find_first_not_of(" \t"));
+        while (!rest.empty() && (rest.back() == ' ' || rest.back() == '\t' || rest.back() == '\r')) rest.pop_back();
+        fail(path, col(), "expected three numbers after 'vertex', found '" + rest.substr(0, 60) + "'");
+      }
       if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z))
         fail(path, col(), "vertex coordinate is not finite");
       vertices.emplace_back(x * scale, y * scale, z * scale);
