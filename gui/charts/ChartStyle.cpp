@@ -45,6 +45,11 @@ void setTitleWithDetails(QChart& chart, const QString& title, const QStringList&
                                          details.join(QStringLiteral(", ")) + QStringLiteral("</span>"));
 }
 
+namespace {
+void fitLegend(QChart& chart, const QSizeF& size, const QMargins& base);
+bool fitAxisTitles(QChart& chart);
+}  // namespace
+
 void fitToSize(QChart& chart, const QSizeF& size) {
   // The chart's own margins, before any legend rows were added below them.
   if (!chart.property("baseMargins").isValid()) chart.setProperty("baseMargins", QVariant::fromValue(chart.margins()));
@@ -73,6 +78,22 @@ void fitToSize(QChart& chart, const QSizeF& size) {
                    QStringLiteral("<br><span style='font-weight:normal'>") + lines.join(QStringLiteral("<br>")) +
                    QStringLiteral("</span></center>"));
   }
+  fitLegend(chart, size, base);
+  // Lay out now: a chart that is not rebuilt after a resize would keep its old layout until
+  // something else moved it. Then the axis titles, against the plot area that layout gave.
+  const auto layOut = [&chart] {
+    if (QGraphicsLayout* layout = chart.layout()) {
+      layout->invalidate();
+      layout->activate();
+    }
+  };
+  layOut();
+  if (fitAxisTitles(chart)) layOut();
+}
+
+namespace {
+
+void fitLegend(QChart& chart, const QSizeF& size, const QMargins& base) {
   QLegend* legend = chart.legend();
   if (!legend || !legend->isVisible()) return;
   // Rows of entries (marker, gap, label, space to the next), filled left to right.
@@ -107,13 +128,37 @@ void fitToSize(QChart& chart, const QSizeF& size) {
     legend->setGeometry(QRectF(base.left() + 6.0, size.height() - base.bottom() - strip, legendWidth, strip));
     legend->update();
   }
-  // Lay out now: a chart that is not rebuilt after a resize would keep its old layout until
-  // something else moved it.
-  if (QGraphicsLayout* layout = chart.layout()) {
-    layout->invalidate();
-    layout->activate();
-  }
 }
+
+QString shortAxisTitle(const QString& title) {
+  // "Shear stress τ [kPa]" -> "τ [kPa]": from the word before the unit on.
+  const QStringList words = title.split(QLatin1Char(' '), Qt::SkipEmptyParts);
+  for (int k = 1; k < words.size(); ++k)
+    if (words[k].startsWith(QLatin1Char('[')) || words[k].startsWith(QLatin1Char('(')))
+      return QStringList(words.mid(k - 1)).join(QLatin1Char(' '));
+  return title;
+}
+
+bool fitAxisTitles(QChart& chart) {
+  const QRectF plot = chart.plotArea();
+  if (plot.isEmpty()) return false;
+  bool changed = false;
+  for (QAbstractAxis* axis : chart.axes()) {
+    if (!axis->isTitleVisible() || axis->titleText().isEmpty()) continue;
+    // The full title is kept on the axis; a short one stands in while the full one does not fit.
+    if (!axis->property("fullTitle").isValid()) axis->setProperty("fullTitle", axis->titleText());
+    const QString full = axis->property("fullTitle").toString();
+    const double room = axis->orientation() == Qt::Vertical ? plot.height() : plot.width();
+    const QString wanted = QFontMetricsF(axis->titleFont()).horizontalAdvance(full) + 8.0 > room ? shortAxisTitle(full) : full;
+    if (wanted != axis->titleText()) {
+      axis->setTitleText(wanted);
+      changed = true;
+    }
+  }
+  return changed;
+}
+
+}  // namespace
 
 QValueAxis* addValueAxis(QChart& chart, Qt::Alignment side, const QString& title) {
   auto* axis = new QValueAxis;

@@ -23,8 +23,9 @@ void styleChart(QChart& chart, const QString& title);
 void setTitleWithDetails(QChart& chart, const QString& title, const QStringList& details);
 
 // Lays the chart's text out for its size on screen or in an export: the title's details wrapped
-// into as many lines as they need, and the legend's entries into as many rows below the plot,
-// so that no label is cut short.
+// into as many lines as they need, the legend's entries into as many rows below the plot, and an
+// axis title that is longer than its axis shortened to its symbol and unit ("τ [kPa]"), so that
+// no label is cut short.
 void fitToSize(QChart& chart, const QSizeF& size);
 
 // A value axis with its title ("Time [s]") and a light grid, attached to chart and series.

@@ -9,6 +9,7 @@
 #include <QLegendMarker>
 #include <QRegularExpression>
 #include <QTextDocument>
+#include <QValueAxis>
 
 #include <memory>
 
@@ -17,6 +18,7 @@
 #include "gui/app/ChartPanel.h"
 #include "gui/app/MainWindow.h"
 #include "gui/app/ShearView.h"
+#include "gui/charts/ChartStyle.h"
 
 namespace powdertwin::gui {
 namespace {
@@ -78,6 +80,22 @@ TEST(ChartText, TitlesAndLegendsFitAtTheDefaultWindowSize) {
   }
   EXPECT_GE(checked, 2);
   saveScreenshot(*window, "chart_text_default_size");
+}
+
+TEST(ChartText, AnAxisTitleLongerThanItsAxisShowsItsSymbolAndUnit) {
+  app();
+  QChart chart;
+  chart.legend()->hide();
+  charts::styleChart(chart, "Yield locus");
+  auto* x = charts::addValueAxis(chart, Qt::AlignBottom, "Normal stress σ [kPa]");
+  auto* y = charts::addValueAxis(chart, Qt::AlignLeft, "Shear stress τ [kPa]");
+  chart.resize(QSizeF(600, 170));  // a short plot: the y axis is shorter than its title
+  charts::fitToSize(chart, QSizeF(600, 170));
+  EXPECT_EQ(y->titleText(), "τ [kPa]");
+  EXPECT_EQ(x->titleText(), "Normal stress σ [kPa]");  // it fits along the wide x axis
+  chart.resize(QSizeF(600, 600));
+  charts::fitToSize(chart, QSizeF(600, 600));
+  EXPECT_EQ(y->titleText(), "Shear stress τ [kPa]");  // back in full once there is room
 }
 
 }  // namespace
