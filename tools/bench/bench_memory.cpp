@@ -4,6 +4,9 @@
 // with its wall time. Target: under 200 MB for either.
 //
 //   bench_memory [--shear-mb 200] [--video-minutes 10] [--keep DIR] [--skip-shear] [--skip-video]
+// --keep DIR keeps the inputs there, and takes them from there when they are present already.
+#include <fcntl.h>
+#include <spawn.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -23,6 +26,8 @@
 #include "libanalysis/shear/SyntheticShearTest.h"
 #include "tools/bench/SyntheticFootage.h"
 
+extern char** environ;
+
 namespace fs = std::filesystem;
 using namespace powdertwin;
 
@@ -34,23 +39,23 @@ struct Peak {
   int status = -1;
 };
 
-// Runs the program with these arguments, its output discarded; peak RSS and wall time.
+// Runs the program with these arguments, its output discarded; peak RSS and wall time. Spawned
+// (not forked): a forked child would count this process's pages in its peak until it execs.
 Peak measure(const fs::path& program, const std::vector<std::string>& args) {
   std::vector<char*> argv{const_cast<char*>(program.c_str())};
   for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
-  std::fflush(stdout);  // or the child's freopen would print what is buffered a second time
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
   const auto t0 = std::chrono::steady_clock::now();
-  const pid_t pid = fork();
-  if (pid == 0) {
-    std::freopen("/dev/null", "w", stdout);
-    execv(program.c_str(), argv.data());
-    _exit(127);
-  }
+  pid_t pid = -1;
+  Peak p;
+  if (posix_spawn(&pid, program.c_str(), &actions, nullptr, argv.data(), environ) != 0) return p;
+  posix_spawn_file_actions_destroy(&actions);
   int status = 0;
   rusage usage{};
   wait4(pid, &status, 0, &usage);
-  Peak p;
   p.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   p.megabytes = static_cast<double>(usage.ru_maxrss) / 1024.0;  // kilobytes on Linux
   p.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -127,11 +132,11 @@ int main(int argc, char** argv) {
   const fs::path dir = keep.empty() ? fs::temp_directory_path() / ("powdertwin-bench-memory-" + std::to_string(getpid())) : keep;
   fs::create_directories(dir);
   if (shear) {
-    const fs::path f = makeShearExport(dir, shearMb);
+    const fs::path f = !keep.empty() && fs::exists(dir / "large_export.txt") ? dir / "large_export.txt" : makeShearExport(dir, shearMb);
     report("powdertwin shear analyze (export)", measure(program, {"shear", "analyze", f.string(), "--json"}));
   }
   if (video) {
-    const fs::path f = makeVideo(dir, videoMinutes);
+    const fs::path f = !keep.empty() && fs::exists(dir / "long_1080p.mp4") ? dir / "long_1080p.mp4" : makeVideo(dir, videoMinutes);
     report("powdertwin drum analyze (video)", measure(program, {"drum", "analyze", f.string(), "--json"}));
   }
   if (keep.empty()) fs::remove_all(dir);
