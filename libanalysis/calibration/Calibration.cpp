@@ -285,7 +285,8 @@ std::vector<double> storedNumbers(const json& j) {
   return v;
 }
 
-// Appended JSON lines: a header, then one line per trial.
+// Appended JSON lines: a header, then a line per simulation as it finishes and a line per trial
+// once its batch is complete.
 class History {
  public:
   History(const std::filesystem::path& file, const json& header) : file_(file) {

@@ -17,6 +17,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -39,8 +40,10 @@ struct Peak {
   int status = -1;
 };
 
-// Runs the program with these arguments, its output discarded; peak RSS and wall time. Spawned
-// (not forked): a forked child would count this process's pages in its peak until it execs.
+// Runs the program with these arguments, its output discarded; peak RSS and wall time. The
+// kernel counts in a child's peak what it held before its exec (a forked copy of this process,
+// or this process's own peak for a spawned one), so this process never grows: the inputs are
+// made in children of their own (makeApart).
 Peak measure(const fs::path& program, const std::vector<std::string>& args) {
   std::vector<char*> argv{const_cast<char*>(program.c_str())};
   for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
@@ -60,6 +63,26 @@ Peak measure(const fs::path& program, const std::vector<std::string>& args) {
   p.megabytes = static_cast<double>(usage.ru_maxrss) / 1024.0;  // kilobytes on Linux
   p.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return p;
+}
+
+// Runs make() in a child process, so that its memory never becomes this process's peak.
+void makeApart(const std::function<void()>& make) {
+  std::fflush(stdout);
+  const pid_t pid = fork();
+  if (pid == 0) {
+    try {
+      make();
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "%s\n", e.what());
+      std::fflush(stdout);
+      _exit(1);
+    }
+    std::fflush(stdout);
+    _exit(0);
+  }
+  int status = 0;
+  waitpid(pid, &status, 0);
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) throw std::runtime_error("making the input failed");
 }
 
 // A long flow-function series, sampled at 100 Hz: loci of four shear points at 3 to 10 kPa in
@@ -132,11 +155,13 @@ int main(int argc, char** argv) {
   const fs::path dir = keep.empty() ? fs::temp_directory_path() / ("powdertwin-bench-memory-" + std::to_string(getpid())) : keep;
   fs::create_directories(dir);
   if (shear) {
-    const fs::path f = !keep.empty() && fs::exists(dir / "large_export.txt") ? dir / "large_export.txt" : makeShearExport(dir, shearMb);
+    const fs::path f = dir / "large_export.txt";
+    if (keep.empty() || !fs::exists(f)) makeApart([&] { makeShearExport(dir, shearMb); });
     report("powdertwin shear analyze (export)", measure(program, {"shear", "analyze", f.string(), "--json"}));
   }
   if (video) {
-    const fs::path f = !keep.empty() && fs::exists(dir / "long_1080p.mp4") ? dir / "long_1080p.mp4" : makeVideo(dir, videoMinutes);
+    const fs::path f = dir / "long_1080p.mp4";
+    if (keep.empty() || !fs::exists(f)) makeApart([&] { makeVideo(dir, videoMinutes); });
     report("powdertwin drum analyze (video)", measure(program, {"drum", "analyze", f.string(), "--json"}));
   }
   if (keep.empty()) fs::remove_all(dir);
