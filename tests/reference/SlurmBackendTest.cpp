@@ -164,7 +164,8 @@ TEST_F(SlurmBackend, CalibrationSubmitsItsCandidatesAndACancelCancelsThem) {
   std::size_t folders = 0;
   for (const auto& e : fs::directory_iterator(dir / "runs")) folders += fs::exists(e.path() / "job.sh");
   EXPECT_EQ(folders, 4u) << "one SLURM job per candidate";
-  EXPECT_EQ(lines(dir / "out" / "history.jsonl"), 5u) << "the header and a trial per candidate, as usual";
+  // The header, then per candidate its simulation (kept as it finishes) and its trial, as usual.
+  EXPECT_EQ(lines(dir / "out" / "history.jsonl"), 9u) << "the header, a simulation and a trial per candidate";
   EXPECT_TRUE(fs::exists(dir / "out" / "calibrated.json"));
 
   // Ctrl-C after 6 s, with two candidates of 5 s of rotation each in the queue: the jobs go.
