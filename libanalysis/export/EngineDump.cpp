@@ -59,7 +59,10 @@ std::size_t parse(std::istream& in, const std::string& source, const std::functi
       r.fail(r.line(), "expected \"ITEM: TIMESTEP\" at the start of a snapshot, found \"" + line.substr(0, 40) + "\"");
     double step = 0;
     std::string s = r.need("the time step");
-    if (!number(s, step)) r.fail(r.line(), "the time step is not a number: \"" + s + "\"");
+    // A step count beyond what 64 bits hold (or a fraction) is no engine's: converting it would be
+    // undefined behaviour (found by fuzzing).
+    if (!number(s, step) || step < 0 || step >= 9.2e18 || step != std::floor(step))
+      r.fail(r.line(), "the time step is not a step count: \"" + s + "\"");
     snap.step = static_cast<std::int64_t>(step);
     if (r.need("ITEM: NUMBER OF ATOMS").rfind("ITEM: NUMBER OF ATOMS", 0) != 0)
       r.fail(r.line(), "expected \"ITEM: NUMBER OF ATOMS\"");

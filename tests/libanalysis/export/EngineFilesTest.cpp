@@ -111,3 +111,16 @@ TEST(EngineFiles, AColumnNamedTwiceIsRefused) {
     EXPECT_EQ(e.line(), 1u);
   }
 }
+
+TEST(EngineFiles, AStepCountBeyondSixtyFourBitsIsRefused) {
+  // Found by fuzzing: converting 2.3e20 to a 64-bit step was undefined behaviour.
+  try {
+    exchange::parseEngineDump("ITEM: TIMESTEP\n233333333333333333133\nITEM: NUMBER OF ATOMS\n0\n", "huge.dump",
+                              [](const exchange::DumpSnapshot&) {});
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 2u);
+    EXPECT_NE(e.problem().find("the time step is not a step count: \"233333333333333333133\""), std::string::npos)
+        << e.what();
+  }
+}
