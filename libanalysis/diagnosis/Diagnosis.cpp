@@ -112,12 +112,13 @@ DiagnosisResult diagnose(const CalibrationProblem& base, const DiagnosisOptions&
   r.before = analysesOf(base, start, cache, parallel, options.cancel, r.simulations);
   if (cancelled()) return r.cancelled = true, r;
   {
+    // The starting model's simulation per condition, looked up once (empty where it is missing).
+    std::vector<calibration::Simulated> simulated(base.conditions.size());
     std::vector<std::vector<double>> values, noise;
-    for (const auto& c : base.conditions) {
-      calibration::Simulated s;
-      cache.find(calibration::simulationKey(start, *c), s);
-      values.push_back(s.values);
-      noise.push_back(s.noise);
+    for (std::size_t c = 0; c < base.conditions.size(); ++c) {
+      cache.find(calibration::simulationKey(start, *base.conditions[c]), simulated[c]);
+      values.push_back(simulated[c].values);
+      noise.push_back(simulated[c].noise);
     }
     for (std::size_t c = 0; c < base.conditions.size(); ++c) {
       const auto* dc = dynamic_cast<const calibration::DrumCondition*>(base.conditions[c].get());
@@ -126,11 +127,8 @@ DiagnosisResult diagnose(const CalibrationProblem& base, const DiagnosisOptions&
         r.residual.insert(r.residual.end(), f.begin(), f.end());
       }
       if (const auto* sc = dynamic_cast<const calibration::ShearCondition*>(base.conditions[c].get())) {
-        calibration::Simulated s;
-        if (cache.find(calibration::simulationKey(start, *sc), s)) {
-          const auto f = residualOf(*sc, s);
-          r.residual.insert(r.residual.end(), f.begin(), f.end());
-        }
+        const auto f = residualOf(*sc, simulated[c]);
+        r.residual.insert(r.residual.end(), f.begin(), f.end());
       }
     }
     bool complete = true;
