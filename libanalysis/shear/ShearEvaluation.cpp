@@ -18,19 +18,24 @@ std::vector<EvaluatedLocus> evaluateShearExport(const ShearExport& ex, const Seg
   } catch (const std::invalid_argument& e) {
     throw InputError(ex.file, std::string("cannot segment the shear test: ") + e.what());
   }
+  return evaluateShearPoints(loci, ex.file, ex.metadata, evaluation);
+}
+
+std::vector<EvaluatedLocus> evaluateShearPoints(const std::vector<ShearPoints>& loci, const std::string& file,
+                                                const ShearMetadata& metadata, const EvaluationOptions& evaluation) {
   std::vector<EvaluatedLocus> out;
   for (std::size_t i = 0; i < loci.size(); ++i) {
     EvaluatedLocus l;
-    l.source = ex.file;
-    l.sample = ex.metadata.sample;
+    l.source = file;
+    l.sample = metadata.sample;
     l.index = i;
     try {
       l.result = evaluateLocus(loci[i], evaluation);
     } catch (const std::exception& e) {
-      throw InputError(ex.file, "locus " + std::to_string(i + 1) + ": " + e.what());
+      throw InputError(file, "locus " + std::to_string(i + 1) + ": " + e.what());
     }
     const double measured = loci[i].preshear.sigma;
-    const auto declared = ex.metadata.preshearNormalStress;
+    const auto declared = metadata.preshearNormalStress;
     l.nominalPreshear = declared && loci.size() == 1 && std::abs(*declared - measured) < 0.1 * *declared
                             ? *declared
                             : std::round(measured / 100.0) * 100.0;

@@ -26,6 +26,11 @@ struct EvaluatedLocus {
 std::vector<EvaluatedLocus> evaluateShearExport(const ShearExport& exported, const SegmentationOptions& options = {},
                                                 const EvaluationOptions& evaluation = {});
 
+// The loci of a file (segmented or typed) evaluated, numbered in order; the declared pre-shear
+// stress names a file's only locus. Problems throw InputError naming the file and the locus.
+std::vector<EvaluatedLocus> evaluateShearPoints(const std::vector<ShearPoints>& loci, const std::string& file,
+                                                const ShearMetadata& metadata, const EvaluationOptions& evaluation = {});
+
 // A series that came from no file (a twin's, an engine's run) evaluated as an export named
 // `name` would be: the same segmentation and evaluation, the same InputError.
 std::vector<EvaluatedLocus> evaluateShearSeries(const ShearSeries& series, const std::string& name,

@@ -399,7 +399,8 @@ Layout layoutOf(const std::vector<TextLine>& nonEmpty, bool headComplete, ShearE
 // Turns the data rows into the series or the points, one row at a time.
 class RowReader {
  public:
-  RowReader(const Layout& layout, ShearExport& out, const std::string& file) : L_(layout), out_(out), file_(file) {}
+  RowReader(const Layout& layout, ShearExport& out, const std::string& file, const SeriesDrain& drain)
+      : L_(layout), out_(out), file_(file), drain_(drain), nextDrain_(drain.batch) {}
 
   // A non-empty line after the header; `blankBefore`: a blank line came since the last one.
   void take(const TextLine& line, bool blankBefore) {
@@ -439,6 +440,11 @@ class RowReader {
       s.shearStress.push_back(valueOf(used[2], lineNo));
       if (used.size() > 3) s.lidHeight.push_back(valueOf(used[3], lineNo));
       if (L_.phase) s.phase.push_back(L_.phase->index < row_.size() ? parsePhase(row_[L_.phase->index].text) : ShearPhase::Unknown);
+      ++samples_;
+      if (drain_.batch && s.size() >= nextDrain_) {
+        drain_.take(s);
+        nextDrain_ = s.size() + drain_.batch;
+      }
     } else {
       const StressPoint pre{valueOf(used[0], lineNo), valueOf(used[1], lineNo)};
       ShearToFailure f;
@@ -479,9 +485,9 @@ class RowReader {
     if (inTrailer_) out_.metadata.other["trailer (line " + std::to_string(trailerLine_) + ")"] = trailer_;
     if (out_.kind == ShearExport::Kind::EvaluatedPoints) {
       for (auto& l : out_.loci) l.preshear = meanOf(l.preshears);
-    } else if (out_.series.size() < 3) {
+    } else if (samples_ < 3) {
       throw InputError(file_, lastLine, 1,
-                       "only " + std::to_string(out_.series.size()) + " data row(s): a shear test needs a time series");
+                       "only " + std::to_string(samples_) + " data row(s): a shear test needs a time series");
     }
   }
 
@@ -495,6 +501,9 @@ class RowReader {
   const Layout& L_;
   ShearExport& out_;
   const std::string& file_;
+  const SeriesDrain& drain_;
+  std::size_t nextDrain_ = 0;  // the series' size at which the drain is called next
+  std::size_t samples_ = 0;    // every sample read, those drained included
   std::vector<Field> row_;  // reused: a row allocates nothing once the fields have grown
   std::size_t previousLine_ = 0;
   bool blankSinceRow_ = false;
@@ -508,8 +517,8 @@ class RowReader {
 // known, every line after it goes straight to the rows.
 class TableReader {
  public:
-  TableReader(const std::string& file, const ReadOptions& options, ShearExport& out)
-      : file_(file), options_(options), out_(out) {}
+  TableReader(const std::string& file, const ReadOptions& options, ShearExport& out, const SeriesDrain& drain)
+      : file_(file), options_(options), out_(out), drain_(drain) {}
 
   void line(const TextLine& l) {
     const bool isBlank = text::trim(l.text).empty();
@@ -544,7 +553,7 @@ class TableReader {
   void startRows(bool headComplete) {
     for (std::size_t i = 0; i < head_.size(); ++i) head_[i].text = headText_[i];
     layout_ = layoutOf(head_, headComplete, out_, file_, options_);
-    rows_.emplace(layout_, out_, file_);
+    rows_.emplace(layout_, out_, file_, drain_);
     for (std::size_t i = layout_.firstData; i < head_.size(); ++i) {
       if (blankBefore_[i]) rows_->blank();
       rows_->take(head_[i], false);
@@ -556,6 +565,7 @@ class TableReader {
   const std::string& file_;
   const ReadOptions& options_;
   ShearExport& out_;
+  const SeriesDrain& drain_;
   std::deque<std::string> headText_;  // stable storage for the head's views
   std::vector<TextLine> head_;
   std::vector<bool> blankBefore_;
@@ -669,24 +679,25 @@ FileText scanFile(const std::filesystem::path& path, const std::string& file, st
 
 }  // namespace
 
-ShearExport parseShearExport(std::string_view bytes, const std::string& file, const ReadOptions& options) {
+ShearExport parseShearExport(std::string_view bytes, const std::string& file, const ReadOptions& options,
+                             const SeriesDrain& drain) {
   ShearExport out;
   out.file = file;
   const text::DecodedText decoded = text::decodeText(bytes, file);
   out.dialect.encoding = text::encodingName(decoded.encoding);
   out.dialect.lineEnding = text::dominantLineEnding(decoded.utf8);
-  TableReader reader(file, options, out);
+  TableReader reader(file, options, out, drain);
   std::size_t number = 1;
   feedLines(decoded.utf8, number, reader);
   reader.finish();
   return out;
 }
 
-ShearExport readShearExport(const std::filesystem::path& path, const ReadOptions& options) {
+ShearExport readShearExport(const std::filesystem::path& path, const ReadOptions& options, const SeriesDrain& drain) {
   std::error_code ec;
   const auto size = std::filesystem::file_size(path, ec);
   if (ec || size <= options.streamAbove || options.blockBytes == 0)
-    return parseShearExport(text::readFileBytes(path), path.string(), options);
+    return parseShearExport(text::readFileBytes(path), path.string(), options, drain);
   // A large export: scanned once for its encoding, then decoded and parsed block by block.
   const std::string file = path.string();
   const std::size_t blockBytes = options.blockBytes;
@@ -695,7 +706,7 @@ ShearExport readShearExport(const std::filesystem::path& path, const ReadOptions
   out.file = file;
   out.dialect.encoding = text::encodingName(ft.encoding);
   out.dialect.lineEnding = ft.lineEnding;
-  TableReader reader(file, options, out);
+  TableReader reader(file, options, out, drain);
   LineBlocks blocks(path, blockBytes);
   std::string b, utf8;
   std::size_t number = 1;

@@ -7,6 +7,7 @@
 // Any problem throws powdertwin::InputError with file, line, column and what was expected.
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -48,9 +49,20 @@ struct ShearExport {
   ExportDialect dialect;
 };
 
-ShearExport readShearExport(const std::filesystem::path& path, const ReadOptions& options = {});
+// Takes over the samples of a long series while it is read, so that they need not all be held at
+// once: each time `batch` more samples have come, `take` is given the series and may erase any
+// leading part of it (of every column alike, never the last sample). What is left at the end is
+// the returned export's series; its dialect still counts every row read.
+struct SeriesDrain {
+  std::size_t batch = 0;  // 0: never called
+  std::function<void(ShearSeries&)> take;
+};
+
+ShearExport readShearExport(const std::filesystem::path& path, const ReadOptions& options = {},
+                            const SeriesDrain& drain = {});
 
 // The same from bytes in memory; `file` names the source in errors.
-ShearExport parseShearExport(std::string_view bytes, const std::string& file, const ReadOptions& options = {});
+ShearExport parseShearExport(std::string_view bytes, const std::string& file, const ReadOptions& options = {},
+                             const SeriesDrain& drain = {});
 
 }  // namespace powdertwin::shear

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <utility>
 
 namespace powdertwin::shear {
 
@@ -247,7 +248,7 @@ double whiteNoiseLevel(const std::vector<double>& x) {
   std::vector<double> d;
   d.reserve(x.size());
   for (std::size_t i = 1; i + 1 < x.size(); ++i) d.push_back(std::abs(x[i + 1] - 2 * x[i] + x[i - 1]));
-  return 1.4826 * median(d) / std::sqrt(6.0);
+  return 1.4826 * median(std::move(d)) / std::sqrt(6.0);  // moved: a long series is not copied twice
 }
 
 double segmentationTimeScale(const ShearSeries& s) {
@@ -311,7 +312,7 @@ std::vector<PhaseSpan> spansOf(const Prepared& p) {
     if (pl.phaseEnd - pl.phaseBegin < 3) continue;
     const auto [a, e] = activeSpan(s.shearStress, pl.phaseBegin, pl.phaseEnd);
     if (e - a < 3) continue;  // never sheared (e.g. the lid resting before the test starts)
-    PhaseSpan span{pl.phase, a, e, a, pl.level};
+    PhaseSpan span{pl.phase, a, e, a, pl.level, pl.phaseBegin, pl.phaseEnd};
     if (pl.phase == ShearPhase::ShearToFailure)
       for (std::size_t i = a; i < e; ++i)
         if (p.view.tau[i] > p.view.tau[span.peak]) span.peak = i;

@@ -60,6 +60,9 @@ struct PhaseSpan {
   std::size_t begin = 0, end = 0;          // samples [begin, end)
   std::size_t peak = 0;                    // shears: the peak of τ averaged over the peak window; pre-shears: begin
   double sigma = 0.0;                      // Pa, the phase's normal-stress level
+  // The phase with its share of the load changes around it (each split where σ passes halfway
+  // between the two levels, or where the labels change): [phaseBegin, phaseEnd) ⊇ [begin, end).
+  std::size_t phaseBegin = 0, phaseEnd = 0;
 };
 
 // The sheared phases of a series in order, as segmentShearSeries finds them (same options, same

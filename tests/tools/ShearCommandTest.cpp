@@ -9,6 +9,7 @@
 #include <utility>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <unistd.h>
 
 #include "libanalysis/shear/ShearExportWriter.h"
 #include "libanalysis/shear/SyntheticShearTest.h"
@@ -17,6 +18,11 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// Per process: ctest runs these tests side by side, each in a process of its own.
+fs::path stderrFile() {
+  return fs::temp_directory_path() / ("powdertwin_shear_cli_" + std::to_string(::getpid()) + "_stderr.txt");
+}
+
 struct CliRun {
   int code = -1;
   std::string out;
@@ -24,7 +30,7 @@ struct CliRun {
 
 // Runs the CLI with stdout captured (stderr to a file beside it).
 CliRun runCli(const std::string& args) {
-  const fs::path err = fs::temp_directory_path() / "powdertwin_shear_cli_stderr.txt";
+  const fs::path err = stderrFile();
   const std::string cmd = std::string("QT_QPA_PLATFORM=offscreen '") + POWDERTWIN_CLI + "' " + args + " 2>'" + err.string() + "'";
   CliRun r;
   FILE* p = popen(cmd.c_str(), "r");
@@ -40,7 +46,7 @@ CliRun runCli(const std::string& args) {
 std::string data(const std::string& name) { return std::string("'") + POWDERTWIN_SOURCE_DIR + "/data/shear/" + name + "'"; }
 
 fs::path scratch(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / "powdertwin_shear_cli";
+  const fs::path d = fs::temp_directory_path() / ("powdertwin_shear_cli_" + std::to_string(::getpid()));
   fs::create_directories(d);
   return d / name;
 }
@@ -204,7 +210,7 @@ TEST(ShearCommand, AFileOfNoBreakSpacesIsBadInputNotACrash) {
     const CliRun r = runCli("shear analyze '" + file.string() + "'");
     EXPECT_EQ(r.code, 2) << name;
     EXPECT_TRUE(r.out.empty()) << r.out;
-    std::ifstream err(fs::temp_directory_path() / "powdertwin_shear_cli_stderr.txt");
+    std::ifstream err(stderrFile());
     const std::string message((std::istreambuf_iterator<char>(err)), std::istreambuf_iterator<char>());
     EXPECT_NE(message.find(name), std::string::npos) << message;
     EXPECT_NE(message.find("white space"), std::string::npos) << message;
@@ -270,7 +276,7 @@ TEST(ShearCommand, CompareGivesTheR2OfTheWholeCurvesAndAnOverlay) {
   // Typed points hold no curve.
   const CliRun typed = runCli("shear compare " + data("nmc622-old_04kPa_typed-points.txt") + " '" + simulated.string() + "'");
   EXPECT_EQ(typed.code, 2);
-  std::ifstream err(fs::temp_directory_path() / "powdertwin_shear_cli_stderr.txt");
+  std::ifstream err(stderrFile());
   const std::string message((std::istreambuf_iterator<char>(err)), std::istreambuf_iterator<char>());
   EXPECT_NE(message.find("typed-points.txt"), std::string::npos) << message;
   EXPECT_NE(message.find("not a time series"), std::string::npos) << message;

@@ -20,6 +20,7 @@
 #include "libanalysis/shear/ShearCurveComparison.h"
 #include "libanalysis/shear/ShearEvaluation.h"
 #include "libanalysis/shear/ShearExportReader.h"
+#include "libanalysis/shear/ShearFileEvaluation.h"
 #include "libdem/io/AtomicFile.h"
 #include "powdertwin/Version.h"
 #include "tools/powdertwin/Commands.h"
@@ -397,12 +398,11 @@ void runAnalyze(const AnalyzeFlags& f) {
   std::vector<InputError> errors;
   for (const auto& file : files) {
     try {
-      ShearExport ex = readShearExport(file, options);
-      auto loci = evaluateShearExport(ex, {}, evaluation);
-      // Only the dialect and metadata are reported; drop the series.
-      ex.series = ShearSeries{};
-      a.exports.push_back(std::move(ex));
-      a.loci.insert(a.loci.end(), loci.begin(), loci.end());
+      // Only the dialect, the metadata and the loci are reported: a long series is evaluated
+      // part by part as it is read and never held whole.
+      ShearFileEvaluation evaluated = evaluateShearFile(file, options, {}, evaluation);
+      a.exports.push_back(std::move(evaluated.exported));
+      a.loci.insert(a.loci.end(), evaluated.loci.begin(), evaluated.loci.end());
     } catch (const InputError& e) {
       errors.push_back(e);
     }
