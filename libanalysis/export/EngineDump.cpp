@@ -48,6 +48,10 @@ bool number(const std::string& token, double& out) {
   return ec == std::errc() && p == e && std::isfinite(out);
 }
 
+// A whole number from lo to hi. A value outside what the integer it becomes can hold is no
+// engine's, and converting it would be undefined behaviour (fuzzing found the step, then the type).
+bool wholeIn(double v, double lo, double hi) { return v >= lo && v <= hi && v == std::floor(v); }
+
 std::size_t parse(std::istream& in, const std::string& source, const std::function<void(const DumpSnapshot&)>& on) {
   LineReader r(in, source);
   std::size_t count = 0;
@@ -59,16 +63,14 @@ std::size_t parse(std::istream& in, const std::string& source, const std::functi
       r.fail(r.line(), "expected \"ITEM: TIMESTEP\" at the start of a snapshot, found \"" + line.substr(0, 40) + "\"");
     double step = 0;
     std::string s = r.need("the time step");
-    // A step count beyond what 64 bits hold (or a fraction) is no engine's: converting it would be
-    // undefined behaviour (found by fuzzing).
-    if (!number(s, step) || step < 0 || step >= 9.2e18 || step != std::floor(step))
+    if (!number(s, step) || !wholeIn(step, 0, 9.2e18))
       r.fail(r.line(), "the time step is not a step count: \"" + s + "\"");
     snap.step = static_cast<std::int64_t>(step);
     if (r.need("ITEM: NUMBER OF ATOMS").rfind("ITEM: NUMBER OF ATOMS", 0) != 0)
       r.fail(r.line(), "expected \"ITEM: NUMBER OF ATOMS\"");
     s = r.need("the atom count");
     double n = 0;
-    if (!number(s, n) || n < 0 || n > 2e9 || n != std::floor(n)) r.fail(r.line(), "the atom count is not a count: \"" + s + "\"");
+    if (!number(s, n) || !wholeIn(n, 0, 2e9)) r.fail(r.line(), "the atom count is not a count: \"" + s + "\"");
     if (r.need("ITEM: BOX BOUNDS").rfind("ITEM: BOX BOUNDS", 0) != 0) r.fail(r.line(), "expected \"ITEM: BOX BOUNDS\"");
     for (int d = 0; d < 3; ++d) {
       std::istringstream bs(r.need("a box bounds line"));
@@ -105,6 +107,10 @@ std::size_t parse(std::istream& in, const std::string& source, const std::functi
         if (!number(token, v[c])) r.fail(r.line(), "column " + std::to_string(c + 1) + " is not a number: \"" + token + "\"");
       }
       DumpAtom& a = snap.atoms[i];
+      if (cid >= 0 && !wholeIn(v[static_cast<std::size_t>(cid)], 0, 9.2e18))
+        r.fail(r.line(), "the atom id (column " + std::to_string(cid + 1) + ") is not a whole number from 0 to 9.2e18");
+      if (ctype >= 0 && !wholeIn(v[static_cast<std::size_t>(ctype)], 1, 2147483647.0))
+        r.fail(r.line(), "the atom type (column " + std::to_string(ctype + 1) + ") is not a whole number from 1 to 2147483647");
       a.id = cid >= 0 ? static_cast<std::int64_t>(v[static_cast<std::size_t>(cid)]) : static_cast<std::int64_t>(i + 1);
       a.type = ctype >= 0 ? static_cast<int>(v[static_cast<std::size_t>(ctype)]) : 1;
       a.x = v[static_cast<std::size_t>(cx)];

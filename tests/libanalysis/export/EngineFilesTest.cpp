@@ -124,3 +124,28 @@ TEST(EngineFiles, AStepCountBeyondSixtyFourBitsIsRefused) {
         << e.what();
   }
 }
+
+TEST(EngineFiles, AnAtomTypeOrIdThatIsNoWholeNumberIsRefused) {
+  // Found by fuzzing: a type of 1.2e11 was converted to an int, undefined behaviour.
+  const std::string head =
+      "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n1\nITEM: BOX BOUNDS ff ff ff\n-1 1\n-1 1\n-1 1\n"
+      "ITEM: ATOMS id type x y z radius\n";
+  const std::pair<std::string, std::string> cases[] = {
+      {"1 119312000000 0 0 0 0.001", "the atom type (column 2) is not a whole number from 1 to 2147483647"},
+      {"1 1.5 0 0 0 0.001", "the atom type (column 2) is not a whole number"},
+      {"1 0 0 0 0 0.001", "the atom type (column 2) is not a whole number"},
+      {"3e19 1 0 0 0 0.001", "the atom id (column 1) is not a whole number from 0 to 9.2e18"},
+      {"nan 1 0 0 0 0.001", "column 1 is not a number: \"nan\""},
+  };
+  for (const auto& [row, message] : cases) {
+    SCOPED_TRACE(row);
+    try {
+      exchange::parseEngineDump(head + row + "\n", "bad.dump", [](const exchange::DumpSnapshot&) {});
+      FAIL() << "accepted";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.file(), "bad.dump");
+      EXPECT_EQ(e.line(), 10u);
+      EXPECT_NE(e.problem().find(message), std::string::npos) << e.what();
+    }
+  }
+}
