@@ -1,8 +1,9 @@
 #include "libanalysis/export/EngineDump.h"
 
+#include <algorithm>
 #include <charconv>
-#include <cstdio>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <istream>
 #include <map>
@@ -96,9 +97,13 @@ std::size_t parse(std::istream& in, const std::string& source, const std::functi
     snap.hasVelocity = cvx >= 0 && cvy >= 0 && cvz >= 0;
     snap.hasAngularVelocity = cwx >= 0 && cwy >= 0 && cwz >= 0;
     const std::size_t columns = col.size();
-    snap.atoms.assign(static_cast<std::size_t>(n), DumpAtom{});
+    // The count is the file's claim: memory follows the atom lines that are there (a truncated or
+    // damaged count of 8e8 asked for 64 GB at once; found by fuzzing).
+    const auto atoms = static_cast<std::size_t>(n);
+    snap.atoms.clear();
+    snap.atoms.reserve(std::min<std::size_t>(atoms, std::size_t(1) << 16));
     std::vector<double> v(columns);
-    for (std::size_t i = 0; i < snap.atoms.size(); ++i) {
+    for (std::size_t i = 0; i < atoms; ++i) {
       std::istringstream ls(r.need("an atom line"));
       std::string token;
       for (std::size_t c = 0; c < columns; ++c) {
@@ -106,7 +111,7 @@ std::size_t parse(std::istream& in, const std::string& source, const std::functi
           r.fail(r.line(), "an atom line has " + std::to_string(c) + " values, the header names " + std::to_string(columns));
         if (!number(token, v[c])) r.fail(r.line(), "column " + std::to_string(c + 1) + " is not a number: \"" + token + "\"");
       }
-      DumpAtom& a = snap.atoms[i];
+      DumpAtom& a = snap.atoms.emplace_back();
       if (cid >= 0 && !wholeIn(v[static_cast<std::size_t>(cid)], 0, 9.2e18))
         r.fail(r.line(), "the atom id (column " + std::to_string(cid + 1) + ") is not a whole number from 0 to 9.2e18");
       if (ctype >= 0 && !wholeIn(v[static_cast<std::size_t>(ctype)], 1, 2147483647.0))

@@ -125,6 +125,19 @@ TEST(EngineFiles, AStepCountBeyondSixtyFourBitsIsRefused) {
   }
 }
 
+TEST(EngineFiles, AnAtomCountTheFileDoesNotHoldIsATruncatedDumpNotAnAllocation) {
+  // Found by fuzzing: a count of 819,999,483 with one atom line asked for 64 GB before reading it.
+  try {
+    exchange::parseEngineDump("ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n819999483\nITEM: BOX BOUNDS ff ff ff\n-1 1\n-1 1\n"
+                              "-1 1\nITEM: ATOMS id type x y z radius\n1 1 0 0 0 0.001\n",
+                              "claims.dump", [](const exchange::DumpSnapshot&) {});
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 11u);
+    EXPECT_NE(e.problem().find("the dump ends where an atom line was expected"), std::string::npos) << e.what();
+  }
+}
+
 TEST(EngineFiles, AnAtomTypeOrIdThatIsNoWholeNumberIsRefused) {
   // Found by fuzzing: a type of 1.2e11 was converted to an int, undefined behaviour.
   const std::string head =
