@@ -5,8 +5,11 @@ include(GoogleTest)
 # ONE_PROCESS: the suite runs as a single ctest test (for suites whose tests share an expensive
 # set-up, such as a reference-engine run), instead of one ctest test per GoogleTest test.
 # NO_TESTS: only the program is built; the caller adds its ctest tests (e.g. with fixtures).
+# SHARED_RUN <name> <gtest filter>: the tests the filter names share one expensive run (a static
+# in the test file) and run as one ctest test, suite.<name>, so the run is made once, not once per
+# test process; the other tests are discovered one by one as usual.
 function(powdertwin_test_suite name folder)
-  cmake_parse_arguments(ARG "ONE_PROCESS;NO_TESTS" "" "LIBS;ENV" ${ARGN})
+  cmake_parse_arguments(ARG "ONE_PROCESS;NO_TESTS" "" "LIBS;ENV;SHARED_RUN" ${ARGN})
   file(GLOB _sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
   if(NOT _sources)
     return()
@@ -29,7 +32,15 @@ function(powdertwin_test_suite name folder)
     # A high cost makes ctest start it first, so it runs beside the many short tests.
     set_tests_properties(${name} PROPERTIES ${_properties} TIMEOUT 1200 COST 10000)
   else()
-    gtest_discover_tests(test_${name} DISCOVERY_TIMEOUT 120 PROPERTIES ${_properties})
+    set(_filter)
+    if(ARG_SHARED_RUN)
+      list(GET ARG_SHARED_RUN 0 _shared_name)
+      list(GET ARG_SHARED_RUN 1 _shared_filter)
+      add_test(NAME ${name}.${_shared_name} COMMAND test_${name} --gtest_filter=${_shared_filter})
+      set_tests_properties(${name}.${_shared_name} PROPERTIES ${_properties} TIMEOUT 1200 COST 5000)
+      set(_filter TEST_FILTER "-${_shared_filter}")
+    endif()
+    gtest_discover_tests(test_${name} DISCOVERY_TIMEOUT 120 ${_filter} PROPERTIES ${_properties})
   endif()
 endfunction()
 
@@ -38,7 +49,9 @@ powdertwin_test_suite(common libanalysis/common LIBS powdertwin_analysis)
 powdertwin_test_suite(shear libanalysis/shear LIBS powdertwin_analysis)
 powdertwin_test_suite(drum libanalysis/drum LIBS powdertwin_analysis)
 powdertwin_test_suite(params libanalysis/params LIBS powdertwin_analysis)
-powdertwin_test_suite(twin libanalysis/twin LIBS powdertwin_analysis)
+# Three shear-twin tests read one small cell's run.
+powdertwin_test_suite(twin libanalysis/twin LIBS powdertwin_analysis SHARED_RUN ShearTwin.SmallCellRun
+  "ShearTwin.ServoHoldsTheLoadAndPreshearsReachSteadyFlow:ShearTwin.TheMeasurementsEvaluationFindsEveryShearPoint:ShearTwin.ExportReadsBackToTheSamePoints")
 powdertwin_test_suite(export libanalysis/export LIBS powdertwin_analysis ZLIB::ZLIB)
 powdertwin_test_suite(calibration libanalysis/calibration LIBS powdertwin_analysis)
 powdertwin_test_suite(cli tools LIBS powdertwin_analysis)

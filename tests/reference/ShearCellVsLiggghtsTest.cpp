@@ -1,6 +1,7 @@
 // The ring shear cell twin against LIGGGHTS 3.8 on the same cell (tools/bench/shear_cell): the
-// default cell at full size, consolidated at 4 kPa and pre-shorn for 1.2 s; the pre-shear stress
-// over the last 0.6 s (the steady part) agrees within 10 %. (The yield locus slope needs several beds per code to beat a single
+// default cell, consolidated at 4 kPa and pre-shorn for 0.8 s (a shortened pre-shear, so that the
+// check fits CI; the full 1.2 s agreed within 2.4 %, docs/shear-twin.md); the pre-shear stress over
+// the last 0.4 s (the steady part) agrees within 10 %. (The yield locus slope needs several beds per code to beat a single
 // bed's scatter: tools/bench/shear_twin_vs_liggghts.sh, figures in docs/shear-twin.md.)
 #include <gtest/gtest.h>
 
@@ -21,22 +22,24 @@ TEST(ShearCellVsLiggghts, SteadyPreshearStressAgrees) {
   const fs::path dir = fs::temp_directory_path() / "powdertwin-shear-vs-liggghts";
   fs::remove_all(dir);
   const std::string script = std::string(POWDERTWIN_SOURCE_DIR) + "/tools/bench/shear_cell/shear_cell_liggghts.sh";
-  const std::string cmd = script + " --fractions 0.5 --t-pre1 1.2 --t-shear 0.05 --var final_pre=0 " + dir.string() +
+  const double preshear = 0.8, window = 0.4;  // s
+  const std::string cmd = script + " --fractions 0.5 --t-pre1 " + std::to_string(preshear) +
+                          " --t-shear 0.05 --var final_pre=0 " + dir.string() +
                           " > " + (dir.string() + ".log") + " 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << "the LIGGGHTS run failed; see " << dir.string() << ".log";
   // The deck's record as an export, read by the measurement's reader: the mean shear stress of
-  // the first pre-shear's last 0.6 s.
+  // the first pre-shear's last window.
   const shear::ShearExport ex = shear::readShearExport(dir / "shear_export.txt");
   const auto& series = ex.series;
   ASSERT_EQ(series.phase.size(), series.size()) << "the export has no phase column";
   double end = 0.0;
   for (std::size_t i = 0; i < series.size() && (end == 0.0 || series.phase[i] == shear::ShearPhase::PreShear); ++i)
     if (series.phase[i] == shear::ShearPhase::PreShear) end = series.time[i];
-  ASSERT_GT(end, 1.0);
+  ASSERT_GT(end, preshear - 0.1);
   double sum = 0.0;
   int n = 0;
   for (std::size_t i = 0; i < series.size() && series.time[i] <= end; ++i)
-    if (series.phase[i] == shear::ShearPhase::PreShear && series.time[i] > end - 0.6) sum += series.shearStress[i], ++n;
+    if (series.phase[i] == shear::ShearPhase::PreShear && series.time[i] > end - window) sum += series.shearStress[i], ++n;
   ASSERT_GT(n, 30);
   const double liggghts = sum / n;
 
@@ -45,8 +48,8 @@ TEST(ShearCellVsLiggghts, SteadyPreshearStressAgrees) {
   set.wall.staticFriction = set.wall.dynamicFriction = 0.5;
   twin::ShearCellSetup s;  // the default cell, as the deck's
   s.fractions = {0.5};
-  s.preshearMin = s.preshearMax = 1.2;
-  s.steadyWindow = 0.6;  // the pre-shear's tau is the mean of its last window
+  s.preshearMin = s.preshearMax = preshear;
+  s.steadyWindow = window;  // the pre-shear's tau is the mean of its last window
   s.shearMax = 0.05;
   s.threads = 1;
   const twin::ShearTwinResult r = twin::runShearTwin(set, s);
