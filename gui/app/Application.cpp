@@ -2,6 +2,7 @@
 #include "gui/app/CompareView.h"
 #include "gui/app/DrumView.h"
 #include "gui/app/MainWindow.h"
+#include "gui/app/ParameterSetView.h"
 #include "gui/app/ShearView.h"
 #include "gui/app/SimulationView.h"
 
@@ -13,6 +14,7 @@ MainWindow* createMainWindow() {
   window->addView(new DrumView(window->task()));
   window->addView(new SimulationView(window->task()));
   window->addView(new CompareView(window->task()));
+  window->addView(new ParameterSetView(window->task()));
   return window;
 }
 

@@ -28,11 +28,12 @@ int main(int argc, char** argv) {
   const QCommandLineOption screenshot(
       "screenshot", "Open the files, wait until they are evaluated, save the window as PNG and quit "
                     "(exit 2 when a file could not be opened).", "PNG");
-  const QCommandLineOption tab("tab", "Show this view first: shear, drum, simulation or compare (an unknown view exits 2; files open into "
-                                 "it when it takes them: compare takes a measured and a simulated shear test).", "VIEW");
+  const QCommandLineOption tab("tab", "Show this view first: shear, drum, simulation, compare or parameters (an unknown view exits 2; files "
+                                 "open into it when it takes them: compare takes a measured and a simulated shear test, "
+                                 "parameters a parameter set).", "VIEW");
   parser.addOption(screenshot);
   parser.addOption(tab);
-  parser.addPositionalArgument("files", "Shear-test exports, drum videos/images or a .ptproj project to open.",
+  parser.addPositionalArgument("files", "Shear-test exports, drum videos/images, parameter sets (.json) or a .ptproj project to open.",
                                "[files...]");
   parser.process(app);
 
