@@ -36,20 +36,32 @@ void applyEqualAspect(QChart& chart) {
   } else {
     x->setRange(x->min(), x->min() + unitsPerPixelY * area.width());
   }
-  // The stretched range ends anywhere: put ticks on round numbers from zero, same step on both.
-  const double span = std::max(x->max() - x->min(), y->max() - y->min());
-  const double raw = span / 8.0, magnitude = std::pow(10.0, std::floor(std::log10(raw)));
-  double step = magnitude;
-  for (double m : {1.0, 2.0, 2.5, 5.0, 10.0})
-    if (m * magnitude >= raw) {
-      step = m * magnitude;
-      break;
-    }
-  for (QValueAxis* a : {x, y}) {
-    a->setTickType(QValueAxis::TicksDynamic);
-    a->setTickAnchor(0.0);
-    a->setTickInterval(step);
+  // The stretched range ends anywhere: put ticks on round numbers from zero. The shorter axis gets
+  // at least three or four (a step of 1, 2, 2.5 or 5 times a power of ten); the longer one a whole
+  // multiple of that step, so its grid lines fall on the shorter one's and its labels do not crowd.
+  auto niceAtLeast = [](double raw) {
+    const double magnitude = std::pow(10.0, std::floor(std::log10(raw)));
+    for (double m : {1.0, 2.0, 2.5, 5.0, 10.0})
+      if (m * magnitude >= raw * (1 - 1e-9)) return m * magnitude;
+    return 10.0 * magnitude;
+  };
+  const double xSpan2 = x->max() - x->min(), ySpan2 = y->max() - y->min();
+  const bool xShorter = xSpan2 <= ySpan2;
+  const double step = niceAtLeast(std::min(xSpan2, ySpan2) / 4.0);
+  // The long axis: the first round step (1, 2, 2.5 or 5 times a power of ten) that is a whole
+  // multiple of the short one's and leaves at most ten intervals.
+  double longStep = step;
+  while (std::max(xSpan2, ySpan2) / longStep > 10.0) {
+    double next = niceAtLeast(longStep * 1.0001);
+    while (std::abs(next / step - std::round(next / step)) > 1e-9) next = niceAtLeast(next * 1.0001);
+    longStep = next;
   }
+  x->setTickType(QValueAxis::TicksDynamic);
+  y->setTickType(QValueAxis::TicksDynamic);
+  x->setTickAnchor(0.0);
+  y->setTickAnchor(0.0);
+  x->setTickInterval(xShorter ? step : longStep);
+  y->setTickInterval(xShorter ? longStep : step);
 }
 
 namespace {

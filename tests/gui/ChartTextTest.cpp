@@ -11,13 +11,16 @@
 #include <QTextDocument>
 #include <QValueAxis>
 
+#include <cmath>
 #include <memory>
+#include <string>
 
 #include "GuiTestSupport.h"
 #include "gui/app/BackgroundTask.h"
 #include "gui/app/ChartPanel.h"
 #include "gui/app/MainWindow.h"
 #include "gui/app/ShearView.h"
+#include "gui/charts/ChartExport.h"
 #include "gui/charts/ChartStyle.h"
 
 namespace powdertwin::gui {
@@ -96,6 +99,47 @@ TEST(ChartText, AnAxisTitleLongerThanItsAxisShowsItsSymbolAndUnit) {
   chart.resize(QSizeF(600, 600));
   charts::fitToSize(chart, QSizeF(600, 600));
   EXPECT_EQ(y->titleText(), "Shear stress τ [kPa]");  // back in full once there is room
+}
+
+
+// The equal-aspect σ–τ chart on a wide, short plot (the Compare tab's yield loci): the stretched
+// axis gets round ticks, and the short axis more than its zero (it showed only "0" before).
+TEST(ChartText, AnEqualAspectChartHasRoundTicksOnBothAxes) {
+  app();
+  for (const QSizeF size : {QSizeF(1000, 170), QSizeF(300, 700), QSizeF(600, 600)}) {
+    SCOPED_TRACE(std::to_string(size.width()) + " x " + std::to_string(size.height()));
+    QChart chart;
+    chart.legend()->hide();
+    charts::styleChart(chart, "Yield loci");
+    auto* x = charts::addValueAxis(chart, Qt::AlignBottom, "σ [kPa]");
+    auto* y = charts::addValueAxis(chart, Qt::AlignLeft, "τ [kPa]");
+    x->setRange(0.0, 8.3);
+    y->setRange(0.0, 4.1);
+    chart.setProperty("equalAspect", true);
+    chart.resize(size);
+    charts::fitToSize(chart, size);
+    charts::applyEqualAspect(chart);
+    const QRectF area = chart.plotArea();
+    // One kPa as long on both axes (to a few pixels: new tick labels move the plot area's edge
+    // until the panel's next refit).
+    EXPECT_NEAR((x->max() - x->min()) / area.width(), (y->max() - y->min()) / area.height(),
+                0.03 * (x->max() - x->min()) / area.width());
+    for (QValueAxis* a : {x, y}) {
+      ASSERT_EQ(a->tickType(), QValueAxis::TicksDynamic);
+      EXPECT_EQ(a->tickAnchor(), 0.0);
+      const double step = a->tickInterval();
+      const double mantissa = step / std::pow(10.0, std::floor(std::log10(step)));
+      EXPECT_TRUE(std::abs(mantissa - 1) < 1e-9 || std::abs(mantissa - 2) < 1e-9 || std::abs(mantissa - 2.5) < 1e-9 ||
+                  std::abs(mantissa - 5) < 1e-9)
+          << "step " << step;
+      const double ticks = std::floor((a->max() + 1e-9) / step) - std::ceil((a->min() - 1e-9) / step) + 1;
+      EXPECT_GE(ticks, 3) << "step " << step << " over " << a->min() << " .. " << a->max();
+      EXPECT_LE(ticks, 11) << "step " << step << " over " << a->min() << " .. " << a->max();
+    }
+    // The longer axis' grid lines fall on the shorter one's.
+    const double ratio = std::max(x->tickInterval(), y->tickInterval()) / std::min(x->tickInterval(), y->tickInterval());
+    EXPECT_NEAR(ratio, std::round(ratio), 1e-9);
+  }
 }
 
 }  // namespace
