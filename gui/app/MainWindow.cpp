@@ -29,6 +29,7 @@
 #include "gui/app/ProjectFile.h"
 #include "gui/app/RecentFiles.h"
 #include "gui/app/TableExport.h"
+#include "gui/app/TimeLeft.h"
 #include "gui/app/View.h"
 #include "libanalysis/common/InputError.h"
 #include "powdertwin/Version.h"
@@ -152,11 +153,18 @@ void MainWindow::buildStatusBar() {
   cancel_->setObjectName("cancelButton");
   cancel_->setVisible(false);
   statusBar()->addWidget(statusLabel_, 1);
+  timeLeft_ = new QLabel(this);
+  timeLeft_->setObjectName("timeLeft");
+  timeLeft_->setVisible(false);
+  statusBar()->addPermanentWidget(timeLeft_);
   statusBar()->addPermanentWidget(progress_);
   statusBar()->addPermanentWidget(cancel_);
   connect(cancel_, &QPushButton::clicked, task_, &BackgroundTask::cancel);
   connect(task_, &BackgroundTask::started, this, [this](const QString& title) {
     statusLabel_->setText(title + "…");
+    jobClock_.start();
+    timeLeft_->clear();
+    timeLeft_->setVisible(false);
     progress_->setRange(0, 0);
     progress_->setVisible(true);
     cancel_->setVisible(true);
@@ -169,6 +177,9 @@ void MainWindow::buildStatusBar() {
       progress_->setRange(0, 1000);
       progress_->setValue(static_cast<int>(std::clamp(fraction, 0.0, 1.0) * 1000));
     }
+    const auto left = jobClock_.isValid() ? secondsLeft(jobClock_.elapsed() / 1000.0, fraction) : std::nullopt;
+    if (left) timeLeft_->setText(timeLeftText(*left));
+    timeLeft_->setVisible(left.has_value());
     if (!message.isEmpty()) statusLabel_->setText(message);
   });
   connect(task_, &BackgroundTask::succeeded, this, [this](const QString& title) {
@@ -184,6 +195,12 @@ void MainWindow::buildStatusBar() {
   connect(task_, &BackgroundTask::idle, this, [this] {
     progress_->setVisible(false);
     cancel_->setVisible(false);
+    timeLeft_->setVisible(false);
+    if (closeWhenIdle_) {
+      // What the jobs finished lands in the project before the window goes.
+      if (!projectPath_.isEmpty()) saveProjectAs(projectPath_);
+      QMetaObject::invokeMethod(this, &QWidget::close, Qt::QueuedConnection);
+    }
   });
 }
 
@@ -408,7 +425,47 @@ void MainWindow::dropEvent(QDropEvent* event) {
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
-  // Stop the running job first: its results would land in a window that is going away.
+  if (task_->isRunning() && closeWhenIdle_) {
+    event->ignore();  // it closes by itself once the job is done (or stopped)
+    return;
+  }
+  if (task_->isRunning()) {
+    // A long run or a calibration is not thrown away by a stray click: ask, without blocking.
+    event->ignore();
+    if (findChild<QMessageBox*>("closeQuestion")) return;
+    auto* box = new QMessageBox(QMessageBox::Question, tr("A job is running"),
+                                tr("“%1” is still running%2.").arg(task_->title(),
+                                                                   timeLeft_->isVisible() ? " (" + timeLeft_->text() + ")" : QString()),
+                                QMessageBox::NoButton, this);
+    box->setObjectName("closeQuestion");
+    box->setInformativeText(
+        projectPath_.isEmpty()
+            ? tr("Close the window once it is done, or stop it now and close (what it has not finished is lost)?")
+            : tr("Close the window once it is done (the project is saved then), or stop it now and close (what it has "
+                 "not finished is lost)?"));
+    auto* wait = box->addButton(tr("Close when done"), QMessageBox::AcceptRole);
+    wait->setObjectName("closeWhenDone");
+    auto* stop = box->addButton(tr("Stop and close"), QMessageBox::DestructiveRole);
+    stop->setObjectName("stopAndClose");
+    auto* keep = box->addButton(tr("Keep working"), QMessageBox::RejectRole);
+    keep->setObjectName("keepWorking");
+    box->setDefaultButton(keep);
+    box->setAttribute(Qt::WA_DeleteOnClose);
+    box->setWindowModality(Qt::WindowModal);
+    connect(box, &QMessageBox::buttonClicked, this, [this, wait, stop](QAbstractButton* clicked) {
+      if (clicked == wait) {
+        closeWhenIdle_ = true;
+        statusLabel_->setText(tr("The window closes when the running job is done"));
+      } else if (clicked == stop) {
+        closeWhenIdle_ = true;
+        task_->cancel();
+      }
+    });
+    box->open();
+    return;
+  }
+  // Stop what still runs (nothing, unless the user chose to stop it): its results would land in
+  // a window that is going away.
   task_->cancel();
   task_->waitForFinished();
   event->accept();

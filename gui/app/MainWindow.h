@@ -3,6 +3,7 @@
 // or the recent-files list, the project file, and the progress bar with its Cancel button for
 // the one long job that may run at a time.
 #include <QMainWindow>
+#include <QElapsedTimer>
 #include <QString>
 #include <QStringList>
 
@@ -52,6 +53,8 @@ class MainWindow : public QMainWindow {
  protected:
   void dragEnterEvent(QDragEnterEvent* event) override;
   void dropEvent(QDropEvent* event) override;
+  // With a job running the window asks first: keep working, close once it is done (the project,
+  // when one is open, saved then), or stop it and close.
   void closeEvent(QCloseEvent* event) override;
 
  private:
@@ -72,6 +75,9 @@ class MainWindow : public QMainWindow {
   QMenu* recentMenu_ = nullptr;
   QLabel* statusLabel_ = nullptr;
   QProgressBar* progress_ = nullptr;
+  QLabel* timeLeft_ = nullptr;       // "about 2 min 10 s left", from the job's progress so far
+  QElapsedTimer jobClock_;           // since the running job started
+  bool closeWhenIdle_ = false;       // the user chose to close once the jobs are done
   QPushButton* cancel_ = nullptr;
   QString projectPath_;
 };
