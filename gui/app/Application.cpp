@@ -1,5 +1,6 @@
 // The standard window: the views a lab works with, in the order of the workflow.
 #include "gui/app/CompareView.h"
+#include "gui/app/DiagnosisView.h"
 #include "gui/app/DrumView.h"
 #include "gui/app/MainWindow.h"
 #include "gui/app/ParameterSetView.h"
@@ -14,6 +15,7 @@ MainWindow* createMainWindow() {
   window->addView(new DrumView(window->task()));
   window->addView(new SimulationView(window->task()));
   window->addView(new CompareView(window->task()));
+  window->addView(new DiagnosisView(window->task()));
   window->addView(new ParameterSetView(window->task()));
   return window;
 }

@@ -173,7 +173,10 @@ ParameterSetView::ParameterSetView(BackgroundTask& task, QWidget* parent) : View
 
 QString ParameterSetView::fileFilter() const { return tr("Parameter sets (*.json)"); }
 
-bool ParameterSetView::accepts(const QFileInfo& file) const { return file.suffix().compare("json", Qt::CaseInsensitive) == 0; }
+bool ParameterSetView::accepts(const QFileInfo& file) const {
+  // A diagnosis' result is JSON too, and goes to the Diagnosis view.
+  return file.suffix().compare("json", Qt::CaseInsensitive) == 0 && file.fileName() != QLatin1String("diagnosis.json");
+}
 
 void ParameterSetView::openFiles(const QStringList& paths) {
   if (paths.isEmpty()) return;

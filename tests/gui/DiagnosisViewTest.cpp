@@ -1,0 +1,149 @@
+// The Diagnosis view driven through the main window: the folder a diagnosis wrote (its
+// diagnosis.json is the library's toJson of the result, what `powdertwin diagnose --out DIR` and
+// `--json` write) opened into it shows the verdict, the error before and after per condition,
+// the candidates with their scores, the residual and the overlays beside it; a JSON file that is
+// not a diagnosis is refused naming the file and the missing key.
+#include <gtest/gtest.h>
+
+#include <QDir>
+#include <QImage>
+#include <QLabel>
+#include <QTableWidget>
+#include <QTemporaryDir>
+
+#include <fstream>
+#include <memory>
+
+#include "GuiTestSupport.h"
+#include "gui/app/BackgroundTask.h"
+#include "gui/app/DiagnosisView.h"
+#include "gui/app/MainWindow.h"
+#include "gui/app/ParameterSetView.h"
+#include "gui/app/ResultTable.h"
+#include "libanalysis/diagnosis/Diagnosis.h"
+#include "libanalysis/params/ParameterSetJson.h"
+
+namespace powdertwin::gui {
+namespace {
+
+using testing::app;
+using testing::findErrorDialog;
+using testing::saveScreenshot;
+using testing::waitUntil;
+
+// A result of the shape a three-speed drum diagnosis gives (air drag found), as the library writes it.
+diagnosis::DiagnosisResult airDragResult() {
+  diagnosis::DiagnosisResult r;
+  r.effect = "air_drag";
+  r.verdict = "air_drag removes 94 % of the residual, more than the recalibrated existing parameters by 41 (noise 12)";
+  r.parameters = params::plainModel();
+  r.parameters.drag.alphaCG = 189.8;
+  r.errorBefore = 3.35;
+  r.errorAfter = 0.19;
+  r.startObjective = 420.0;
+  r.observations = 18;
+  r.simulations = 54;
+  r.existing.effect = "existing";
+  r.existing.estimates = {{"static_friction", 0.61, 0.55, 0.66}};
+  r.existing.objective = 63.0;
+  r.existing.removed = 0.85;
+  r.existing.simulations = 15;
+  for (const char* effect : {"air_drag", "rolling_resistance", "wall_friction", "cohesion"}) {
+    diagnosis::CandidateScore c;
+    c.effect = effect;
+    c.estimates = {{std::string(effect) == "air_drag" ? "alpha_cg" : "value", 189.8, 178.7, 200.9}};
+    c.objective = std::string(effect) == "air_drag" ? 22.0 : 70.0;
+    c.removed = std::string(effect) == "air_drag" ? 0.948 : 0.83;
+    c.simulations = 13;
+    r.candidates.push_back(c);
+  }
+  const double rpm[] = {44, 98, 132};
+  for (int i = 0; i < 3; ++i) {
+    diagnosis::ConditionError e;
+    e.label = "lab_" + std::to_string(static_cast<int>(rpm[i])) + "rpm";
+    e.speed = rpm[i];
+    e.dxBefore = 1.0 + i, e.dyBefore = -0.5 * i, e.dxAfter = 0.1 * i, e.dyAfter = 0.05;
+    e.deviationXBefore = 8.7 + i, e.deviationYBefore = 2.0, e.deviationXAfter = 2.7, e.deviationYAfter = 1.0;
+    e.angleBefore = -2.0 * i, e.angleAfter = 0.3;
+    r.perCondition.push_back(e);
+    r.residual.push_back({e.label, rpm[i], "centroid_x_r", 0.10, 0.12 + 0.01 * i, 0.004});
+  }
+  return r;
+}
+
+TEST(DiagnosisView, ShowsTheResultADiagnosisWrote) {
+  app();
+  // As the main job leaves them: out/diagnosis/ with the result and the set, out/overlay_*.png.
+  QTemporaryDir out;
+  ASSERT_TRUE(QDir(out.path()).mkdir("diagnosis"));
+  const QDir dir(out.filePath("diagnosis"));
+  const auto j = diagnosis::toJson(airDragResult());
+  std::ofstream(dir.filePath("diagnosis.json").toStdString()) << j.dump(2);
+  params::writeParameterSet(dir.filePath("diagnosed.json").toStdString(), airDragResult().parameters);
+  QImage overlay(64, 64, QImage::Format_RGB32);
+  overlay.fill(Qt::gray);
+  ASSERT_TRUE(overlay.save(out.filePath("overlay_after_98rpm.png")));
+
+  std::unique_ptr<MainWindow> window(createMainWindow());
+  window->resize(1400, 900);
+  window->show();
+  window->openPaths({dir.path()});  // the folder: its diagnosis and its diagnosed parameter set
+  ASSERT_TRUE(waitUntil([&] { return !window->task().isRunning(); }));
+  ASSERT_EQ(findErrorDialog(), nullptr) << findErrorDialog()->informativeText().toStdString();
+  auto* view = qobject_cast<DiagnosisView*>(window->view("diagnosis"));
+  ASSERT_NE(view, nullptr);
+  ASSERT_FALSE(view->result().is_null());
+  EXPECT_EQ(view->openFilesList(), QStringList{dir.filePath("diagnosis.json")});
+  auto* params = qobject_cast<ParameterSetView*>(window->view("parameters"));
+  ASSERT_TRUE(params->parameterSet().has_value()) << "diagnosed.json opens in the Parameters view";
+  EXPECT_DOUBLE_EQ(params->parameterSet()->drag.alphaCG, 189.8);
+
+  auto* verdict = view->findChild<QLabel*>("diagnosisVerdict");
+  EXPECT_TRUE(verdict->text().contains("air_drag")) << verdict->text().toStdString();
+  EXPECT_TRUE(verdict->text().contains(QLocale().toString(3.35, 'f', 2))) << verdict->text().toStdString();
+  EXPECT_TRUE(verdict->text().contains(QLocale().toString(0.19, 'f', 2))) << verdict->text().toStdString();
+  EXPECT_TRUE(verdict->text().contains("alpha_cg")) << verdict->text().toStdString();
+
+  auto* per = view->findChild<QTableWidget*>("diagnosisPerCondition");
+  ASSERT_EQ(static_cast<std::size_t>(per->rowCount()), j.at("per_condition").size());
+  for (int row = 0; row < per->rowCount(); ++row) {
+    const auto& c = j.at("per_condition")[static_cast<std::size_t>(row)];
+    EXPECT_EQ(per->item(row, 0)->text().toStdString(), c.at("condition").get<std::string>());
+    EXPECT_DOUBLE_EQ(per->item(row, 2)->data(Qt::UserRole).toDouble(), c["centroid_shift_percent_r"]["before"][0].get<double>());
+    EXPECT_DOUBLE_EQ(per->item(row, 9)->data(Qt::UserRole).toDouble(), c["centroid_deviation_percent"]["after"][1].get<double>());
+    EXPECT_DOUBLE_EQ(per->item(row, 11)->data(Qt::UserRole).toDouble(), c["angle_difference_deg"]["after"].get<double>());
+  }
+  auto* cand = view->findChild<QTableWidget*>("diagnosisCandidates");
+  ASSERT_EQ(static_cast<std::size_t>(cand->rowCount()), 1 + j.at("candidates").size()) << "the existing model first";
+  EXPECT_DOUBLE_EQ(cand->item(1, 3)->data(Qt::UserRole).toDouble(), 100.0 * j["candidates"][0]["removed"].get<double>());
+  EXPECT_TRUE(cand->item(1, 0)->font().bold()) << "the chosen effect stands out";
+  EXPECT_FALSE(cand->item(2, 0)->font().bold());
+  auto* residual = view->findChild<QTableWidget*>("diagnosisResidual");
+  EXPECT_EQ(static_cast<std::size_t>(residual->rowCount()), j.at("residual").size());
+  EXPECT_NE(view->findChild<QLabel*>("diagnosisOverlay"), nullptr);
+  window->showView("diagnosis");
+  waitUntil([] { return false; }, 200);  // laid out at its size
+  saveScreenshot(*window, "diagnosis_view");
+
+  const QJsonObject state = view->saveState();
+  EXPECT_EQ(state.value("effect").toString(), "air_drag");
+  EXPECT_DOUBLE_EQ(state.value("error_after").toDouble(), 0.19);
+}
+
+TEST(DiagnosisView, AJsonThatIsNoDiagnosisIsRefusedNamingTheKey) {
+  app();
+  QTemporaryDir dir;
+  std::ofstream(dir.filePath("diagnosis.json").toStdString()) << R"({"effect": "none", "error_before": 1.0})";
+  std::unique_ptr<MainWindow> window(createMainWindow());
+  window->show();
+  window->openPaths({dir.filePath("diagnosis.json")});
+  ASSERT_TRUE(waitUntil([] { return findErrorDialog() != nullptr; }, 5000));
+  const QString text = findErrorDialog()->text() + " " + findErrorDialog()->informativeText();
+  EXPECT_TRUE(text.contains("diagnosis.json")) << text.toStdString();
+  EXPECT_TRUE(text.contains("\"error_after\" is missing")) << text.toStdString();
+  findErrorDialog()->close();
+  EXPECT_TRUE(qobject_cast<DiagnosisView*>(window->view("diagnosis"))->result().is_null());
+}
+
+}  // namespace
+}  // namespace powdertwin::gui
