@@ -4,26 +4,20 @@
 #include <atomic>
 #include <csignal>
 #include <cstdio>
-#include <ctime>
-#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "libanalysis/calibration/CalibrationConfig.h"
 #include "libanalysis/common/InputError.h"
 #include "libanalysis/diagnosis/Diagnosis.h"
-#include "libanalysis/params/ParameterSetJson.h"
-#include "libdem/io/AtomicFile.h"
-#include "powdertwin/Version.h"
+#include "libanalysis/diagnosis/DiagnosisRun.h"
 #include "tools/powdertwin/BackendFlags.h"
 #include "tools/powdertwin/Commands.h"
 
 namespace powdertwin::cli {
 namespace {
 
-namespace fs = std::filesystem;
 using nlohmann::json;
 
 std::atomic<bool> gDiagnoseStop{false};
@@ -66,65 +60,24 @@ void printReport(const diagnosis::DiagnosisResult& r) {
 }
 
 void runDiagnose(const DiagnoseFlags& f, const BackendFlags& backend) {
-  calibration::CalibrationConfig config = calibration::readCalibrationConfig(f.config, false);
-  if (f.parallel > 0) config.parallel = f.parallel;
-  config.backend = resolveBackend(backend);
-  const fs::path out = f.out.empty() ? fs::path(f.config).parent_path() / "diagnosis" : fs::path(f.out);
-  if (!f.quiet && !f.json)
-    std::fprintf(stderr, "analysing %zu measurement(s)...\n", config.videos.size() + config.exports.size());
-  calibration::CalibrationProblem problem;
-  try {
-    problem = calibration::problemOf(config);
-  } catch (const std::invalid_argument& e) {
-    throw InputError(f.config, e.what());
-  }
-  diagnosis::DiagnosisOptions options;
-  options.parallel = config.parallel;
-  options.cancel = &gDiagnoseStop;
-  for (const auto& name : f.effects) {
-    if (!diagnosis::findEffect(name)) {
-      std::string names;
-      for (const auto& e : diagnosis::effectLibrary()) names += (names.empty() ? "" : ", ") + e.name;
-      throw InputError("--effects", "unknown effect '" + name + "' (the library has: " + names + ")");
-    }
-  }
-  options.effects = f.effects;
-  // A config's `free` names the existing parameters to recalibrate (default: the friction).
-  if (!problem.free.empty()) options.existing = problem.free;
-  options.historyDir = out / "history";
-  if (!f.quiet) options.log = [](const std::string& s) { std::fprintf(stderr, "%s\n", s.c_str()); };
-  fs::create_directories(out);
+  diagnosis::DiagnosisRunOptions o;
+  o.out = f.out;
+  o.effects = f.effects;
+  o.parallel = f.parallel;
+  o.backend = resolveBackend(backend);
+  o.cancel = &gDiagnoseStop;
+  if (!f.quiet) o.log = [](const std::string& s) { std::fprintf(stderr, "%s\n", s.c_str()); };
   std::signal(SIGINT, onDiagnoseStop);
   std::signal(SIGTERM, onDiagnoseStop);
-  diagnosis::DiagnosisResult r = diagnosis::diagnose(problem, options);
-  if (r.cancelled)
-    throw Interrupted("interrupted: the trials so far are kept in " + (out / "history").string() +
+  const diagnosis::DiagnosisRun run = diagnosis::runDiagnosisConfig(f.config, o);
+  if (run.result.cancelled)
+    throw Interrupted("interrupted: the trials so far are kept in " + (run.out / "history").string() +
                       "; run the same command again to continue");
-
-  r.parameters.name = (config.start.name.empty() ? std::string("diagnosed") : config.start.name + ", diagnosed");
-  auto& prov = r.parameters.provenance;
-  prov.measurements.clear();
-  for (const auto& v : config.videos) prov.measurements.push_back(v.file.string());
-  for (const auto& e : config.exports) prov.measurements.push_back(e.string());
-  prov.objective = "diagnose " + fs::path(f.config).filename().string() + ": effect " + r.effect;
-  prov.program = std::string(kProgramName) + " " + kVersion;
-  prov.seed = config.drum.seed;
-  {
-    const std::time_t t = std::time(nullptr);
-    char buf[32];
-    std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
-    prov.date = buf;
-  }
-  json result = diagnosis::toJson(r);
-  result["config"] = f.config;
-  result["out"] = out.string();
-  params::writeParameterSet(out / "diagnosed.json", r.parameters);
-  writeTextAtomically(out / "diagnosis.json", result.dump(2) + "\n");
   if (f.json) {
-    std::cout << result.dump(2) << "\n";
+    std::cout << run.json.dump(2) << "\n";
   } else {
-    printReport(r);
-    std::printf("wrote %s, %s\n", (out / "diagnosed.json").c_str(), (out / "diagnosis.json").c_str());
+    printReport(run.result);
+    std::printf("wrote %s, %s\n", (run.out / "diagnosed.json").c_str(), (run.out / "diagnosis.json").c_str());
   }
 }
 

@@ -1,0 +1,71 @@
+#include "libanalysis/diagnosis/DiagnosisRun.h"
+
+#include <ctime>
+#include <stdexcept>
+
+#include "libanalysis/calibration/CalibrationConfig.h"
+#include "libanalysis/common/InputError.h"
+#include "libanalysis/params/ParameterSetJson.h"
+#include "libdem/io/AtomicFile.h"
+#include "powdertwin/Version.h"
+
+namespace powdertwin::diagnosis {
+
+namespace fs = std::filesystem;
+
+DiagnosisRun runDiagnosisConfig(const fs::path& configFile, const DiagnosisRunOptions& o) {
+  calibration::CalibrationConfig config = calibration::readCalibrationConfig(configFile, false);
+  if (o.parallel > 0) config.parallel = o.parallel;
+  config.backend = o.backend;
+  DiagnosisRun run;
+  run.out = o.out.empty() ? configFile.parent_path() / "diagnosis" : o.out;
+  if (o.log) o.log("analysing " + std::to_string(config.videos.size() + config.exports.size()) + " measurement(s)...");
+  calibration::CalibrationProblem problem;
+  try {
+    problem = calibration::problemOf(config);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(configFile.string(), e.what());
+  }
+  DiagnosisOptions options;
+  options.parallel = config.parallel;
+  options.cancel = o.cancel;
+  for (const auto& name : o.effects) {
+    if (!findEffect(name)) {
+      std::string names;
+      for (const auto& e : effectLibrary()) names += (names.empty() ? "" : ", ") + e.name;
+      throw InputError("--effects", "unknown effect '" + name + "' (the library has: " + names + ")");
+    }
+  }
+  options.effects = o.effects;
+  // A config's `free` names the existing parameters to recalibrate (default: the friction).
+  if (!problem.free.empty()) options.existing = problem.free;
+  options.historyDir = run.out / "history";
+  options.log = o.log;
+  fs::create_directories(run.out);
+  run.result = diagnose(problem, options);
+  DiagnosisResult& r = run.result;
+  if (r.cancelled) return run;
+
+  r.parameters.name = config.start.name.empty() ? std::string("diagnosed") : config.start.name + ", diagnosed";
+  auto& prov = r.parameters.provenance;
+  prov.measurements.clear();
+  for (const auto& v : config.videos) prov.measurements.push_back(v.file.string());
+  for (const auto& e : config.exports) prov.measurements.push_back(e.string());
+  prov.objective = "diagnose " + configFile.filename().string() + ": effect " + r.effect;
+  prov.program = std::string(kProgramName) + " " + kVersion;
+  prov.seed = config.drum.seed;
+  {
+    const std::time_t t = std::time(nullptr);
+    char buf[32];
+    std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
+    prov.date = buf;
+  }
+  run.json = toJson(r);
+  run.json["config"] = configFile.string();
+  run.json["out"] = run.out.string();
+  params::writeParameterSet(run.out / "diagnosed.json", r.parameters);
+  writeTextAtomically(run.out / "diagnosis.json", run.json.dump(2) + "\n");
+  return run;
+}
+
+}  // namespace powdertwin::diagnosis
