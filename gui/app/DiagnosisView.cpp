@@ -1,5 +1,6 @@
 #include "gui/app/DiagnosisView.h"
 
+#include <QCheckBox>
 #include <QDir>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -16,13 +17,18 @@
 #include <QVBoxLayout>
 
 #include <exception>
+#include <functional>
+#include <memory>
 
+#include "gui/app/BackgroundTask.h"
 #include "gui/app/ErrorDialog.h"
 #include "gui/app/Quantity.h"
 #include "gui/app/ResultTable.h"
 #include "libanalysis/common/InputError.h"
 #include "libanalysis/common/JsonFields.h"
 #include "libanalysis/common/TextFile.h"
+#include "libanalysis/diagnosis/DiagnosisRun.h"
+#include "libanalysis/diagnosis/EffectLibrary.h"
 
 namespace powdertwin::gui {
 namespace {
@@ -89,8 +95,27 @@ DiagnosisView::DiagnosisView(BackgroundTask& task, QWidget* parent) : View(task,
                                                       fileFilter());
     if (!path.isEmpty()) openFiles({path});
   });
+  auto* run = new QPushButton(tr("Run diagnosis…"));
+  run->setObjectName("diagnosisRun");
+  connect(run, &QPushButton::clicked, this, [this] {
+    const QString config = QFileDialog::getOpenFileName(this, tr("Diagnose the measurements of a config"), QString(),
+                                                        tr("Calibration and diagnosis configs (*.json)"));
+    if (config.isEmpty()) return;
+    const QString out = QFileDialog::getExistingDirectory(this, tr("Folder for the result (a run stopped there continues)"),
+                                                          QFileInfo(config).absolutePath());
+    if (!out.isEmpty()) runConfig(config, out);
+  });
   auto* bar = new QHBoxLayout;
   bar->addWidget(fileLabel_, 1);
+  bar->addWidget(new QLabel(tr("Effects to try:")));
+  for (const auto& effect : diagnosis::effectLibrary()) {
+    auto* box = new QCheckBox(QString::fromStdString(effect.name));
+    box->setObjectName(QString::fromStdString("effect_" + effect.name));
+    box->setChecked(true);
+    effectBoxes_.append(box);
+    bar->addWidget(box);
+  }
+  bar->addWidget(run);
   bar->addWidget(open);
 
   verdict_ = new QLabel;
@@ -144,6 +169,38 @@ void DiagnosisView::openFiles(const QStringList& paths) {
       showError(this, describeError(std::current_exception(), tr("Opening a diagnosis")));
     }
   }
+}
+
+void DiagnosisView::setEffects(const QStringList& names) {
+  for (QCheckBox* box : effectBoxes_) box->setChecked(names.contains(box->text()));
+}
+
+QStringList DiagnosisView::effects() const {
+  QStringList names;
+  for (QCheckBox* box : effectBoxes_)
+    if (box->isChecked()) names << box->text();
+  return names;
+}
+
+void DiagnosisView::runConfig(const QString& config, const QString& out) {
+  diagnosis::DiagnosisRunOptions options;
+  options.out = out.toStdString();
+  if (effects().size() < effectBoxes_.size())  // all ticked: the whole library, as without --effects
+    for (const QString& name : effects()) options.effects.push_back(name.toStdString());
+  const std::string file = config.toStdString();
+  task().start(tr("Diagnosis of %1").arg(QFileInfo(config).fileName()), [this, file, options](TaskContext& context) {
+    diagnosis::DiagnosisRunOptions o = options;
+    o.cancel = context.cancelFlag();
+    o.log = [&context](const std::string& line) { context.reportProgress(-1.0, QString::fromStdString(line)); };
+    diagnosis::DiagnosisRun run = diagnosis::runDiagnosisConfig(file, o);
+    if (run.result.cancelled) throw TaskCancelled{};  // the histories keep what was simulated
+    const QString path = QString::fromStdString((run.out / "diagnosis.json").string());
+    auto result = std::make_shared<nlohmann::json>(std::move(run.json));
+    return std::function<void()>([this, path, result] {
+      show(path, std::move(*result));
+      emit fileOpened(path);
+    });
+  });
 }
 
 QStringList DiagnosisView::openFilesList() const { return path_.isEmpty() ? QStringList{} : QStringList{path_}; }

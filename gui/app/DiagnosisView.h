@@ -12,6 +12,7 @@
 
 #include "gui/app/View.h"
 
+class QCheckBox;
 class QLabel;
 class QScrollArea;
 class QTableWidget;
@@ -39,11 +40,21 @@ class DiagnosisView : public View {
   // The result shown (null until one is open).
   const nlohmann::json& result() const { return result_; }
 
+  // Runs the diagnosis of a config (the calibrate/diagnose format) into folder `out` on the
+  // background task, as `powdertwin diagnose CONFIG --out OUT --effects ...` does, trying the
+  // effects ticked; the result is shown when it is done. A run stopped with Cancel keeps its
+  // histories in OUT/history and continues from them when run again.
+  void runConfig(const QString& config, const QString& out);
+  // The effects to try (names of the library); the rest are unticked.
+  void setEffects(const QStringList& names);
+  QStringList effects() const;
+
  private:
   void show(const QString& path, nlohmann::json result);
 
   QString path_;
   nlohmann::json result_;
+  QList<QCheckBox*> effectBoxes_;
   QLabel* fileLabel_;
   QLabel* verdict_;
   QTabWidget* pages_;

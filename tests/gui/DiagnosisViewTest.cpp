@@ -22,11 +22,13 @@
 #include "gui/app/ResultTable.h"
 #include "libanalysis/diagnosis/Diagnosis.h"
 #include "libanalysis/params/ParameterSetJson.h"
+#include "tests/tools/SmallDrumConfig.h"
 
 namespace powdertwin::gui {
 namespace {
 
 using testing::app;
+using testing::runCli;
 using testing::findErrorDialog;
 using testing::saveScreenshot;
 using testing::waitUntil;
@@ -143,6 +145,55 @@ TEST(DiagnosisView, AJsonThatIsNoDiagnosisIsRefusedNamingTheKey) {
   EXPECT_TRUE(text.contains("\"error_after\" is missing")) << text.toStdString();
   findErrorDialog()->close();
   EXPECT_TRUE(qobject_cast<DiagnosisView*>(window->view("diagnosis"))->result().is_null());
+}
+
+
+TEST(DiagnosisView, RunsADiagnosisAsTheCommandLineDoes) {
+  app();
+  QTemporaryDir dir;
+  const QString config = QString::fromStdString(testconfig::smallDrumConfig(dir.path().toStdString()).string());
+  std::unique_ptr<MainWindow> window(createMainWindow());
+  window->show();
+  ASSERT_TRUE(window->showView("diagnosis"));
+  auto* view = qobject_cast<DiagnosisView*>(window->view("diagnosis"));
+  view->setEffects({"air_drag", "rolling_resistance"});
+  EXPECT_EQ(view->effects(), QStringList({"air_drag", "rolling_resistance"}));
+  view->runConfig(config, dir.filePath("gui"));
+  ASSERT_TRUE(waitUntil([&] { return !window->task().isRunning(); }, 600000));
+  ASSERT_EQ(findErrorDialog(), nullptr) << findErrorDialog()->informativeText().toStdString();
+  ASSERT_FALSE(view->result().is_null());
+  EXPECT_TRUE(QFileInfo::exists(dir.filePath("gui/diagnosis.json")));
+  EXPECT_TRUE(QFileInfo::exists(dir.filePath("gui/diagnosed.json")));
+
+  const auto cli = runCli({"diagnose", config, "--json", "--quiet", "--out", dir.filePath("cli"), "--effects",
+                           "air_drag,rolling_resistance"});
+  ASSERT_EQ(cli.exitCode, 0) << cli.err;
+  const auto j = nlohmann::json::parse(cli.out);
+  for (const char* key : {"effect", "error_before", "error_after", "per_condition", "candidates", "residual"})
+    EXPECT_EQ(view->result().at(key), j.at(key)) << key;
+  auto* per = view->findChild<QTableWidget*>("diagnosisPerCondition");
+  ASSERT_EQ(per->rowCount(), 1);
+  EXPECT_DOUBLE_EQ(per->item(0, 2)->data(Qt::UserRole).toDouble(),
+                   j["per_condition"][0]["centroid_shift_percent_r"]["before"][0].get<double>());
+}
+
+TEST(DiagnosisView, ACancelledRunKeepsItsHistoriesAndWritesNoResult) {
+  app();
+  QTemporaryDir dir;
+  const QString config = QString::fromStdString(testconfig::smallDrumConfig(dir.path().toStdString()).string());
+  std::unique_ptr<MainWindow> window(createMainWindow());
+  window->show();
+  auto* view = qobject_cast<DiagnosisView*>(window->view("diagnosis"));
+  view->setEffects({"air_drag"});
+  view->runConfig(config, dir.filePath("out"));
+  ASSERT_TRUE(waitUntil([&] { return window->task().isRunning(); }));
+  waitUntil([] { return false; }, 1500);
+  window->task().cancel();
+  ASSERT_TRUE(waitUntil([&] { return !window->task().isRunning(); }, 30000)) << "Cancel stops it";
+  EXPECT_EQ(findErrorDialog(), nullptr);
+  EXPECT_FALSE(QFileInfo::exists(dir.filePath("out/diagnosis.json")));
+  EXPECT_TRUE(QFileInfo(dir.filePath("out/history")).isDir());
+  EXPECT_TRUE(view->result().is_null());
 }
 
 }  // namespace

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "tests/tools/CliRun.h"
+#include "tests/tools/SmallDrumConfig.h"
 
 extern char** environ;
 
@@ -192,20 +193,7 @@ TEST(CrashSafety, CtrlCKeepsTheStateSaysWhereAndTheSameCommandContinues) {
 
 namespace {
 
-// A calibration or diagnosis small enough for a test: one video, the small drum.
-fs::path smallConfig(const fs::path& dir) {
-  const fs::path video = fs::path(POWDERTWIN_SOURCE_DIR) / "data/drum/lab-c_44rpm.mp4";
-  const fs::path file = dir / "config.json";
-  std::ofstream(file) << R"({
-  "drum": {"videos": [{"file": ")" << video.string() << R"(", "rpm": 44}],
-           "spin_up_s": 1.0, "record_s": 0.4,
-           "scene": {"radius": "12 mm", "length": "4 mm", "fill": 0.4, "settle_time": "0.1 s"}},
-  "free": {"rolling_friction": [0.0, 0.3]},
-  "budget": 6,
-  "parallel": 1
-})";
-  return file;
-}
+fs::path smallConfig(const fs::path& dir) { return powdertwin::testconfig::smallDrumConfig(dir); }
 
 }  // namespace
 
