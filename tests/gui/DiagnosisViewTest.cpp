@@ -186,8 +186,9 @@ TEST(DiagnosisView, ACancelledRunKeepsItsHistoriesAndWritesNoResult) {
   auto* view = qobject_cast<DiagnosisView*>(window->view("diagnosis"));
   view->setEffects({"air_drag"});
   view->runConfig(config, dir.filePath("out"));
-  ASSERT_TRUE(waitUntil([&] { return window->task().isRunning(); }));
-  waitUntil([] { return false; }, 1500);
+  // Cancelled once its first calibration keeps a history (the video analysed, simulations begun).
+  ASSERT_TRUE(waitUntil([&] { return !QDir(dir.filePath("out/history")).isEmpty(QDir::Files); }, 120000));
+  ASSERT_TRUE(window->task().isRunning());
   window->task().cancel();
   ASSERT_TRUE(waitUntil([&] { return !window->task().isRunning(); }, 30000)) << "Cancel stops it";
   EXPECT_EQ(findErrorDialog(), nullptr);
