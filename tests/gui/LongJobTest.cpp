@@ -23,20 +23,36 @@ using testing::app;
 using testing::saveScreenshot;
 using testing::waitUntil;
 
-// A job that reports 10 % more every 0.2 s of its first second, then 1 % per 0.2 s, until told to end.
-void startLongJob(MainWindow& window, std::atomic<bool>& finish, std::atomic<bool>& ran) {
-  window.task().start("Calibrating", [&finish, &ran](TaskContext& context) {
-    for (int i = 0; !finish.load(); ++i) {
-      context.checkCancelled();
-      context.reportProgress(std::min(0.9, i < 5 ? 0.1 * i : 0.5 + 0.01 * (i - 5)));
-      QThread::msleep(200);
-    }
-    ran = true;
-    return std::function<void()>();
-  });
-}
+// A window running a job that reports 10 % more every 0.2 s of its first second, then 1 % per
+// 0.2 s, until told to end.
+struct RunningWindow {
+  QApplication& application = app();  // before the window
+  std::unique_ptr<MainWindow> window{createMainWindow()};
+  std::atomic<bool> finish{false}, ran{false};
 
-QMessageBox* closeQuestion(MainWindow& window) { return window.findChild<QMessageBox*>("closeQuestion"); }
+  RunningWindow() {
+    window->show();
+    window->task().start("Calibrating", [this](TaskContext& context) {
+      for (int i = 0; !finish.load(); ++i) {
+        context.checkCancelled();
+        context.reportProgress(std::min(0.9, i < 5 ? 0.1 * i : 0.5 + 0.01 * (i - 5)));
+        QThread::msleep(200);
+      }
+      ran = true;
+      return std::function<void()>();
+    });
+  }
+  ~RunningWindow() {
+    finish = true;
+    window->task().waitForFinished();
+  }
+  QMessageBox* question() const { return window->findChild<QMessageBox*>("closeQuestion"); }
+  // Closes the window and waits for the question it asks.
+  bool closeAndAsk() {
+    window->close();
+    return waitUntil([&] { return question() && question()->isVisible(); }, 3000);
+  }
+};
 
 TEST(LongJob, TimeLeftIsRoundedToWhatMatters) {
   EXPECT_FALSE(secondsLeft(1.0, 0.5).has_value()) << "too early to tell";
@@ -50,64 +66,50 @@ TEST(LongJob, TimeLeftIsRoundedToWhatMatters) {
 }
 
 TEST(LongJob, TheStatusBarSaysHowLongItStillTakes) {
-  app();
-  std::unique_ptr<MainWindow> window(createMainWindow());
-  window->show();
-  std::atomic<bool> finish{false}, ran{false};
-  startLongJob(*window, finish, ran);
-  auto* left = window->findChild<QLabel*>("timeLeft");
+  RunningWindow w;
+  auto* left = w.window->findChild<QLabel*>("timeLeft");
   ASSERT_NE(left, nullptr);
   // After 2 s at a pace of 10 % per 0.2 s, then 1 %: a figure in seconds or minutes.
   ASSERT_TRUE(waitUntil([&] { return left->isVisible(); }, 6000));
   EXPECT_TRUE(left->text().startsWith("about ")) << left->text().toStdString();
   EXPECT_TRUE(left->text().endsWith(" left")) << left->text().toStdString();
-  saveScreenshot(*window, "long_job_time_left");
-  finish = true;
-  ASSERT_TRUE(waitUntil([&] { return !window->task().isRunning(); }));
+  saveScreenshot(*w.window, "long_job_time_left");
+  w.finish = true;
+  ASSERT_TRUE(waitUntil([&] { return !w.window->task().isRunning(); }));
   EXPECT_FALSE(left->isVisible());
 }
 
 TEST(LongJob, ClosingWhileItRunsAsksAndKeepsWorkingWhenToldTo) {
-  app();
-  std::unique_ptr<MainWindow> window(createMainWindow());
-  window->show();
-  std::atomic<bool> finish{false}, ran{false};
-  startLongJob(*window, finish, ran);
-  ASSERT_TRUE(waitUntil([&] { return window->task().isRunning(); }));
-  EXPECT_FALSE(window->close()) << "a running job keeps the window open until the user says";
-  ASSERT_TRUE(waitUntil([&] { return closeQuestion(*window) && closeQuestion(*window)->isVisible(); }, 3000));
-  EXPECT_TRUE(closeQuestion(*window)->text().contains("Calibrating"));
-  closeQuestion(*window)->findChild<QPushButton*>("keepWorking")->click();
-  ASSERT_TRUE(waitUntil([&] { return closeQuestion(*window) == nullptr; }, 3000));
-  EXPECT_TRUE(window->isVisible());
-  EXPECT_TRUE(window->task().isRunning());
+  RunningWindow w;
+  ASSERT_TRUE(waitUntil([&] { return w.window->task().isRunning(); }));
+  EXPECT_FALSE(w.window->close()) << "a running job keeps the window open until the user says";
+  ASSERT_TRUE(waitUntil([&] { return w.question() && w.question()->isVisible(); }, 3000));
+  EXPECT_TRUE(w.question()->text().contains("Calibrating"));
+  w.question()->findChild<QPushButton*>("keepWorking")->click();
+  ASSERT_TRUE(waitUntil([&] { return w.question() == nullptr; }, 3000));
+  EXPECT_TRUE(w.window->isVisible());
+  EXPECT_TRUE(w.window->task().isRunning());
 
   // Close when done: the window stays until the job ends by itself, and then goes.
-  window->close();
-  ASSERT_TRUE(waitUntil([&] { return closeQuestion(*window) && closeQuestion(*window)->isVisible(); }, 3000));
-  closeQuestion(*window)->findChild<QPushButton*>("closeWhenDone")->click();
+  ASSERT_TRUE(w.closeAndAsk());
+  w.question()->findChild<QPushButton*>("closeWhenDone")->click();
   waitUntil([] { return false; }, 500);
-  EXPECT_TRUE(window->isVisible());
-  EXPECT_TRUE(window->task().isRunning()) << "the job is not stopped";
-  finish = true;
-  ASSERT_TRUE(waitUntil([&] { return !window->isVisible(); }, 5000));
-  EXPECT_TRUE(ran) << "the job ran to its end";
+  EXPECT_TRUE(w.window->isVisible());
+  EXPECT_TRUE(w.window->task().isRunning()) << "the job is not stopped";
+  w.finish = true;
+  ASSERT_TRUE(waitUntil([&] { return !w.window->isVisible(); }, 5000));
+  EXPECT_TRUE(w.ran) << "the job ran to its end";
 }
 
 TEST(LongJob, StopAndCloseStopsTheJobAndCloses) {
-  app();
-  std::unique_ptr<MainWindow> window(createMainWindow());
-  window->show();
-  std::atomic<bool> finish{false}, ran{false};
-  startLongJob(*window, finish, ran);
-  ASSERT_TRUE(waitUntil([&] { return window->task().isRunning(); }));
-  window->close();
-  ASSERT_TRUE(waitUntil([&] { return closeQuestion(*window) && closeQuestion(*window)->isVisible(); }, 3000));
-  saveScreenshot(*window, "long_job_close_question");
-  closeQuestion(*window)->findChild<QPushButton*>("stopAndClose")->click();
-  ASSERT_TRUE(waitUntil([&] { return !window->isVisible(); }, 5000));
-  EXPECT_FALSE(window->task().isRunning());
-  EXPECT_FALSE(ran) << "the job was cancelled, not finished";
+  RunningWindow w;
+  ASSERT_TRUE(waitUntil([&] { return w.window->task().isRunning(); }));
+  ASSERT_TRUE(w.closeAndAsk());
+  saveScreenshot(*w.window, "long_job_close_question");
+  w.question()->findChild<QPushButton*>("stopAndClose")->click();
+  ASSERT_TRUE(waitUntil([&] { return !w.window->isVisible(); }, 5000));
+  EXPECT_FALSE(w.window->task().isRunning());
+  EXPECT_FALSE(w.ran) << "the job was cancelled, not finished";
 }
 
 }  // namespace
