@@ -4,4 +4,5 @@ list(APPEND POWDERTWIN_ANALYSIS_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/CalibrationConfig.cpp
   ${CMAKE_CURRENT_LIST_DIR}/QuadraticModel.cpp
   ${CMAKE_CURRENT_LIST_DIR}/ShearCondition.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/Calibration.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/Calibration.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/CalibrationRun.cpp)

@@ -1,13 +1,12 @@
 #include "libanalysis/diagnosis/DiagnosisRun.h"
 
-#include <ctime>
 #include <stdexcept>
 
 #include "libanalysis/calibration/CalibrationConfig.h"
+#include "libanalysis/calibration/CalibrationRun.h"
 #include "libanalysis/common/InputError.h"
 #include "libanalysis/params/ParameterSetJson.h"
 #include "libdem/io/AtomicFile.h"
-#include "powdertwin/Version.h"
 
 namespace powdertwin::diagnosis {
 
@@ -46,20 +45,8 @@ DiagnosisRun runDiagnosisConfig(const fs::path& configFile, const DiagnosisRunOp
   DiagnosisResult& r = run.result;
   if (r.cancelled) return run;
 
-  r.parameters.name = config.start.name.empty() ? std::string("diagnosed") : config.start.name + ", diagnosed";
-  auto& prov = r.parameters.provenance;
-  prov.measurements.clear();
-  for (const auto& v : config.videos) prov.measurements.push_back(v.file.string());
-  for (const auto& e : config.exports) prov.measurements.push_back(e.string());
-  prov.objective = "diagnose " + configFile.filename().string() + ": effect " + r.effect;
-  prov.program = std::string(kProgramName) + " " + kVersion;
-  prov.seed = config.drum.seed;
-  {
-    const std::time_t t = std::time(nullptr);
-    char buf[32];
-    std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
-    prov.date = buf;
-  }
+  calibration::stampProvenance(r.parameters, config, "diagnosed",
+                               "diagnose " + configFile.filename().string() + ": effect " + r.effect);
   run.json = toJson(r);
   run.json["config"] = configFile.string();
   run.json["out"] = run.out.string();

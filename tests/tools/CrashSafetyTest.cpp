@@ -9,7 +9,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
+#include <iterator>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -79,11 +81,22 @@ struct KilledRuns {
   fs::path finalOut;
 };
 
+// The whole lines in these files (the simulations and trials a history has kept).
+std::size_t keptLines(const std::vector<fs::path>& files) {
+  std::size_t n = 0;
+  for (const auto& f : files) {
+    std::ifstream in(f);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    n += static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
+  }
+  return n;
+}
+
 // Runs `args` again and again, killing each run with SIGKILL after a random part of `typical`
 // seconds, until a run finishes (at most `attempts` kills; then one run to the end).
 // `check` sees the folder after every kill (the files left must be whole).
 KilledRuns killAtRandomMoments(const std::string& args, const fs::path& dir, double typical, int attempts,
-                               const std::function<void()>& check) {
+                               const std::function<void()>& check, const std::function<std::size_t()>& kept = {}) {
   std::random_device device;
   const unsigned seed = device();
   std::mt19937 rng(seed);
@@ -93,8 +106,24 @@ KilledRuns killAtRandomMoments(const std::string& args, const fs::path& dir, dou
     const Child r = start(args, dir, attempt);
     EXPECT_GT(r.pid, 0);
     if (r.pid <= 0) return k;
-    const double after = attempt < attempts ? moment(rng) : 600.0;
-    const int code = waitFor(r, after);
+    double after = attempt < attempts ? moment(rng) : 600.0;
+    int code = -1;
+    if (kept && attempt < attempts) {
+      // A run that continues from what the killed ones kept is shorter, by an amount no clock can
+      // tell: it is killed a random moment after it has kept one more simulation of its own.
+      const std::size_t before = kept();
+      const auto t0 = std::chrono::steady_clock::now();
+      while ((code = waitFor(r, 0.05)) < 0 && kept() <= before) {
+      }
+      after = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      if (code < 0) {
+        const double extra = std::uniform_real_distribution<double>(0.0, 0.15 * typical)(rng);
+        code = waitFor(r, extra);
+        after += extra;
+      }
+    } else {
+      code = waitFor(r, after);
+    }
     if (code < 0) {
       kill(r.pid, SIGKILL);
       waitFor(r, 60.0);
@@ -208,8 +237,9 @@ TEST(CrashSafety, CalibrationKilledAtRandomMomentsResumesFromItsHistory) {
   ASSERT_EQ(code, 0) << readFile(dir / "stderr.100");
 
   const fs::path out = dir / "killed";
-  const KilledRuns k = killAtRandomMoments("calibrate --json --out " + out.string() + " " + config.string(), dir, typical,
-                                           3, [&] { expectWholeJsonLines(out / "history.jsonl", true); });
+  const KilledRuns k = killAtRandomMoments(
+      "calibrate --json --out " + out.string() + " " + config.string(), dir, typical, 3,
+      [&] { expectWholeJsonLines(out / "history.jsonl", true); }, [&] { return keptLines({out / "history.jsonl"}); });
   ASSERT_EQ(k.finalCode, 0) << k.stderrText;
   EXPECT_GE(k.kills, 2);
   expectWholeJsonLines(out / "history.jsonl", false);
@@ -234,11 +264,19 @@ TEST(CrashSafety, DiagnosisKilledAtRandomMomentsResumesFromItsHistories) {
   ASSERT_EQ(code, 0) << readFile(dir / "stderr.100");
 
   const fs::path out = dir / "killed";
-  const KilledRuns k = killAtRandomMoments(common + " --out " + out.string(), dir, typical, 3, [&] {
-    EXPECT_FALSE(fs::exists(out / "diagnosis.json"));
-    if (fs::exists(out / "history"))
-      for (const auto& f : fs::directory_iterator(out / "history")) expectWholeJsonLines(f.path(), true);
-  });
+  const KilledRuns k = killAtRandomMoments(
+      common + " --out " + out.string(), dir, typical, 3,
+      [&] {
+        EXPECT_FALSE(fs::exists(out / "diagnosis.json"));
+        if (fs::exists(out / "history"))
+          for (const auto& f : fs::directory_iterator(out / "history")) expectWholeJsonLines(f.path(), true);
+      },
+      [&] {
+        std::vector<fs::path> files;
+        if (fs::exists(out / "history"))
+          for (const auto& f : fs::directory_iterator(out / "history")) files.push_back(f.path());
+        return keptLines(files);
+      });
   ASSERT_EQ(k.finalCode, 0) << k.stderrText;
   EXPECT_GE(k.kills, 2);
   json a = json::parse(readFile(dir / "stdout.100"));

@@ -19,6 +19,7 @@
 #include "gui/charts/ChartExport.h"
 #include "gui/charts/OffscreenApplication.h"
 #include "libanalysis/calibration/Calibration.h"
+#include "libanalysis/calibration/CalibrationRun.h"
 #include "libanalysis/common/InputError.h"
 #include "libanalysis/params/ParameterSetJson.h"
 #include "libdem/io/AtomicFile.h"
@@ -41,79 +42,26 @@ struct CalibrateFlags {
   int parallel = 0;
 };
 
-std::string isoNow() {
-  const std::time_t t = std::time(nullptr);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
-  return buf;
-}
-
-std::string trialsCsv(const calibration::CalibrationResult& r, const calibration::CalibrationProblem& p) {
-  std::ostringstream o;
-  o.precision(10);
-  o << "trial";
-  for (const auto& f : p.free) o << "," << f.name;
-  o << ",objective";
-  for (const auto& [group, w] : p.weights) o << "," << group;
-  o << ",wall_seconds,failed,error\n";
-  for (const auto& t : r.trials) {
-    o << t.index + 1;
-    for (double x : t.x) o << "," << x;
-    o << "," << (t.failed ? std::string() : std::to_string(t.objective));
-    for (const auto& [group, w] : p.weights) {
-      const auto it = t.parts.find(group);
-      o << "," << (it == t.parts.end() ? std::string() : std::to_string(it->second));
-    }
-    o << "," << t.wallSeconds << "," << (t.failed ? "true" : "false") << ",\"" << t.error << "\"\n";
-  }
-  return o.str();
-}
-
 void runCalibrate(const CalibrateFlags& f, const BackendFlags& backend) {
-  calibration::CalibrationConfig config = calibration::readCalibrationConfig(f.config, true);
-  if (f.parallel > 0) config.parallel = f.parallel;
-  config.backend = resolveBackend(backend);
-  const fs::path out = f.out.empty() ? fs::path(f.config).parent_path() / "calibration" : fs::path(f.out);
-  fs::create_directories(out);
-  if (!f.quiet && !f.json) std::fprintf(stderr, "analysing %zu measurement(s)...\n", config.videos.size() + config.exports.size());
-  calibration::CalibrationProblem problem;
-  try {
-    problem = calibration::problemOf(config);
-  } catch (const std::invalid_argument& e) {
-    throw InputError(f.config, e.what());
-  }
-  std::signal(SIGINT, onStop);
-  std::signal(SIGTERM, onStop);
-  calibration::CalibrationOptions options;
-  options.parallel = config.parallel;
-  options.cancel = &gStop;
-  options.history = out / "history.jsonl";
+  calibration::CalibrationRunOptions o;
+  o.out = f.out;
+  o.parallel = f.parallel;
+  o.backend = resolveBackend(backend);
+  o.cancel = &gStop;
   if (!f.quiet) {
-    options.onTrial = [&](const calibration::Trial& t) {
+    o.log = [](const std::string& s) { std::fprintf(stderr, "%s\n", s.c_str()); };
+    o.onTrial = [](const calibration::Trial& t) {
       std::fprintf(stderr, "trial %3d", t.index + 1);
-      for (std::size_t k = 0; k < t.x.size(); ++k) std::fprintf(stderr, "  %s %.5g", problem.free[k].name.c_str(), t.x[k]);
+      for (double x : t.x) std::fprintf(stderr, "  %.5g", x);
       if (t.failed) std::fprintf(stderr, "  failed: %s\n", t.error.c_str());
       else std::fprintf(stderr, "  objective %.4g  (%.1f s%s)\n", t.objective, t.wallSeconds, t.source == "history" ? ", from the history" : "");
     };
-    options.log = [](const std::string& s) { std::fprintf(stderr, "%s\n", s.c_str()); };
   }
-  calibration::CalibrationResult r = calibration::calibrate(problem, options);
-  r.parameters.name = (config.start.name.empty() ? std::string("calibrated") : config.start.name + ", calibrated");
-  auto& prov = r.parameters.provenance;
-  prov.measurements.clear();
-  for (const auto& v : config.videos) prov.measurements.push_back(v.file.string());
-  for (const auto& e : config.exports) prov.measurements.push_back(e.string());
-  prov.objective = "calibrate " + fs::path(f.config).filename().string() + ": noise-normalised drum centroid, angle and bed mismatch";
-  prov.program = std::string(kProgramName) + " " + kVersion;
-  prov.seed = config.drum.seed;
-  prov.date = isoNow();
-  json result = calibration::toJson(r, problem);
-  result["parameters"] = params::toJson(r.parameters);
-  result["config"] = f.config;
-  result["out"] = out.string();
-  params::writeParameterSet(out / "calibrated.json", r.parameters);
-  writeTextAtomically(out / "calibration.json", result.dump(2) + "\n");
-  writeTextAtomically(out / "trials.csv", trialsCsv(r, problem));
+  std::signal(SIGINT, onStop);
+  std::signal(SIGTERM, onStop);
+  const calibration::CalibrationRun run = calibration::runCalibrationConfig(f.config, o);
+  const calibration::CalibrationResult& r = run.result;
+  const fs::path& out = run.out;
   {
     const auto app = charts::ensureChartApplication();
     std::vector<double> objectives;
@@ -126,7 +74,7 @@ void runCalibrate(const CalibrateFlags& f, const BackendFlags& backend) {
                  (out / "history.jsonl").c_str());
   }
   if (f.json) {
-    std::cout << result.dump(2) << "\n";
+    std::cout << run.json.dump(2) << "\n";
   } else {
     std::printf("calibration of %s: %d simulations (%d candidates, %d from the history, and %d single simulations) in %.1f s\n",
                 f.config.c_str(), r.simulations, static_cast<int>(r.trials.size()), r.resumed, r.resumedSimulations,
