@@ -81,7 +81,7 @@ struct KilledRuns {
   fs::path finalOut;
 };
 
-// The whole lines in these files (the simulations and trials a history has kept).
+// The whole lines in these files (a history's header, simulations and trials).
 std::size_t keptLines(const std::vector<fs::path>& files) {
   std::size_t n = 0;
   for (const auto& f : files) {
@@ -110,7 +110,8 @@ KilledRuns killAtRandomMoments(const std::string& args, const fs::path& dir, dou
     int code = -1;
     if (kept && attempt < attempts) {
       // A run that continues from what the killed ones kept is shorter, by an amount no clock can
-      // tell: it is killed a random moment after it has kept one more simulation of its own.
+      // tell: it is killed a random moment after its history grew by a line (its header, a
+      // simulation or a trial), so every kill falls inside a run.
       const std::size_t before = kept();
       const auto t0 = std::chrono::steady_clock::now();
       while ((code = waitFor(r, 0.05)) < 0 && kept() <= before) {
