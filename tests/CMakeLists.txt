@@ -68,7 +68,7 @@ powdertwin_test_suite(gui gui LIBS powdertwin_gui_app Qt6::Test
 # The desktop program refuses a view that does not exist (exit 2, the views named).
 add_test(NAME gui.UnknownTabIsRefused
          COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:powdertwin-gui> "-DARGS=--tab nosuch"
-                 -DEXPECT_CODE=2 "-DEXPECT_TEXT=--tab nosuch: no such view (the views are: shear, drum, simulation, compare, diagnosis, parameters)"
+                 -DEXPECT_CODE=2 "-DEXPECT_TEXT=--tab nosuch: no such view (the views are: shear, drum, simulation, compare, calibration, diagnosis, parameters)"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/ExpectExit.cmake)
 set_tests_properties(gui.UnknownTabIsRefused PROPERTIES LABELS gui ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 # Cross-checks against the reference engines (LIGGGHTS, LAMMPS) run inside the tests. LIGGGHTS

@@ -1,4 +1,5 @@
 // The standard window: the views a lab works with, in the order of the workflow.
+#include "gui/app/CalibrationView.h"
 #include "gui/app/CompareView.h"
 #include "gui/app/DiagnosisView.h"
 #include "gui/app/DrumView.h"
@@ -15,6 +16,7 @@ MainWindow* createMainWindow() {
   window->addView(new DrumView(window->task()));
   window->addView(new SimulationView(window->task()));
   window->addView(new CompareView(window->task()));
+  window->addView(new CalibrationView(window->task()));
   window->addView(new DiagnosisView(window->task()));
   window->addView(new ParameterSetView(window->task()));
   return window;

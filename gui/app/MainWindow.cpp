@@ -277,7 +277,7 @@ void MainWindow::openPaths(const QStringList& given) {
                    std::make_exception_ptr(InputError(
                        path.toStdString(), "no view opens files of type '." + info.suffix().toStdString() +
                                                "' (shear-test exports: .csv .txt .tsv .dat; drum videos and "
-                                               "images: .mp4 .avi .mov .png .bmp .jpg .tif; parameter sets: .json; diagnoses: diagnosis.json; projects: .ptproj)")));
+                                               "images: .mp4 .avi .mov .png .bmp .jpg .tif; parameter sets: .json; calibrations: calibration.json; diagnoses: diagnosis.json; projects: .ptproj)")));
       continue;
     }
     auto it = std::find_if(groups.begin(), groups.end(), [target](const auto& g) { return g.first == target; });

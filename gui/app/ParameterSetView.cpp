@@ -174,8 +174,9 @@ ParameterSetView::ParameterSetView(BackgroundTask& task, QWidget* parent) : View
 QString ParameterSetView::fileFilter() const { return tr("Parameter sets (*.json)"); }
 
 bool ParameterSetView::accepts(const QFileInfo& file) const {
-  // A diagnosis' result is JSON too, and goes to the Diagnosis view.
-  return file.suffix().compare("json", Qt::CaseInsensitive) == 0 && file.fileName() != QLatin1String("diagnosis.json");
+  // A diagnosis' or a calibration's result is JSON too, and goes to its own view.
+  return file.suffix().compare("json", Qt::CaseInsensitive) == 0 && file.fileName() != QLatin1String("diagnosis.json") &&
+         file.fileName() != QLatin1String("calibration.json");
 }
 
 void ParameterSetView::openFiles(const QStringList& paths) {

@@ -28,7 +28,8 @@ int main(int argc, char** argv) {
   const QCommandLineOption screenshot(
       "screenshot", "Open the files, wait until they are evaluated, save the window as PNG and quit "
                     "(exit 2 when a file could not be opened).", "PNG");
-  const QCommandLineOption tab("tab", "Show this view first: shear, drum, simulation, compare, diagnosis or parameters (an unknown view exits 2; files "
+  const QCommandLineOption tab("tab", "Show this view first: shear, drum, simulation, compare, calibration, diagnosis or parameters (an unknown view "
+                                 "exits 2; files "
                                  "open into it when it takes them: compare takes a measured and a simulated shear test, "
                                  "parameters a parameter set).", "VIEW");
   parser.addOption(screenshot);

@@ -63,6 +63,7 @@ CalibrationRun runCalibrationConfig(const fs::path& configFile, const Calibratio
   } catch (const std::invalid_argument& e) {
     throw InputError(configFile.string(), e.what());
   }
+  if (o.onProblem) o.onProblem(run.problem);
   CalibrationOptions options;
   options.parallel = config.parallel;
   options.cancel = o.cancel;

@@ -22,6 +22,7 @@ struct CalibrationRunOptions {
   int parallel = 0;                   // 0: the config's
   exchange::Backend backend;          // where the simulations run (the embedded core by default)
   const std::atomic<bool>* cancel = nullptr;
+  std::function<void(const CalibrationProblem&)> onProblem;  // once the measurements are analysed
   std::function<void(const Trial&)> onTrial;  // each trial as it finishes (on the calibration's thread)
   std::function<void(const std::string&)> log;
 };

@@ -41,13 +41,14 @@ TEST(Frame, WindowHasOneTabPerView) {
   window->show();
   auto* tabs = window->findChild<QTabWidget*>("viewTabs");
   ASSERT_NE(tabs, nullptr);
-  ASSERT_EQ(tabs->count(), 6);
+  ASSERT_EQ(tabs->count(), 7);
   EXPECT_EQ(tabs->tabText(0), "Shear test");
   EXPECT_EQ(tabs->tabText(1), "Drum");
   EXPECT_EQ(tabs->tabText(2), "Simulation");
   EXPECT_EQ(tabs->tabText(3), "Compare");
-  EXPECT_EQ(tabs->tabText(4), "Diagnosis");
-  EXPECT_EQ(tabs->tabText(5), "Parameters");
+  EXPECT_EQ(tabs->tabText(4), "Calibration");
+  EXPECT_EQ(tabs->tabText(5), "Diagnosis");
+  EXPECT_EQ(tabs->tabText(6), "Parameters");
   EXPECT_NE(window->view("shear"), nullptr);
   EXPECT_NE(window->view("drum"), nullptr);
   EXPECT_NE(window->view("simulation"), nullptr);
