@@ -21,12 +21,10 @@
 #include "gui/app/ChartPanel.h"
 #include "gui/app/ErrorDialog.h"
 #include "gui/app/Quantity.h"
+#include "gui/app/ResultFolder.h"
 #include "gui/app/ResultTable.h"
 #include "gui/charts/CalibrationCharts.h"
 #include "libanalysis/calibration/CalibrationRun.h"
-#include "libanalysis/common/InputError.h"
-#include "libanalysis/common/JsonFields.h"
-#include "libanalysis/common/TextFile.h"
 
 namespace powdertwin::gui {
 namespace {
@@ -38,15 +36,6 @@ double number(const json& j, const char* key) {
   return it != j.end() && it->is_number() ? it->get<double>() : std::nan("");
 }
 
-void checkResult(const json& j, const std::string& file) {
-  for (const char* key : {"uncertainty", "objective", "trials"})
-    if (!j.is_object() || !j.contains(key))
-      throw InputError(file, std::string("not a calibration result: the key \"") + key +
-                                 "\" is missing (expected the calibration.json that powdertwin calibrate --out DIR writes)");
-  if (!j["uncertainty"].is_object() || !j["trials"].is_array() || !j["objective"].is_object())
-    throw InputError(file, "not a calibration result: uncertainty and objective must be objects, trials an array");
-}
-
 }  // namespace
 
 CalibrationView::CalibrationView(BackgroundTask& task, QWidget* parent) : View(task, parent) {
@@ -55,12 +44,9 @@ CalibrationView::CalibrationView(BackgroundTask& task, QWidget* parent) : View(t
   auto* run = new QPushButton(tr("Run calibration…"));
   run->setObjectName("calibrationRun");
   connect(run, &QPushButton::clicked, this, [this] {
-    const QString config = QFileDialog::getOpenFileName(this, tr("Calibrate to the measurements of a config"), QString(),
-                                                        tr("Calibration configs (*.json)"));
-    if (config.isEmpty()) return;
-    const QString out = QFileDialog::getExistingDirectory(this, tr("Folder for the result (a run stopped there continues)"),
-                                                          QFileInfo(config).absolutePath());
-    if (!out.isEmpty()) runConfig(config, out);
+    const auto [config, out] =
+        askConfigAndFolder(this, tr("Calibrate to the measurements of a config"), tr("Calibration configs (*.json)"));
+    if (!config.isEmpty()) runConfig(config, out);
   });
   auto* open = new QPushButton(tr("Open calibration…"));
   connect(open, &QPushButton::clicked, this, [this] {
@@ -173,11 +159,10 @@ void CalibrationView::runConfig(const QString& config, const QString& out) {
 
 void CalibrationView::openFiles(const QStringList& paths) {
   for (QString path : paths) {
-    if (QFileInfo(path).isDir()) path = QDir(path).filePath("calibration.json");
     try {
-      const std::string file = path.toStdString();
-      json j = parseJsonText(text::readFileBytes(file), file);
-      checkResult(j, file);
+      json j = readResultFile(path, "calibration.json", "calibrate",
+                              {{"uncertainty", json::value_t::object}, {"objective", json::value_t::object},
+                               {"trials", json::value_t::array}});
       show(path, std::move(j));
       emit fileOpened(path);
     } catch (...) {

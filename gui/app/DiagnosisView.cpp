@@ -23,10 +23,8 @@
 #include "gui/app/BackgroundTask.h"
 #include "gui/app/ErrorDialog.h"
 #include "gui/app/Quantity.h"
+#include "gui/app/ResultFolder.h"
 #include "gui/app/ResultTable.h"
-#include "libanalysis/common/InputError.h"
-#include "libanalysis/common/JsonFields.h"
-#include "libanalysis/common/TextFile.h"
 #include "libanalysis/diagnosis/DiagnosisRun.h"
 #include "libanalysis/diagnosis/EffectLibrary.h"
 
@@ -72,18 +70,6 @@ QString warningsText(const json& c) {
   return w.join(" ");
 }
 
-// The result must have what the view shows; anything else is not one of ours.
-void checkResult(const json& j, const std::string& file) {
-  for (const char* key : {"effect", "error_before", "error_after", "per_condition", "candidates"})
-    if (!j.is_object() || !j.contains(key))
-      throw InputError(file, std::string("not a diagnosis result: the key \"") + key +
-                                 "\" is missing (expected the diagnosis.json that powdertwin diagnose --out DIR writes)");
-  if (!j["effect"].is_string() || !j["error_before"].is_number() || !j["error_after"].is_number() ||
-      !j["per_condition"].is_array() || !j["candidates"].is_array())
-    throw InputError(file, "not a diagnosis result: effect must be text, error_before and error_after numbers, "
-                           "per_condition and candidates arrays");
-}
-
 }  // namespace
 
 DiagnosisView::DiagnosisView(BackgroundTask& task, QWidget* parent) : View(task, parent) {
@@ -98,12 +84,9 @@ DiagnosisView::DiagnosisView(BackgroundTask& task, QWidget* parent) : View(task,
   auto* run = new QPushButton(tr("Run diagnosis…"));
   run->setObjectName("diagnosisRun");
   connect(run, &QPushButton::clicked, this, [this] {
-    const QString config = QFileDialog::getOpenFileName(this, tr("Diagnose the measurements of a config"), QString(),
-                                                        tr("Calibration and diagnosis configs (*.json)"));
-    if (config.isEmpty()) return;
-    const QString out = QFileDialog::getExistingDirectory(this, tr("Folder for the result (a run stopped there continues)"),
-                                                          QFileInfo(config).absolutePath());
-    if (!out.isEmpty()) runConfig(config, out);
+    const auto [config, out] = askConfigAndFolder(this, tr("Diagnose the measurements of a config"),
+                                                  tr("Calibration and diagnosis configs (*.json)"));
+    if (!config.isEmpty()) runConfig(config, out);
   });
   auto* bar = new QHBoxLayout;
   bar->addWidget(fileLabel_, 1);
@@ -158,11 +141,11 @@ bool DiagnosisView::accepts(const QFileInfo& file) const { return file.fileName(
 
 void DiagnosisView::openFiles(const QStringList& paths) {
   for (QString path : paths) {
-    if (QFileInfo(path).isDir()) path = QDir(path).filePath("diagnosis.json");
     try {
-      const std::string file = path.toStdString();
-      json j = parseJsonText(text::readFileBytes(file), file);
-      checkResult(j, file);
+      json j = readResultFile(path, "diagnosis.json", "diagnose",
+                              {{"effect", json::value_t::string}, {"error_before", json::value_t::number_float},
+                               {"error_after", json::value_t::number_float}, {"per_condition", json::value_t::array},
+                               {"candidates", json::value_t::array}});
       show(path, std::move(j));
       emit fileOpened(path);
     } catch (...) {
