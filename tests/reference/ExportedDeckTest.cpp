@@ -70,7 +70,8 @@ void agreesWithTheTwinAt44Rpm(Engine engine) {
   const auto r = exchange::runEngine({engine, dir, d.deck, 1, {}});
   const drum::DrumCamera camera = twin::defaultTwinCamera(c.radius);
   const exchange::ImportedDrumRun theirs = exchange::analyzeDrumDumps({dir / d.dump}, c, camera, d.timeStep);
-  const twin::DrumTwinResult ours = twin::runDrumTwin(set, c, camera);
+  // Both engines are held to one twin run (the same set, conditions and camera).
+  static const twin::DrumTwinResult ours = twin::runDrumTwin(set, c, camera);
   const double dx = theirs.analysis.centroidR.x - ours.analysis.centroidR.x;
   const double dy = theirs.analysis.centroidR.y - ours.analysis.centroidR.y;
   std::printf("%s: centroid (%.4f, %.4f) R in %.1f s, twin (%.4f, %.4f) R in %.1f s: %.2f %% of R apart\n",
