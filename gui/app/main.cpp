@@ -61,10 +61,13 @@ int main(int argc, char** argv) {
     // Batch mode (demos, reports): grab once every job is done, then leave.
     auto finish = [window, shot, view] {
       if (!view.isEmpty()) window->showView(view);
-      const bool failed = window->findChild<QMessageBox*>("errorDialog") != nullptr;
-      const bool saved = window->grab().save(shot);
-      std::fprintf(stderr, "%s %s\n", saved ? "wrote" : "cannot write", qPrintable(shot));
-      QApplication::exit(failed ? 2 : saved ? 0 : 1);
+      // Grabbed once the view's layout has settled (a wrapped label takes its height then).
+      QTimer::singleShot(200, window, [window, shot] {
+        const bool failed = window->findChild<QMessageBox*>("errorDialog") != nullptr;
+        const bool saved = window->grab().save(shot);
+        std::fprintf(stderr, "%s %s\n", saved ? "wrote" : "cannot write", qPrintable(shot));
+        QApplication::exit(failed ? 2 : saved ? 0 : 1);
+      });
     };
     if (window->task().isRunning()) {
       QObject::connect(&window->task(), &powdertwin::gui::BackgroundTask::idle, window, finish);
