@@ -15,9 +15,6 @@ file(GLOB POWDERTWIN_GUI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/a
 list(FILTER POWDERTWIN_GUI_SOURCES EXCLUDE REGEX ".*/main\\.cpp$")
 # Everything but main() is a library so the GUI tests drive the very same widgets.
 add_library(powdertwin_gui_app STATIC ${POWDERTWIN_GUI_SOURCES})
-# Qt's widget and chart headers are most of what each view costs to compile: parsed once.
-target_precompile_headers(powdertwin_gui_app PRIVATE <QChart> <QChartView> <QLabel> <QPushButton> <QTableWidget>
-                          <QWidget> <nlohmann/json.hpp> <string> <vector>)
 target_include_directories(powdertwin_gui_app PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(powdertwin_gui_app
   PUBLIC powdertwin_charts powdertwin_analysis powdertwin_dem Qt6::Widgets Qt6::Charts Qt6::Svg Qt6::Concurrent

@@ -15,8 +15,6 @@ function(powdertwin_test_suite name folder)
     return()
   endif()
   add_executable(test_${name} ${_sources})
-  # The headers nearly every test reads, parsed once per suite instead of once per file.
-  target_precompile_headers(test_${name} PRIVATE <gtest/gtest.h> <nlohmann/json.hpp> <filesystem> <string> <vector>)
   target_link_libraries(test_${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gmock GTest::gtest_main powdertwin_warnings)
   target_compile_definitions(test_${name} PRIVATE
     POWDERTWIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

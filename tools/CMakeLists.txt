@@ -1,8 +1,6 @@
 # The powdertwin command-line program: one binary, one source file per sub-command group.
 file(GLOB POWDERTWIN_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/powdertwin/*.cpp)
 add_executable(powdertwin ${POWDERTWIN_CLI_SOURCES})
-# Every command reads CLI11 and the JSON library: parsed once, not once per command.
-target_precompile_headers(powdertwin PRIVATE <CLI/CLI.hpp> <nlohmann/json.hpp> <filesystem> <string> <vector>)
 target_link_libraries(powdertwin PRIVATE powdertwin_analysis powdertwin_dem powdertwin_charts
                                          CLI11::CLI11 powdertwin_warnings)
 install(TARGETS powdertwin RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
