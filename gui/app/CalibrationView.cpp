@@ -31,11 +31,6 @@ namespace {
 
 using nlohmann::json;
 
-double number(const json& j, const char* key) {
-  const auto it = j.find(key);
-  return it != j.end() && it->is_number() ? it->get<double>() : std::nan("");
-}
-
 }  // namespace
 
 CalibrationView::CalibrationView(BackgroundTask& task, QWidget* parent) : View(task, parent) {
@@ -186,8 +181,8 @@ void CalibrationView::show(const QString& path, json r) {
       for (auto it = t["parameters"].begin(); it != t["parameters"].end(); ++it)
         row.x.emplace_back(it.key(), it->is_number() ? it->get<double>() : std::nan(""));
     row.failed = t.value("failed", false);
-    row.objective = number(t, "objective");
-    row.wallSeconds = number(t, "wall_seconds");
+    row.objective = numberAt(t, "objective");
+    row.wallSeconds = numberAt(t, "wall_seconds");
     row.error = t.value("error", std::string());
     row.source = t.value("source", std::string());
     addTrial(row);
@@ -199,22 +194,22 @@ void CalibrationView::show(const QString& path, json r) {
     const int row = estimates_->rowCount();
     estimates_->insertRow(row);
     estimates_->setItem(row, 0, textItem(QString::fromStdString(it.key())));
-    estimates_->setItem(row, 1, quantityItem(number(e, "start"), {}, 4));
-    estimates_->setItem(row, 2, quantityItem(number(e, "value"), {}, 4));
-    estimates_->setItem(row, 3, quantityItem(number(e, "low"), {}, 4));
-    estimates_->setItem(row, 4, quantityItem(number(e, "high"), {}, 4));
+    estimates_->setItem(row, 1, quantityItem(numberAt(e, "start"), {}, 4));
+    estimates_->setItem(row, 2, quantityItem(numberAt(e, "value"), {}, 4));
+    estimates_->setItem(row, 3, quantityItem(numberAt(e, "low"), {}, 4));
+    estimates_->setItem(row, 4, quantityItem(numberAt(e, "high"), {}, 4));
     estimates_->setItem(row, 5, textItem(e.value("at_bound", false) ? tr("yes: widen the range") : tr("no")));
     values << tr("%1 = %2 [%3, %4]")
-                  .arg(QString::fromStdString(it.key()), formatNumber(number(e, "value"), 4), formatNumber(number(e, "low"), 4),
-                       formatNumber(number(e, "high"), 4));
+                  .arg(QString::fromStdString(it.key()), formatNumber(numberAt(e, "value"), 4), formatNumber(numberAt(e, "low"), 4),
+                       formatNumber(numberAt(e, "high"), 4));
   }
   const json& objective = result_["objective"];
   QString text = tr("<b>Calibrated</b>: %1").arg(values.join("; ").toHtmlEscaped());
   text += "<br>" + tr("Objective %1 at the start, %2 calibrated, over %3 observations (about one per observation is "
                       "within the measurement noise); %4 simulations")
-                       .arg(formatNumber(number(objective, "start"), 3), formatNumber(number(objective, "value"), 3))
-                       .arg(static_cast<int>(number(objective, "observations")))
-                       .arg(static_cast<int>(number(result_, "simulations")));
+                       .arg(formatNumber(numberAt(objective, "start"), 3), formatNumber(numberAt(objective, "value"), 3))
+                       .arg(static_cast<int>(numberAt(objective, "observations")))
+                       .arg(static_cast<int>(numberAt(result_, "simulations")));
   if (result_.contains("warnings") && result_["warnings"].is_array())
     for (const auto& w : result_["warnings"])
       if (w.is_string()) text += "<br>" + tr("Warning: %1").arg(QString::fromStdString(w.get<std::string>()).toHtmlEscaped());
@@ -227,7 +222,7 @@ QStringList CalibrationView::openFilesList() const { return path_.isEmpty() ? QS
 QJsonObject CalibrationView::saveState() const {
   QJsonObject state;
   if (!path_.isEmpty()) state["files"] = QJsonArray{path_};
-  if (!result_.is_null()) state["objective"] = number(result_["objective"], "value");
+  if (!result_.is_null()) state["objective"] = numberAt(result_["objective"], "value");
   return state;
 }
 

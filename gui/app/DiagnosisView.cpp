@@ -46,19 +46,14 @@ QTableWidget* makeTable(const QString& name, const QStringList& headers) {
   return t;
 }
 
-double number(const json& j, const char* key) {
-  const auto it = j.find(key);
-  return it != j.end() && it->is_number() ? it->get<double>() : std::nan("");
-}
-
 // "alpha_cg = 189.8 [178.7, 200.9]" for each fitted parameter of a candidate.
 QString estimatesText(const json& parameters) {
   QStringList parts;
   if (parameters.is_object())
     for (auto it = parameters.begin(); it != parameters.end(); ++it)
       parts << QObject::tr("%1 = %2 [%3, %4]")
-                   .arg(QString::fromStdString(it.key()), formatNumber(number(*it, "value"), 3),
-                        formatNumber(number(*it, "low"), 3), formatNumber(number(*it, "high"), 3));
+                   .arg(QString::fromStdString(it.key()), formatNumber(numberAt(*it, "value"), 3),
+                        formatNumber(numberAt(*it, "low"), 3), formatNumber(numberAt(*it, "high"), 3));
   return parts.join("; ");
 }
 
@@ -200,7 +195,7 @@ void DiagnosisView::show(const QString& path, json r) {
                                   : tr("<b>Missing effect: %1</b>").arg(effect.toHtmlEscaped());
   if (chosen.is_object() && chosen.contains("parameters")) head += " — " + estimatesText(chosen["parameters"]).toHtmlEscaped();
   head += "<br>" + tr("Error (RMS centroid shift over the conditions, % of the drum radius): %1 → %2")
-                       .arg(formatNumber(number(result_, "error_before"), 2), formatNumber(number(result_, "error_after"), 2));
+                       .arg(formatNumber(numberAt(result_, "error_before"), 2), formatNumber(numberAt(result_, "error_after"), 2));
   if (result_.contains("simulations"))
     head += tr(", %1 simulations").arg(result_["simulations"].is_number() ? result_["simulations"].get<int>() : 0);
   if (result_.contains("verdict") && result_["verdict"].is_string())
@@ -212,7 +207,7 @@ void DiagnosisView::show(const QString& path, json r) {
     const int row = perCondition_->rowCount();
     perCondition_->insertRow(row);
     perCondition_->setItem(row, 0, textItem(QString::fromStdString(c.value("condition", std::string()))));
-    perCondition_->setItem(row, 1, quantityItem(number(c, "rpm"), {}, 0));
+    perCondition_->setItem(row, 1, quantityItem(numberAt(c, "rpm"), {}, 0));
     auto pair = [&](const char* group, const char* when, std::size_t i) {
       const json* g = c.contains(group) ? &c[group] : nullptr;
       return g && g->contains(when) && (*g)[when].is_array() && (*g)[when].size() > i && (*g)[when][i].is_number()
@@ -225,7 +220,7 @@ void DiagnosisView::show(const QString& path, json r) {
         for (std::size_t i = 0; i < 2; ++i) perCondition_->setItem(row, col++, quantityItem(pair(group, when, i), {}, 2));
     const json* angle = c.contains("angle_difference_deg") ? &c["angle_difference_deg"] : nullptr;
     for (const char* when : {"before", "after"})
-      perCondition_->setItem(row, col++, quantityItem(angle ? number(*angle, when) : std::nan(""), {}, 2));
+      perCondition_->setItem(row, col++, quantityItem(angle ? numberAt(*angle, when) : std::nan(""), {}, 2));
   }
 
   candidates_->setRowCount(0);
@@ -234,9 +229,9 @@ void DiagnosisView::show(const QString& path, json r) {
     candidates_->insertRow(row);
     candidates_->setItem(row, 0, textItem(label));
     candidates_->setItem(row, 1, textItem(estimatesText(c.contains("parameters") ? c["parameters"] : json())));
-    candidates_->setItem(row, 2, quantityItem(number(c, "objective"), {}, 1));
-    candidates_->setItem(row, 3, quantityItem(100.0 * number(c, "removed"), {}, 1));
-    candidates_->setItem(row, 4, quantityItem(number(c, "simulations"), {}, 0));
+    candidates_->setItem(row, 2, quantityItem(numberAt(c, "objective"), {}, 1));
+    candidates_->setItem(row, 3, quantityItem(100.0 * numberAt(c, "removed"), {}, 1));
+    candidates_->setItem(row, 4, quantityItem(numberAt(c, "simulations"), {}, 0));
     candidates_->setItem(row, 5, textItem(warningsText(c)));
     if (c.value("effect", std::string()) == effect.toStdString())
       for (int col = 0; col < candidates_->columnCount(); ++col) {
@@ -255,12 +250,12 @@ void DiagnosisView::show(const QString& path, json r) {
       const int row = residual_->rowCount();
       residual_->insertRow(row);
       residual_->setItem(row, 0, textItem(QString::fromStdString(f.value("condition", std::string()))));
-      residual_->setItem(row, 1, quantityItem(number(f, "rpm"), {}, 0));
+      residual_->setItem(row, 1, quantityItem(numberAt(f, "rpm"), {}, 0));
       residual_->setItem(row, 2, textItem(QString::fromStdString(f.value("feature", std::string()))));
-      residual_->setItem(row, 3, quantityItem(number(f, "measured"), {}, 3));
-      residual_->setItem(row, 4, quantityItem(number(f, "simulated"), {}, 3));
-      residual_->setItem(row, 5, quantityItem(number(f, "noise"), {}, 3));
-      residual_->setItem(row, 6, quantityItem(number(f, "z"), {}, 1));
+      residual_->setItem(row, 3, quantityItem(numberAt(f, "measured"), {}, 3));
+      residual_->setItem(row, 4, quantityItem(numberAt(f, "simulated"), {}, 3));
+      residual_->setItem(row, 5, quantityItem(numberAt(f, "noise"), {}, 3));
+      residual_->setItem(row, 6, quantityItem(numberAt(f, "z"), {}, 1));
     }
 
   // The overlays beside the result or one folder up (the main job writes out/diagnosis/ and draws
@@ -291,8 +286,8 @@ QJsonObject DiagnosisView::saveState() const {
   if (!path_.isEmpty()) state["files"] = QJsonArray{path_};
   if (!result_.is_null()) {
     state["effect"] = QString::fromStdString(result_["effect"].get<std::string>());
-    state["error_before"] = number(result_, "error_before");
-    state["error_after"] = number(result_, "error_after");
+    state["error_before"] = numberAt(result_, "error_before");
+    state["error_after"] = numberAt(result_, "error_after");
   }
   return state;
 }

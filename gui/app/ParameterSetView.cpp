@@ -275,8 +275,7 @@ QString ParameterSetView::value(const QString& path) const {
 bool ParameterSetView::setValue(const QString& path, const QString& text) {
   for (int row = 0; row < table_->rowCount(); ++row)
     if (table_->item(row, 0)->text() == path) {
-      checkWhileTyping(row, text);
-      table_->item(row, 1)->setText(text);  // itemChanged: the edit is taken
+      table_->item(row, 1)->setText(text);  // itemChanged: the edit is taken and checked
       return true;
     }
   return false;

@@ -5,6 +5,8 @@
 #include <QFileInfo>
 #include <QObject>
 
+#include <cmath>
+
 #include "libanalysis/common/InputError.h"
 #include "libanalysis/common/JsonFields.h"
 #include "libanalysis/common/TextFile.h"
@@ -28,6 +30,11 @@ const char* kindName(nlohmann::json::value_t kind) {
 }
 
 }  // namespace
+
+double numberAt(const nlohmann::json& j, const char* key) {
+  const auto it = j.find(key);
+  return it != j.end() && it->is_number() ? it->get<double>() : std::nan("");
+}
 
 nlohmann::json readResultFile(QString& path, const QString& name, const char* command, std::initializer_list<ResultKey> keys) {
   if (QFileInfo(path).isDir()) path = QDir(path).filePath(name);

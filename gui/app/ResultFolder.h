@@ -18,6 +18,9 @@ struct ResultKey {
   nlohmann::json::value_t kind;  // object, array, string or number_float (any number)
 };
 
+// The number at `key` of a result's object; NaN when it is missing or not a number.
+double numberAt(const nlohmann::json& j, const char* key);
+
 // The result file `name` ("calibration.json") given it or the folder holding it; read as JSON
 // (InputError at its line and column) and checked for `keys` (InputError naming the first key
 // missing or of the wrong kind, and the command that writes such a file).

@@ -440,7 +440,6 @@ class RowReader {
       s.shearStress.push_back(valueOf(used[2], lineNo));
       if (used.size() > 3) s.lidHeight.push_back(valueOf(used[3], lineNo));
       if (L_.phase) s.phase.push_back(L_.phase->index < row_.size() ? parsePhase(row_[L_.phase->index].text) : ShearPhase::Unknown);
-      ++samples_;
       if (drain_.batch && s.size() >= nextDrain_) {
         drain_.take(s);
         nextDrain_ = s.size() + drain_.batch;
@@ -485,9 +484,9 @@ class RowReader {
     if (inTrailer_) out_.metadata.other["trailer (line " + std::to_string(trailerLine_) + ")"] = trailer_;
     if (out_.kind == ShearExport::Kind::EvaluatedPoints) {
       for (auto& l : out_.loci) l.preshear = meanOf(l.preshears);
-    } else if (samples_ < 3) {
+    } else if (out_.dialect.rows < 3) {  // every row read, those drained included
       throw InputError(file_, lastLine, 1,
-                       "only " + std::to_string(samples_) + " data row(s): a shear test needs a time series");
+                       "only " + std::to_string(out_.dialect.rows) + " data row(s): a shear test needs a time series");
     }
   }
 
@@ -503,7 +502,6 @@ class RowReader {
   const std::string& file_;
   const SeriesDrain& drain_;
   std::size_t nextDrain_ = 0;  // the series' size at which the drain is called next
-  std::size_t samples_ = 0;    // every sample read, those drained included
   std::vector<Field> row_;  // reused: a row allocates nothing once the fields have grown
   std::size_t previousLine_ = 0;
   bool blankSinceRow_ = false;
