@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <QChart>
 #include <QString>
@@ -50,9 +51,15 @@ void runCalibrate(const CalibrateFlags& f, const BackendFlags& backend) {
   o.cancel = &gStop;
   if (!f.quiet) {
     o.log = [](const std::string& s) { std::fprintf(stderr, "%s\n", s.c_str()); };
-    o.onTrial = [](const calibration::Trial& t) {
+    // The progress lines name each free parameter, as before the run moved into the library.
+    auto names = std::make_shared<std::vector<std::string>>();
+    o.onProblem = [names](const calibration::CalibrationProblem& p) {
+      for (const auto& f : p.free) names->push_back(f.name);
+    };
+    o.onTrial = [names](const calibration::Trial& t) {
       std::fprintf(stderr, "trial %3d", t.index + 1);
-      for (double x : t.x) std::fprintf(stderr, "  %.5g", x);
+      for (std::size_t k = 0; k < t.x.size(); ++k)
+        std::fprintf(stderr, "  %s %.5g", k < names->size() ? (*names)[k].c_str() : "?", t.x[k]);
       if (t.failed) std::fprintf(stderr, "  failed: %s\n", t.error.c_str());
       else std::fprintf(stderr, "  objective %.4g  (%.1f s%s)\n", t.objective, t.wallSeconds, t.source == "history" ? ", from the history" : "");
     };
