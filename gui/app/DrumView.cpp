@@ -22,32 +22,13 @@
 #include "gui/app/BackgroundTask.h"
 #include "gui/app/ChartPanel.h"
 #include "gui/app/DrumFrameView.h"
+#include "gui/app/DrumRecording.h"
 #include "gui/app/Quantity.h"
 #include "gui/app/ResultTable.h"
 #include "gui/charts/DrumCharts.h"
-#include "libanalysis/drum/FrameSource.h"
 
 namespace powdertwin::gui {
-
-// One analysed recording: the analysis itself (what the CLI prints), the bed model the
-// analysis used (rebuilt from the same first frame and options, for per-frame overlays) and
-// the decoded frames for the scrubber.
-struct DrumView::Recording {
-  QString path;
-  drum::DrumAnalysisOptions options;
-  drum::DrumAnalysis analysis;
-  drum::BedModel model;
-  std::vector<cv::Mat> frames;
-};
-
 namespace {
-
-// Frames kept for the scrubber; a longer video is analysed whole but scrubbed over its start.
-constexpr std::size_t kMaxFrameBytes = std::size_t(1) << 30;
-
-QStringList drumSuffixes() {
-  return {"mp4", "avi", "mov", "mkv", "m4v", "wmv", "png", "bmp", "jpg", "jpeg", "tif", "tiff"};
-}
 
 QJsonObject toQJson(const nlohmann::json& j) {
   return QJsonDocument::fromJson(QByteArray::fromStdString(j.dump())).object();
@@ -187,15 +168,9 @@ DrumView::DrumView(BackgroundTask& task, QWidget* parent) : View(task, parent) {
 
 DrumView::~DrumView() { player_.stop(); }
 
-QString DrumView::fileFilter() const {
-  QStringList globs;
-  for (const QString& s : drumSuffixes()) globs << "*." + s;
-  return tr("Drum videos and images (%1)").arg(globs.join(' '));
-}
+QString DrumView::fileFilter() const { return drumRecordingFilter(); }
 
-bool DrumView::accepts(const QFileInfo& file) const {
-  return drumSuffixes().contains(file.suffix().toLower());
-}
+bool DrumView::accepts(const QFileInfo& file) const { return isDrumRecordingFile(file); }
 
 QStringList DrumView::openFilesList() const {
   QStringList files;
@@ -219,34 +194,12 @@ void DrumView::openFiles(const QStringList& paths) {
 void DrumView::analyse(const QString& path) {
   const drum::DrumAnalysisOptions base = options();
   task().start(tr("Analysing %1").arg(QFileInfo(path).fileName()), [this, path, base](TaskContext& context) {
-    auto recording = std::make_shared<Recording>();
-    recording->path = path;
-    recording->options = base;
-    drum::DrumAnalysisOptions run = base;
-    run.progress = [&context](long done, long total) {
-      context.reportProgress(total > 0 ? 0.8 * double(done) / double(total) : -1.0,
-                             QObject::tr("Analysing frame %1").arg(done));
-      return !context.cancelRequested();
-    };
-    recording->analysis = drum::analyzeDrum(path.toStdString(), run);
-    if (recording->analysis.cancelled) throw TaskCancelled{};
-    // The same model the analysis built from the same first frame, for drawing each frame.
-    recording->model = drum::calibrateBed(recording->analysis.referenceFrame, recording->analysis.drum, base.bed);
-    drum::FrameSource source(path.toStdString());
-    cv::Mat gray;
-    std::size_t bytes = 0;
-    const double total = double(std::max<long>(1, recording->analysis.frames));
-    while (bytes < kMaxFrameBytes && source.next(gray)) {
-      context.checkCancelled();
-      recording->frames.push_back(gray.clone());
-      bytes += gray.total();
-      context.reportProgress(0.8 + 0.2 * double(recording->frames.size()) / total, QObject::tr("Loading frames"));
-    }
+    std::shared_ptr<DrumRecording> recording = loadDrumRecording(path, base, context);
     return std::function<void()>([this, recording] { addRecording(recording); });
   });
 }
 
-void DrumView::addRecording(std::shared_ptr<Recording> recording) {
+void DrumView::addRecording(std::shared_ptr<DrumRecording> recording) {
   // Analysing a file again replaces its earlier result.
   auto same = std::find_if(recordings_.begin(), recordings_.end(),
                            [&](const auto& r) { return r->path == recording->path; });
@@ -312,7 +265,7 @@ void DrumView::setShowAverage(bool average) {
 
 void DrumView::showFrame(int index) {
   if (current_ < 0) return;
-  const Recording& rec = *recordings_[static_cast<std::size_t>(current_)];
+  const DrumRecording& rec = *recordings_[static_cast<std::size_t>(current_)];
   const drum::DrumAnalysis& a = rec.analysis;
   if (rec.frames.empty()) return;
   frame_ = std::clamp(index, 0, static_cast<int>(rec.frames.size()) - 1);
@@ -321,57 +274,24 @@ void DrumView::showFrame(int index) {
     slider_->setValue(frame_);
   }
 
-  DrumOverlay overlay;
-  overlay.hasDrum = true;
-  overlay.drumCentre = QPointF(a.drum.cx, a.drum.cy);
-  overlay.drumRadius = a.drum.r;
-  const QColor tint(255, 150, 0, 95);
-  QImage image;
   if (average_) {
-    image = occupancyImage(a.occupancy);
+    DrumOverlay overlay;
+    overlay.hasDrum = true;
+    overlay.drumCentre = QPointF(a.drum.cx, a.drum.cy);
+    overlay.drumRadius = a.drum.r;
+    const QImage image = occupancyImage(a.occupancy);
     const cv::Mat mean = a.meanMask();
     overlay.bedMask = maskToTint(mean.data, mean.cols, mean.rows, mean.step, QColor(0, 114, 178, 70));
     overlay.centroid = QPointF(a.centroidPx.x, a.centroidPx.y);
     overlay.caption = tr("Time average of %n frame(s) · angle %1 · fill %2", nullptr, static_cast<int>(a.frames))
                           .arg(formatAngle(a.angleDeg), formatQuantity(a.fillFraction * 100, "%", 1));
     frameLabel_->setText(tr("average"));
-  } else {
-    const cv::Mat& gray = rec.frames[static_cast<std::size_t>(frame_)];
-    image = grayToImage(gray.data, gray.cols, gray.rows, gray.step);
-    const cv::Mat work = drum::segmentBed(gray, rec.model);
-    const cv::Mat full = drum::maskToImage(work, rec.model, gray.size());
-    overlay.bedMask = maskToTint(full.data, full.cols, full.rows, full.step, tint);
-    const drum::SurfaceProfile profile = drum::freeSurfaceProfile(work, rec.model);
-    for (std::size_t i = 0; i < profile.x.size(); ++i) overlay.surface << QPointF(profile.x[i], profile.y[i]);
-    QString caption = tr("Frame %1 / %2").arg(frame_ + 1).arg(a.frames);
-    if (a.fps > 0) caption += tr(" · t = %1").arg(formatQuantity(frame_ / a.fps, "s", 2));
-    if (frame_ < static_cast<int>(a.perFrame.size())) {
-      const drum::FrameMeasurement& m = a.perFrame[static_cast<std::size_t>(frame_)];
-      if (m.moments.valid()) overlay.centroid = QPointF(m.moments.centroidPx.x, m.moments.centroidPx.y);
-      if (m.surface.valid && std::isfinite(m.surface.angleDeg)) {
-        caption += tr(" · angle %1").arg(formatAngle(m.surface.angleDeg));
-        // The fitted line, through the mean of the profile inside the angle window. The angle
-        // rises to the left, i.e. image y grows with x.
-        const double half = rec.options.windows.angleWindow * a.drum.r;
-        double sx = 0, sy = 0;
-        int n = 0;
-        for (std::size_t i = 0; i < profile.x.size(); ++i)
-          if (std::abs(profile.x[i] - a.drum.cx) <= half) {
-            sx += profile.x[i];
-            sy += profile.y[i];
-            ++n;
-          }
-        if (n > 0) {
-          const double slope = std::tan(m.surface.angleDeg * M_PI / 180.0);
-          const QPointF mid(sx / n, sy / n);
-          overlay.angleLine = QLineF(mid.x() - half, mid.y() - slope * half, mid.x() + half, mid.y() + slope * half);
-        }
-      }
-    }
-    overlay.caption = caption;
-    frameLabel_->setText(tr("frame %1 / %2").arg(frame_ + 1).arg(rec.frames.size()));
+    frameView_->setFrame(image, overlay);
+    return;
   }
-  frameView_->setFrame(image, overlay);
+  const DrumPicture picture = detectionPicture(rec, frame_);
+  frameLabel_->setText(tr("frame %1 / %2").arg(frame_ + 1).arg(rec.frames.size()));
+  frameView_->setFrame(picture.image, picture.overlay);
 }
 
 void DrumView::togglePlay() {

@@ -24,6 +24,7 @@ namespace powdertwin::gui {
 
 class ChartPanel;
 class DrumFrameView;
+struct DrumRecording;
 class ResultTable;
 
 class DrumView : public View {
@@ -55,16 +56,14 @@ class DrumView : public View {
   drum::DrumAnalysisOptions options() const;
 
  private:
-  struct Recording;
-
   void analyse(const QString& path);
-  void addRecording(std::shared_ptr<Recording> recording);
+  void addRecording(std::shared_ptr<DrumRecording> recording);
   void selectRecording(int index);
   void fillResults();
   void fillPerFrame();
   void togglePlay();
 
-  std::vector<std::shared_ptr<Recording>> recordings_;
+  std::vector<std::shared_ptr<DrumRecording>> recordings_;
   int current_ = -1;
   int frame_ = 0;
   bool average_ = false;

@@ -7,13 +7,16 @@
 namespace powdertwin::drum {
 
 cv::Mat simulationMaskOnExperiment(const DrumAnalysis& e, const DrumAnalysis& s) {
-  const cv::Mat sim = s.meanMask();
-  if (e.imageSize == s.imageSize && std::abs(e.drum.cx - s.drum.cx) < 0.25 && std::abs(e.drum.cy - s.drum.cy) < 0.25 &&
-      std::abs(e.drum.r - s.drum.r) < 0.25)
+  return simulationMaskOnExperiment(e, s.drum, s.meanMask());
+}
+
+cv::Mat simulationMaskOnExperiment(const DrumAnalysis& e, const DrumGeometry& sd, const cv::Mat& sim) {
+  if (e.imageSize == sim.size() && std::abs(e.drum.cx - sd.cx) < 0.25 && std::abs(e.drum.cy - sd.cy) < 0.25 &&
+      std::abs(e.drum.r - sd.r) < 0.25)
     return sim;
   // Similarity transform taking the simulation's drum circle onto the experiment's.
-  const double k = e.drum.r / s.drum.r;
-  cv::Matx23d A(k, 0, e.drum.cx - k * s.drum.cx, 0, k, e.drum.cy - k * s.drum.cy);
+  const double k = e.drum.r / sd.r;
+  cv::Matx23d A(k, 0, e.drum.cx - k * sd.cx, 0, k, e.drum.cy - k * sd.cy);
   cv::Mat out;
   cv::warpAffine(sim, out, A, e.imageSize, cv::INTER_NEAREST, cv::BORDER_CONSTANT, cv::Scalar(0));
   return out;

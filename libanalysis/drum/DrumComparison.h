@@ -27,6 +27,9 @@ struct DrumComparison {
 
 // The simulation's time-averaged mask warped onto the experiment's image and drum circle.
 cv::Mat simulationMaskOnExperiment(const DrumAnalysis& experiment, const DrumAnalysis& simulation);
+// Any mask of the simulation's image (one frame's bed, CV_8U full size) warped the same way.
+cv::Mat simulationMaskOnExperiment(const DrumAnalysis& experiment, const DrumGeometry& simulationDrum,
+                                   const cv::Mat& simulationMask);
 
 DrumComparison compareDrums(const DrumAnalysis& experiment, const DrumAnalysis& simulation);
 

@@ -12,5 +12,6 @@ list(APPEND POWDERTWIN_ANALYSIS_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/DrumAnalysis.cpp
   ${CMAKE_CURRENT_LIST_DIR}/DrumComparison.cpp
   ${CMAKE_CURRENT_LIST_DIR}/DrumOverlay.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/RecordingName.cpp
   ${CMAKE_CURRENT_LIST_DIR}/DrumCamera.cpp
   ${CMAKE_CURRENT_LIST_DIR}/VideoFileWriter.cpp)
