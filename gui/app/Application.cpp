@@ -14,8 +14,12 @@ MainWindow* createMainWindow() {
   auto* window = new MainWindow;
   window->addView(new ShearView(window->task()));
   window->addView(new DrumView(window->task()));
-  window->addView(new SimulationView(window->task()));
-  window->addView(new CompareView(window->task()));
+  auto* simulation = new SimulationView(window->task());
+  window->addView(simulation);
+  auto* compare = new CompareView(window->task());
+  // The drum comparison's twin runs with what the Simulation tab holds.
+  compare->setTwinSettingsSource([simulation] { return simulation->settings(); });
+  window->addView(compare);
   window->addView(new CalibrationView(window->task()));
   window->addView(new DiagnosisView(window->task()));
   window->addView(new ParameterSetView(window->task()));

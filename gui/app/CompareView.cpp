@@ -8,6 +8,7 @@
 #include <QLabel>
 #include <QPushButton>
 #include <QSplitter>
+#include <QTabWidget>
 #include <QTableWidget>
 #include <QVBoxLayout>
 
@@ -15,6 +16,7 @@
 
 #include "gui/app/BackgroundTask.h"
 #include "gui/app/ChartPanel.h"
+#include "gui/app/DrumRecording.h"
 #include "gui/app/Quantity.h"
 #include "gui/app/ResultTable.h"
 #include "gui/app/ShearView.h"
@@ -85,29 +87,60 @@ CompareView::CompareView(BackgroundTask& task, QWidget* parent) : View(task, par
   split->setStretchFactor(0, 3);
   split->setStretchFactor(1, 2);
 
+  auto* shearPage = new QWidget;
+  auto* shearLayout = new QVBoxLayout(shearPage);
+  shearLayout->addLayout(files);
+  shearLayout->addWidget(summary_);
+  shearLayout->addWidget(split, 1);
+
+  drum_ = new DrumComparePanel(task);
+  drum_->setObjectName("compareDrum");
+  connect(drum_, &DrumComparePanel::fileOpened, this, &View::fileOpened);
+  connect(drum_, &DrumComparePanel::contentChanged, this, &View::contentChanged);
+  pages_ = new QTabWidget;
+  pages_->setObjectName("comparePages");
+  pages_->addTab(shearPage, tr("Shear test"));
+  pages_->addTab(drum_, tr("Drum"));
   auto* layout = new QVBoxLayout(this);
-  layout->addLayout(files);
-  layout->addWidget(summary_);
-  layout->addWidget(split, 1);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->addWidget(pages_);
   refresh();
 }
 
+// The window's Open dialog lists the drum filter already (the Drum view's); the two pages'
+// buttons ask with their own.
 QString CompareView::fileFilter() const { return shearExportFilter(); }
 
-bool CompareView::accepts(const QFileInfo& file) const { return isShearExportFile(file); }
+bool CompareView::accepts(const QFileInfo& file) const { return isShearExportFile(file) || isDrumRecordingFile(file); }
+
+void CompareView::setTwinSettingsSource(DrumComparePanel::TwinSettingsSource source) {
+  drum_->setTwinSettingsSource(std::move(source));
+}
 
 void CompareView::openFiles(const QStringList& paths) {
-  // The first file is the measurement unless one is open; then each is the simulation.
+  // Shear exports go to the shear page, videos and images to the drum page; on each the first
+  // file is the measurement unless one is open, then each is the simulation.
+  QStringList drumFiles;
   bool measuredNext = !measured_;
   for (const QString& path : paths) {
+    if (isDrumRecordingFile(QFileInfo(path))) {
+      drumFiles << path;
+      continue;
+    }
     open(path, measuredNext ? Which::Measured : Which::Simulated);
     measuredNext = false;
+    pages_->setCurrentIndex(0);
+  }
+  if (!drumFiles.isEmpty()) {
+    drum_->openFiles(drumFiles);
+    pages_->setCurrentWidget(drum_);
   }
 }
 
 void CompareView::chooseFile(Which which) {
   const QString path = QFileDialog::getOpenFileName(
-      this, which == Which::Measured ? tr("Open the measured test") : tr("Open the simulated test"), QString(), fileFilter());
+      this, which == Which::Measured ? tr("Open the measured test") : tr("Open the simulated test"), QString(),
+      shearExportFilter());
   if (!path.isEmpty()) open(path, which);
 }
 
@@ -188,7 +221,7 @@ QStringList CompareView::openFilesList() const {
   QStringList paths;
   if (measured_) paths << measured_->path;
   if (simulated_) paths << simulated_->path;
-  return paths;
+  return paths + drum_->openFilesList();
 }
 
 QJsonObject CompareView::saveState() const {
@@ -196,6 +229,8 @@ QJsonObject CompareView::saveState() const {
   state["measured"] = measured_ ? measured_->path : QString();
   state["simulated"] = simulated_ ? simulated_->path : QString();
   if (comparison_ && std::isfinite(comparison_->r2)) state["r2"] = comparison_->r2;
+  state["drum"] = drum_->saveState();
+  state["page"] = pages_->currentWidget() == drum_ ? QStringLiteral("drum") : QStringLiteral("shear");
   return state;
 }
 
@@ -203,16 +238,21 @@ void CompareView::restoreState(const QJsonObject& state) {
   const QString measured = state.value("measured").toString(), simulated = state.value("simulated").toString();
   if (!measured.isEmpty()) open(measured, Which::Measured);
   if (!simulated.isEmpty()) open(simulated, Which::Simulated);
+  drum_->restoreState(state.value("drum").toObject());
+  pages_->setCurrentIndex(state.value("page").toString() == QStringLiteral("drum") ? 1 : 0);
 }
 
 void CompareView::clear() {
   measured_.reset();
   simulated_.reset();
   refresh();
+  drum_->clear();
 }
 
-QList<ChartPanel*> CompareView::charts() const { return {curvesChart_, lociChart_}; }
+QList<ChartPanel*> CompareView::charts() const { return {curvesChart_, lociChart_, drum_->chart()}; }
 
-QList<NamedTable> CompareView::tables() const { return {{QStringLiteral("phases"), phases_->model()}}; }
+QList<NamedTable> CompareView::tables() const {
+  return {{QStringLiteral("phases"), phases_->model()}, {QStringLiteral("drum_deviations"), drum_->deviationTable()->model()}};
+}
 
 }  // namespace powdertwin::gui

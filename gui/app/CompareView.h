@@ -3,16 +3,19 @@
 // --export`) side by side and overlaid — both series on the measured time axis, both yield loci
 // with their steady-state circles on one chart, and the R² of the paper's Table 4 with the phase
 // by phase table — computed by libanalysis's compareShearCurves, the call of `powdertwin shear
-// compare`. Files reach it when it is the current tab: the first opened is the measurement, the
-// next the simulation.
+// compare`. A second page does the same for drum videos (DrumComparePanel). Files reach it when it
+// is the current tab, shear exports the shear page and videos or images the drum page: the first
+// of each is the measurement, the next the simulation.
 #include <memory>
 #include <optional>
 
+#include "gui/app/DrumComparePanel.h"
 #include "gui/app/View.h"
 #include "libanalysis/shear/ShearCurveComparison.h"
 #include "libanalysis/shear/ShearEvaluation.h"
 
 class QLabel;
+class QTabWidget;
 class QTableWidget;
 
 namespace powdertwin::gui {
@@ -36,6 +39,10 @@ class CompareView : public View {
 
   // For tests: the comparison shown (none until both sides are open).
   const std::optional<shear::ShearCurveComparison>& comparison() const { return comparison_; }
+  // The drum page.
+  DrumComparePanel* drum() const { return drum_; }
+  // Where the drum page's "Run twin…" takes its parameter set from (the Simulation tab's).
+  void setTwinSettingsSource(DrumComparePanel::TwinSettingsSource source);
 
  private:
   struct Side {
@@ -59,6 +66,8 @@ class CompareView : public View {
   ChartPanel* curvesChart_;
   ChartPanel* lociChart_;
   QTableWidget* phases_;
+  QTabWidget* pages_;
+  DrumComparePanel* drum_;
 };
 
 }  // namespace powdertwin::gui

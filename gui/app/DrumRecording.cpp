@@ -122,6 +122,25 @@ DrumPicture detectionPicture(const DrumRecording& rec, int index, QColor tint) {
   return picture;
 }
 
+DrumPicture averagePicture(const DrumRecording& rec) {
+  const drum::DrumAnalysis& a = rec.analysis;
+  DrumPicture picture;
+  DrumOverlay& overlay = picture.overlay;
+  overlay.hasDrum = true;
+  overlay.drumCentre = QPointF(a.drum.cx, a.drum.cy);
+  overlay.drumRadius = a.drum.r;
+  if (a.occupancy.empty()) return picture;
+  cv::Mat gray;
+  a.occupancy.convertTo(gray, CV_8U, -255.0, 255.0);
+  picture.image = grayToImage(gray.data, gray.cols, gray.rows, gray.step);
+  const cv::Mat mean = a.meanMask();
+  overlay.bedMask = maskToTint(mean.data, mean.cols, mean.rows, mean.step, QColor(0, 114, 178, 70));
+  overlay.centroid = QPointF(a.centroidPx.x, a.centroidPx.y);
+  overlay.caption = QObject::tr("Time average of %n frame(s) · angle %1 · fill %2", nullptr, static_cast<int>(a.frames))
+                        .arg(formatAngle(a.angleDeg), formatQuantity(a.fillFraction * 100, "%", 1));
+  return picture;
+}
+
 QImage matToImage(const cv::Mat& image) {
   if (image.type() == CV_8UC1) return grayToImage(image.data, image.cols, image.rows, image.step);
   if (image.type() != CV_8UC3) return {};

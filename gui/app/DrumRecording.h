@@ -51,6 +51,9 @@ struct DrumPicture {
   DrumOverlay overlay;
 };
 DrumPicture detectionPicture(const DrumRecording& recording, int frame, QColor tint = QColor(255, 150, 0, 95));
+// The time-averaged picture: white where the bed never was, black where it always was, the
+// time-averaged bed tinted and its centroid marked.
+DrumPicture averagePicture(const DrumRecording& recording);
 
 // BGR or gray 8-bit cv::Mat to a QImage that owns its pixels.
 QImage matToImage(const cv::Mat& image);

@@ -34,13 +34,6 @@ QJsonObject toQJson(const nlohmann::json& j) {
   return QJsonDocument::fromJson(QByteArray::fromStdString(j.dump())).object();
 }
 
-QImage occupancyImage(const cv::Mat& occupancy) {
-  // White where the bed never was, black where it always was: the time-averaged picture.
-  cv::Mat gray;
-  occupancy.convertTo(gray, CV_8U, -255.0, 255.0);
-  return grayToImage(gray.data, gray.cols, gray.rows, gray.step);
-}
-
 }  // namespace
 
 DrumView::DrumView(BackgroundTask& task, QWidget* parent) : View(task, parent) {
@@ -266,7 +259,6 @@ void DrumView::setShowAverage(bool average) {
 void DrumView::showFrame(int index) {
   if (current_ < 0) return;
   const DrumRecording& rec = *recordings_[static_cast<std::size_t>(current_)];
-  const drum::DrumAnalysis& a = rec.analysis;
   if (rec.frames.empty()) return;
   frame_ = std::clamp(index, 0, static_cast<int>(rec.frames.size()) - 1);
   if (slider_->value() != frame_) {
@@ -275,18 +267,9 @@ void DrumView::showFrame(int index) {
   }
 
   if (average_) {
-    DrumOverlay overlay;
-    overlay.hasDrum = true;
-    overlay.drumCentre = QPointF(a.drum.cx, a.drum.cy);
-    overlay.drumRadius = a.drum.r;
-    const QImage image = occupancyImage(a.occupancy);
-    const cv::Mat mean = a.meanMask();
-    overlay.bedMask = maskToTint(mean.data, mean.cols, mean.rows, mean.step, QColor(0, 114, 178, 70));
-    overlay.centroid = QPointF(a.centroidPx.x, a.centroidPx.y);
-    overlay.caption = tr("Time average of %n frame(s) · angle %1 · fill %2", nullptr, static_cast<int>(a.frames))
-                          .arg(formatAngle(a.angleDeg), formatQuantity(a.fillFraction * 100, "%", 1));
+    const DrumPicture picture = averagePicture(rec);
     frameLabel_->setText(tr("average"));
-    frameView_->setFrame(image, overlay);
+    frameView_->setFrame(picture.image, picture.overlay);
     return;
   }
   const DrumPicture picture = detectionPicture(rec, frame_);

@@ -107,4 +107,61 @@ QChart* drumAngleChart(const drum::DrumAnalysis& a) {
   return chart;
 }
 
+QChart* drumComparisonChart(const drum::DrumAnalysis* experiment, const drum::DrumAnalysis* simulation) {
+  auto* chart = new QChart;
+  styleChart(*chart, QStringLiteral("Centroid and dynamic angle: experiment and simulation"));
+  // Time in s when every recording shown knows its frame rate, else frames for all.
+  bool seconds = true;
+  for (const auto* a : {experiment, simulation})
+    if (a && !(a->fps > 0)) seconds = false;
+  auto* axisX = addValueAxis(*chart, Qt::AlignBottom, seconds ? QStringLiteral("Time [s]") : QStringLiteral("Frame"));
+  auto* axisCentroid = addValueAxis(*chart, Qt::AlignLeft, QStringLiteral("Centroid [drum radii]"));
+  auto* axisAngle = addValueAxis(*chart, Qt::AlignRight, QStringLiteral("Dynamic angle [°]"));
+  axisAngle->setGridLineVisible(false);
+  Range centroid, angle, time;
+  time.add(0.0);
+  const auto draw = [&](const drum::DrumAnalysis& a, const QString& who, const QColor& colour, double width) {
+    const double scale = seconds ? 1.0 / a.fps : 1.0;
+    const auto add = [&](const QString& what, Qt::PenStyle style, QValueAxis* y) {
+      auto* series = new QLineSeries;
+      series->setName(who + QStringLiteral(" ") + what);
+      QPen pen(colour);
+      pen.setWidthF(width);
+      pen.setStyle(style);
+      series->setPen(pen);
+      chart->addSeries(series);
+      series->attachAxis(axisX);
+      series->attachAxis(y);
+      return series;
+    };
+    auto* x = add(QStringLiteral("centroid x"), Qt::DashLine, axisCentroid);
+    auto* y = add(QStringLiteral("centroid y"), Qt::DotLine, axisCentroid);
+    auto* ang = add(QStringLiteral("dynamic angle"), Qt::SolidLine, axisAngle);
+    QList<QPointF> px, py, pa;
+    for (const auto& f : a.perFrame) {
+      const double t = static_cast<double>(f.index) * scale;
+      time.add(t);
+      if (f.moments.valid()) {
+        px.append(QPointF(t, f.moments.centroidR.x));
+        py.append(QPointF(t, f.moments.centroidR.y));
+        centroid.add(f.moments.centroidR.x);
+        centroid.add(f.moments.centroidR.y);
+      }
+      if (f.surface.valid && std::isfinite(f.surface.angleDeg)) {
+        pa.append(QPointF(t, f.surface.angleDeg));
+        angle.add(f.surface.angleDeg);
+      }
+    }
+    x->replace(px);
+    y->replace(py);
+    ang->replace(pa);
+  };
+  if (experiment) draw(*experiment, QStringLiteral("experiment"), QColor(170, 170, 170), 4.0);
+  if (simulation) draw(*simulation, QStringLiteral("simulation"), QColor(0, 0, 0), 1.6);
+  setPaddedRange(*axisX, 0, std::max(time.hi, seconds ? 0.04 : 1.0), 0.0);
+  setPaddedRange(*axisCentroid, centroid.lo, centroid.hi, 0.15);
+  setPaddedRange(*axisAngle, angle.lo, angle.hi, 0.15);
+  return chart;
+}
+
 }  // namespace powdertwin::charts
