@@ -249,10 +249,15 @@ void CompareView::clear() {
   drum_->clear();
 }
 
-QList<ChartPanel*> CompareView::charts() const { return {curvesChart_, lociChart_, drum_->chart()}; }
+// What the page on show holds: exporting the view writes what the user sees.
+QList<ChartPanel*> CompareView::charts() const {
+  if (pages_->currentWidget() == drum_) return {drum_->chart()};
+  return {curvesChart_, lociChart_};
+}
 
 QList<NamedTable> CompareView::tables() const {
-  return {{QStringLiteral("phases"), phases_->model()}, {QStringLiteral("drum_deviations"), drum_->deviationTable()->model()}};
+  if (pages_->currentWidget() == drum_) return {{QStringLiteral("drum_deviations"), drum_->deviationTable()->model()}};
+  return {{QStringLiteral("phases"), phases_->model()}};
 }
 
 }  // namespace powdertwin::gui

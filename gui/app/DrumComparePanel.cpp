@@ -212,10 +212,11 @@ void DrumComparePanel::runTwin(const QString& videoPath) {
   twinRunning_ = true;
   runTwin_->setEnabled(false);
   live_.reset();
-  summary_->setText(tr("The twin runs at %1 rpm%2, matched to %3…")
+  twinNote_ = tr("The twin runs at %1 rpm%2, seen as in %3")
                         .arg(formatNumber(s.conditions.rpm, 1),
                              rpmFromName ? tr(" (from the lab video's name)") : tr(" (the Simulation tab's speed: the lab video's name gives none)"),
-                             QFileInfo(lab).fileName()));
+                             QFileInfo(lab).fileName());
+  summary_->setText(twinNote_ + QStringLiteral("…"));
 
   // The run ends with the job that ran it (not with one queued before it), or when the queue
   // holding it was dropped by a cancel.
@@ -328,8 +329,8 @@ void DrumComparePanel::refresh() {
     notes << tr("Open a lab video and a simulation video of the same rpm (a twin's, <tt>powdertwin sim drum --video "
                 "X.mp4 --match LAB</tt>), or open the lab video and run the twin from here.");
   } else if (live_) {
-    notes << tr("The twin runs: %n frame(s) so far; the table fills when its video is whole.", nullptr,
-                static_cast<int>(live_->frames.size()));
+    notes << twinNote_ + tr(": %n frame(s) so far; the table fills when its video is whole.", nullptr,
+                            static_cast<int>(live_->frames.size()));
   } else if (comparison_) {
     const auto& c = *comparison_;
     notes << tr("<b>Centroid deviation x %1, y %2</b> · dynamic angle %3 · mismatched bed %4 of the drum.")

@@ -97,6 +97,7 @@ class DrumComparePanel : public QWidget {
   std::shared_ptr<const DrumRecording> experiment_, simulation_, live_;
   std::optional<drum::DrumComparison> comparison_;
   bool twinRunning_ = false;
+  QString twinNote_;  // the speed and camera the running twin took
   bool average_ = false;
   int frame_ = 0;
   QImage overlayImage_;

@@ -30,7 +30,8 @@ int main(int argc, char** argv) {
                     "(exit 2 when a file could not be opened).", "PNG");
   const QCommandLineOption tab("tab", "Show this view first: shear, drum, simulation, compare, calibration, diagnosis or parameters (an unknown view "
                                  "exits 2; files "
-                                 "open into it when it takes them: compare takes a measured and a simulated shear test, "
+                                 "open into it when it takes them: compare takes a measured and a simulated shear test, or a lab and a "
+                                 "simulation drum video, "
                                  "parameters a parameter set).", "VIEW");
   parser.addOption(screenshot);
   parser.addOption(tab);
