@@ -75,6 +75,28 @@ TEST(DrumComparison, DifferentCamerasAreMappedOntoTheExperimentDrum) {
   EXPECT_NEAR(c.angleDifferenceDeg, 0.0, 1.0);
 }
 
+// One frame's mask of the other camera lands on the experiment's drum as the time average does:
+// the same bed seen by both cameras then differs in a thin rim of pixels only.
+TEST(DrumComparison, OneMaskOfAnotherCameraIsMappedTheSameWay) {
+  drumtest::Bed exp, sim;
+  exp.angleDeg = 32;
+  sim = exp;
+  sim.cx = 180.0;
+  sim.cy = 210.0;
+  sim.r = 150.0;
+  const DrumAnalysis e = analyse(exp), s = analyse(sim);
+  const cv::Mat viaAnalysis = simulationMaskOnExperiment(e, s);
+  const cv::Mat viaMask = simulationMaskOnExperiment(e, s.drum, s.meanMask());
+  ASSERT_EQ(viaMask.size(), e.imageSize);
+  EXPECT_EQ(cv::countNonZero(viaAnalysis != viaMask), 0);
+  cv::Mat diff;
+  cv::bitwise_xor(viaMask, e.meanMask(), diff);
+  EXPECT_LT(cv::countNonZero(diff), 0.01 * M_PI * exp.r * exp.r);
+  // The same camera: the mask comes back unchanged.
+  const cv::Mat own = e.meanMask();
+  EXPECT_EQ(simulationMaskOnExperiment(e, e.drum, own).data, own.data);
+}
+
 TEST(DrumOverlay, ColoursFollowThePaper) {
   drumtest::Bed exp, sim;
   exp.angleDeg = 20;
