@@ -7,7 +7,6 @@
 #include <filesystem>
 #include <iostream>
 #include <optional>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -20,6 +19,7 @@
 #include "libanalysis/drum/DrumComparison.h"
 #include "libanalysis/drum/DrumOverlay.h"
 #include "libanalysis/drum/FroudeNumber.h"
+#include "libanalysis/drum/RecordingName.h"
 #include "libdem/io/AtomicFile.h"
 #include "powdertwin/Version.h"
 #include "tools/powdertwin/Commands.h"
@@ -82,14 +82,6 @@ DrumGeometry parseDrum(const std::string& text) {
   return {v[0], v[1], v[2]};
 }
 
-std::optional<double> rpmFromName(const std::string& path) {
-  static const std::regex re("([0-9]+(\\.[0-9]+)?)[ _-]?rpm", std::regex::icase);
-  std::smatch m;
-  const std::string name = fs::path(path).filename().string();
-  if (std::regex_search(name, m, re)) return std::stod(m[1].str());
-  return std::nullopt;
-}
-
 DrumAnalysisOptions analysisOptions(const DrumFlags& f, const std::string& input) {
   DrumAnalysisOptions o;
   if (!f.drum.empty() && !f.calibration.empty()) throw std::invalid_argument("give --drum or --calibration, not both");
@@ -102,7 +94,7 @@ DrumAnalysisOptions analysisOptions(const DrumFlags& f, const std::string& input
   o.windows.flowingChord = f.chord;
   o.maxFrames = f.maxFrames;
   o.avalancheThresholdDeg = f.avalancheDeg;
-  o.rpm = f.rpm ? f.rpm : rpmFromName(input);
+  o.rpm = f.rpm ? f.rpm : drum::rpmFromFileName(input);
   if (f.radiusMm) o.radiusM = *f.radiusMm * 1e-3;
   if (isatty(STDERR_FILENO)) {
     o.progress = [name = fs::path(input).filename().string()](long done, long total) {
