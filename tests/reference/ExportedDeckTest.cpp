@@ -1,7 +1,8 @@
 // Every exported deck runs in the real engine (Debian's liggghts and lammps), and what it writes
 // reads back through the same readers as the twins' output; the exported drum at 44 rpm, run for
-// 2 s of rotation by LIGGGHTS and by LAMMPS, agrees with the embedded twin on the time-averaged
-// centroid within 2 % of the radius. The engines' runs go through exchange::runEngine, the
+// 1.2 s of rotation by LIGGGHTS and by LAMMPS (0.7 s recorded; CI's length, the 2 s run is in
+// docs/scale-out.md), agrees with the embedded twin on the time-averaged centroid within 2 % of
+// the radius. The engines' runs go through exchange::runEngine, the
 // launcher of the --backend path (no shell, own process group, log tail on failure).
 #include <gtest/gtest.h>
 
@@ -58,14 +59,14 @@ void runsAFewHundredSteps(Engine engine, int ranks) {
   EXPECT_NEAR(run.lastTime - run.firstTime, 200 * d.timeStep, 1e-12);
 }
 
-// The centroid of the engine's 2 s at 44 rpm against the twin's, both through the same camera.
+// The centroid of the engine's 1.2 s at 44 rpm against the twin's, both through the same camera.
 void agreesWithTheTwinAt44Rpm(Engine engine) {
   const fs::path dir = freshFolder(std::string(exchange::engineName(engine)) + "-44rpm");
   const params::ParameterSet set = params::plainModel();
   twin::DrumConditions c;
   c.rpm = 44.0;
   c.spinUp = 0.5;
-  c.record = 1.5;
+  c.record = 0.7;
   const exchange::ExportedDeck d = exchange::exportDrumDeck(engine, set, c, dir);
   const auto r = exchange::runEngine({engine, dir, d.deck, 1, {}});
   const drum::DrumCamera camera = twin::defaultTwinCamera(c.radius);
