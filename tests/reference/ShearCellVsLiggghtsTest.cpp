@@ -1,7 +1,8 @@
 // The ring shear cell twin against LIGGGHTS 3.8 on the same cell (tools/bench/shear_cell): the
-// default cell, consolidated at 4 kPa and pre-shorn for 0.8 s (a shortened pre-shear, so that the
-// check fits CI; the full 1.2 s agreed within 2.4 %, docs/shear-twin.md); the pre-shear stress over
-// the last 0.4 s (the steady part) agrees within 10 %. (The yield locus slope needs several beds per code to beat a single
+// default cell with a bed of 2,600 spheres (the full one holds 4,148), consolidated at 4 kPa and
+// pre-shorn for 0.8 s (smaller and shorter so that the check fits CI; the full bed and 1.2 s agreed
+// within 2.4 %, docs/shear-twin.md); the pre-shear stress over the last 0.4 s (the steady part)
+// agrees within 10 %. (The yield locus slope needs several beds per code to beat a single
 // bed's scatter: tools/bench/shear_twin_vs_liggghts.sh, figures in docs/shear-twin.md.)
 #include <gtest/gtest.h>
 
@@ -16,6 +17,10 @@
 using namespace powdertwin;
 namespace fs = std::filesystem;
 
+namespace {
+constexpr int kParticles = 2600;  // spheres of 2 mm, on both sides
+}
+
 TEST(ShearCellVsLiggghts, SteadyPreshearStressAgrees) {
   if (reference::liggghtsExecutable().empty()) GTEST_SKIP() << "liggghts is not installed (Debian package liggghts)";
   if (std::system("command -v python3 > /dev/null 2>&1") != 0) GTEST_SKIP() << "python3 is not installed";
@@ -23,7 +28,7 @@ TEST(ShearCellVsLiggghts, SteadyPreshearStressAgrees) {
   fs::remove_all(dir);
   const std::string script = std::string(POWDERTWIN_SOURCE_DIR) + "/tools/bench/shear_cell/shear_cell_liggghts.sh";
   const double preshear = 0.8, window = 0.4;  // s
-  const std::string cmd = script + " --fractions 0.5 --t-pre1 " + std::to_string(preshear) +
+  const std::string cmd = script + " --particles " + std::to_string(kParticles) + " --fractions 0.5 --t-pre1 " + std::to_string(preshear) +
                           " --t-shear 0.05 --var final_pre=0 " + dir.string() +
                           " > " + (dir.string() + ".log") + " 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << "the LIGGGHTS run failed; see " << dir.string() << ".log";
@@ -47,6 +52,7 @@ TEST(ShearCellVsLiggghts, SteadyPreshearStressAgrees) {
   set.particleParticle.staticFriction = set.particleParticle.dynamicFriction = 0.6;
   set.wall.staticFriction = set.wall.dynamicFriction = 0.5;
   twin::ShearCellSetup s;  // the default cell, as the deck's
+  s.particles = kParticles;
   s.fractions = {0.5};
   s.preshearMin = s.preshearMax = preshear;
   s.steadyWindow = window;  // the pre-shear's tau is the mean of its last window
