@@ -16,16 +16,16 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct CliRun {
+struct DrumCliRun {
   int code = -1;
   std::string out, err;
 };
 
-CliRun drumCli(const std::string& args, const fs::path& dir) {
+DrumCliRun drumCli(const std::string& args, const fs::path& dir) {
   const fs::path errFile = dir / "stderr.txt";
   const std::string cmd = std::string("QT_QPA_PLATFORM=offscreen '") + POWDERTWIN_CLI + "' drum " + args + " 2>'" +
                           errFile.string() + "'";
-  CliRun r;
+  DrumCliRun r;
   FILE* p = popen(cmd.c_str(), "r");
   if (!p) return r;
   char buf[4096];
@@ -72,7 +72,7 @@ class DrumCommandTest : public ::testing::Test {
 }  // namespace
 
 TEST_F(DrumCommandTest, AnalyzeJsonHasTheDocumentedKeys) {
-  const CliRun r = drumCli("analyze '" + (dir / "exp_44rpm.avi").string() + "' --radius-mm 27 --json", dir);
+  const DrumCliRun r = drumCli("analyze '" + (dir / "exp_44rpm.avi").string() + "' --radius-mm 27 --json", dir);
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   for (const char* k : {"frames", "drum", "centroid_px", "angle_deg", "flowing_angle_deg", "fill_fraction", "bed_area_px",
@@ -90,18 +90,18 @@ TEST_F(DrumCommandTest, AnalyzeJsonHasTheDocumentedKeys) {
 }
 
 TEST_F(DrumCommandTest, SeveralInputsGiveOneRowEach) {
-  const CliRun r = drumCli("analyze '" + (dir / "exp_44rpm.avi").string() + "' '" + (dir / "sim.png").string() + "'", dir);
+  const DrumCliRun r = drumCli("analyze '" + (dir / "exp_44rpm.avi").string() + "' '" + (dir / "sim.png").string() + "'", dir);
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("exp_44rpm.avi"), std::string::npos);
   EXPECT_NE(r.out.find("sim.png"), std::string::npos);
-  const CliRun j = drumCli("analyze '" + (dir / "exp_44rpm.avi").string() + "' '" + (dir / "sim.png").string() + "' --json", dir);
+  const DrumCliRun j = drumCli("analyze '" + (dir / "exp_44rpm.avi").string() + "' '" + (dir / "sim.png").string() + "' --json", dir);
   ASSERT_EQ(j.code, 0) << j.err;
   EXPECT_EQ(nlohmann::json::parse(j.out).size(), 2u);
 }
 
 TEST_F(DrumCommandTest, CompareAndOverlay) {
   const std::string exp = "'" + (dir / "exp_44rpm.avi").string() + "'", sim = "'" + (dir / "sim.png").string() + "'";
-  const CliRun c = drumCli("compare " + exp + " " + sim + " --json", dir);
+  const DrumCliRun c = drumCli("compare " + exp + " " + sim + " --json", dir);
   ASSERT_EQ(c.code, 0) << c.err;
   const auto j = nlohmann::json::parse(c.out);
   for (const char* k : {"centroid_deviation_percent", "mismatch_area_px", "angle_difference_deg", "expansion_difference"})
@@ -109,7 +109,7 @@ TEST_F(DrumCommandTest, CompareAndOverlay) {
   EXPECT_NEAR(j["angle_difference_deg"].get<double>(), 9.0, 1.5);
   EXPECT_GT(j["mismatch_area_px"].get<double>(), 100);
   const fs::path png = dir / "overlay.png";
-  const CliRun o = drumCli("overlay " + exp + " " + sim + " -o '" + png.string() + "' --side-by-side", dir);
+  const DrumCliRun o = drumCli("overlay " + exp + " " + sim + " -o '" + png.string() + "' --side-by-side", dir);
   ASSERT_EQ(o.code, 0) << o.err;
   const cv::Mat img = cv::imread(png.string());
   EXPECT_EQ(img.cols, 900);
@@ -127,7 +127,7 @@ TEST_F(DrumCommandTest, BadInputExitsTwoWithoutNumbers) {
             (dir / "x.png").string() + "'",
         "overlay '" + (dir / "sim.png").string() + "' '" + (dir / "sim.png").string() + "' -o '" +
             (dir / "x.txt").string() + "'"}) {
-    const CliRun r = drumCli(args, dir);
+    const DrumCliRun r = drumCli(args, dir);
     EXPECT_EQ(r.code, 2) << args << "\n" << r.err;
     EXPECT_TRUE(r.out.find("centroid") == std::string::npos) << args;
     EXPECT_FALSE(r.err.empty()) << args;

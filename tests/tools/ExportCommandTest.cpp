@@ -16,7 +16,7 @@ using powdertwin::clitest::run;
 
 namespace {
 
-fs::path scratch(const std::string& name) { return powdertwin::clitest::scratchFolder("cli-export", name); }
+fs::path exportScratch(const std::string& name) { return powdertwin::clitest::scratchFolder("cli-export", name); }
 
 fs::path plainSet(const fs::path& dir) {
   const fs::path p = dir / "plain.json";
@@ -25,12 +25,12 @@ fs::path plainSet(const fs::path& dir) {
   return p;
 }
 
-const std::string kSmall = "--radius 0.012 --length 0.004 --fill 0.4 --settle-seconds 0.04";
+const std::string kSmallDrum = "--radius 0.012 --length 0.004 --fill 0.4 --settle-seconds 0.04";
 
 }  // namespace
 
 TEST(ExportCli, WritesADeckAndSaysWhatItHolds) {
-  const fs::path dir = scratch("deck");
+  const fs::path dir = exportScratch("deck");
   const fs::path p = plainSet(dir);
   const Result r = run("export liggghts " + p.string() + " --scene drum --rpm 98 -o " + (dir / "lig").string() + " --json",
                        false);
@@ -45,7 +45,7 @@ TEST(ExportCli, WritesADeckAndSaysWhatItHolds) {
 }
 
 TEST(ExportCli, RefusesWhatCannotBeExported) {
-  const fs::path dir = scratch("refuse");
+  const fs::path dir = exportScratch("refuse");
   const fs::path p = plainSet(dir);
   Result r = run("export liggghts " + p.string() + " --scene shear --rpm 44 -o " + (dir / "x").string());
   EXPECT_EQ(r.code, 2);
@@ -58,7 +58,7 @@ TEST(ExportCli, RefusesWhatCannotBeExported) {
 }
 
 TEST(ExportCli, CaveatsGoToStderr) {
-  const fs::path dir = scratch("caveats");
+  const fs::path dir = exportScratch("caveats");
   const fs::path p = dir / "mu.json";
   ASSERT_EQ(run("params new --static-friction 0.7 --dynamic-friction 0.6 --cohesion 300 -o " + p.string()).code, 0);
   const Result r = run("export lammps " + p.string() + " -o " + (dir / "lmp").string());
@@ -69,8 +69,8 @@ TEST(ExportCli, CaveatsGoToStderr) {
 }
 
 TEST(SimImportCli, TheTwinsDumpReadsBackToTheSameAnalysis) {
-  const fs::path dir = scratch("import");
-  const Result sim = run("sim drum " + kSmall + " --rpm 60 --seconds 0.2 --fps 25 --frame-interval 0.04 --quiet --dump " +
+  const fs::path dir = exportScratch("import");
+  const Result sim = run("sim drum " + kSmallDrum + " --rpm 60 --seconds 0.2 --fps 25 --frame-interval 0.04 --quiet --dump " +
                              (dir / "run.dump").string() + " --json",
                          false);
   ASSERT_EQ(sim.code, 0) << sim.out;
@@ -85,7 +85,7 @@ TEST(SimImportCli, TheTwinsDumpReadsBackToTheSameAnalysis) {
 }
 
 TEST(SimImportCli, ABadDumpNamesTheFileAndTheLine) {
-  const fs::path dir = scratch("bad");
+  const fs::path dir = exportScratch("bad");
   const fs::path dump = dir / "cut.dump";
   std::ofstream(dump) << "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n3\nITEM: BOX BOUNDS ff ff ff\n-1 1\n-1 1\n-1 1\n"
                       << "ITEM: ATOMS id type x y z radius\n1 1 0 0 0 0.001\n2 1 0 0.1 0 0.001\n";
@@ -104,14 +104,14 @@ TEST(SimImportCli, ABadDumpNamesTheFileAndTheLine) {
 }
 
 TEST(BackendCli, BadCombinationsAreRefused) {
-  Result r = run("sim drum " + kSmall + " --json --partition gpu");
+  Result r = run("sim drum " + kSmallDrum + " --json --partition gpu");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.out.find("--partition is for --scheduler slurm"), std::string::npos) << r.out;
-  r = run("sim drum " + kSmall + " --json --backend lammps --checkpoint x.ck");
+  r = run("sim drum " + kSmallDrum + " --json --backend lammps --checkpoint x.ck");
   EXPECT_EQ(r.code, 2);
   r = run("sim shear --backend lammps --json --particles 300 --out run.h5");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.out.find("--out (a trajectory) is for the embedded twin"), std::string::npos) << r.out;
-  r = run("sim drum " + kSmall + " --json --ranks 0");
+  r = run("sim drum " + kSmallDrum + " --json --ranks 0");
   EXPECT_EQ(r.code, 2);
 }

@@ -23,16 +23,16 @@ fs::path stderrFile() {
   return fs::temp_directory_path() / ("powdertwin_shear_cli_" + std::to_string(::getpid()) + "_stderr.txt");
 }
 
-struct CliRun {
+struct ShearCliRun {
   int code = -1;
   std::string out;
 };
 
 // Runs the CLI with stdout captured (stderr to a file beside it).
-CliRun runCli(const std::string& args) {
+ShearCliRun runCli(const std::string& args) {
   const fs::path err = stderrFile();
   const std::string cmd = std::string("QT_QPA_PLATFORM=offscreen '") + POWDERTWIN_CLI + "' " + args + " 2>'" + err.string() + "'";
-  CliRun r;
+  ShearCliRun r;
   FILE* p = popen(cmd.c_str(), "r");
   if (!p) return r;
   std::array<char, 4096> buf{};
@@ -45,7 +45,7 @@ CliRun runCli(const std::string& args) {
 
 std::string data(const std::string& name) { return std::string("'") + POWDERTWIN_SOURCE_DIR + "/data/shear/" + name + "'"; }
 
-fs::path scratch(const std::string& name) {
+fs::path shearScratch(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("powdertwin_shear_cli_" + std::to_string(::getpid()));
   fs::create_directories(d);
   return d / name;
@@ -54,7 +54,7 @@ fs::path scratch(const std::string& name) {
 }  // namespace
 
 TEST(ShearCommand, AnalyzeJsonHasTheDocumentedKeys) {
-  const CliRun r = runCli("shear analyze --json " + data("nmc622-old_04kPa_r1.txt") + " " + data("nmc622-new_flowfunction.txt"));
+  const ShearCliRun r = runCli("shear analyze --json " + data("nmc622-old_04kPa_r1.txt") + " " + data("nmc622-new_flowfunction.txt"));
   ASSERT_EQ(r.code, 0) << r.out;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j.at("program"), "powdertwin");
@@ -74,7 +74,7 @@ TEST(ShearCommand, AnalyzeJsonHasTheDocumentedKeys) {
 }
 
 TEST(ShearCommand, JsonCarriesTheNewFlagsBesideTheOldKeys) {
-  const CliRun r = runCli("shear analyze --json " + data("nmc622-old_04kPa_r1.txt") + " " + data("nmc622-new_04kPa_typed-points.csv"));
+  const ShearCliRun r = runCli("shear analyze --json " + data("nmc622-old_04kPa_r1.txt") + " " + data("nmc622-new_04kPa_typed-points.csv"));
   ASSERT_EQ(r.code, 0) << r.out;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j.at("options").at("scale_to_mean_preshear"), false);
@@ -112,9 +112,9 @@ TEST(ShearCommand, ReadsATwinSeriesAndFlagsUnsteadyPreshears) {
   o.preshearOvershoot = 0.15;
   ShearSeries s = synthesizeShearTest({t}, o, 4);
   s.metadata.sample = "twin";
-  const fs::path steady = scratch("twin-100Hz.txt");
+  const fs::path steady = shearScratch("twin-100Hz.txt");
   std::ofstream(steady, std::ios::binary) << writeShearSeries(s, englishTabStyle());
-  const CliRun good = runCli("shear analyze --json '" + steady.string() + "'");
+  const ShearCliRun good = runCli("shear analyze --json '" + steady.string() + "'");
   ASSERT_EQ(good.code, 0) << good.out;
   const auto j = nlohmann::json::parse(good.out);
   ASSERT_EQ(j.at("loci").size(), 1u);
@@ -127,32 +127,32 @@ TEST(ShearCommand, ReadsATwinSeriesAndFlagsUnsteadyPreshears) {
   o.preshearPeakTime = 6;
   o.firstPreshear = o.preshear = 16;
   s = synthesizeShearTest({t}, o, 4);
-  const fs::path unsteady = scratch("twin-short-preshears.txt");
+  const fs::path unsteady = shearScratch("twin-short-preshears.txt");
   std::ofstream(unsteady, std::ios::binary) << writeShearSeries(s, englishTabStyle());
-  const CliRun bad = runCli("shear analyze --json '" + unsteady.string() + "'");
+  const ShearCliRun bad = runCli("shear analyze --json '" + unsteady.string() + "'");
   ASSERT_EQ(bad.code, 0) << bad.out;
   const auto badJson = nlohmann::json::parse(bad.out);
   const auto& l = badJson.at("loci")[0];
   EXPECT_EQ(l.at("preshear_steady_state"), false);
   EXPECT_EQ(l.at("preshear_checks")[0].at("steady_state").at("reached"), false);
   EXPECT_FALSE(l.at("warnings").empty());
-  const CliRun table = runCli("shear analyze '" + unsteady.string() + "'");
+  const ShearCliRun table = runCli("shear analyze '" + unsteady.string() + "'");
   ASSERT_EQ(table.code, 0);
   EXPECT_NE(table.out.find("NO 3/3"), std::string::npos) << table.out;
   EXPECT_NE(table.out.find("did not reach steady state"), std::string::npos) << table.out;
-  const CliRun csv = runCli("shear analyze --csv '" + unsteady.string() + "'");
+  const ShearCliRun csv = runCli("shear analyze --csv '" + unsteady.string() + "'");
   EXPECT_NE(csv.out.find(",preshear_steady_state,cohesionless,preshear_scaled,warnings"), std::string::npos);
   EXPECT_NE(csv.out.find(",false,false,false,"), std::string::npos) << csv.out;
 }
 
 TEST(ShearCommand, CohesionlessLocusHasNullStrengthsAndItsOwnClass) {
-  const fs::path file = scratch("cohesionless.csv");
+  const fs::path file = shearScratch("cohesionless.csv");
   {
     std::ofstream f(file);
     f << "Test,σ_pre (kPa),τ_pre (kPa),σ_sh (kPa),τ_sh (kPa)\n";
     for (double s : {0.8, 1.6, 2.4, 3.2}) f << "1,4.0,2.25," << s << "," << 0.6 * s - 0.02 << "\n";
   }
-  const CliRun r = runCli("shear analyze --json '" + file.string() + "'");
+  const ShearCliRun r = runCli("shear analyze --json '" + file.string() + "'");
   ASSERT_EQ(r.code, 0) << r.out;
   const auto parsed = nlohmann::json::parse(r.out);
   const auto& l = parsed.at("loci")[0];
@@ -163,11 +163,11 @@ TEST(ShearCommand, CohesionlessLocusHasNullStrengthsAndItsOwnClass) {
   EXPECT_TRUE(l.at("sigma_t").is_null());
   EXPECT_FALSE(l.at("sigma1").is_null());
   EXPECT_EQ(l.at("ffc_class"), "cohesionless (free-flowing)");
-  const CliRun table = runCli("shear analyze '" + file.string() + "'");
+  const ShearCliRun table = runCli("shear analyze '" + file.string() + "'");
   ASSERT_EQ(table.code, 0);
   EXPECT_NE(table.out.find("cohesionless (free-flowing)"), std::string::npos) << table.out;
   EXPECT_EQ(table.out.find("free-flowing  "), std::string::npos);
-  const CliRun scaled = runCli("shear analyze --json --scale-to-mean-preshear '" + file.string() + "'");
+  const ShearCliRun scaled = runCli("shear analyze --json --scale-to-mean-preshear '" + file.string() + "'");
   ASSERT_EQ(scaled.code, 0);
   const auto js = nlohmann::json::parse(scaled.out);
   EXPECT_EQ(js.at("options").at("scale_to_mean_preshear"), true);
@@ -175,28 +175,28 @@ TEST(ShearCommand, CohesionlessLocusHasNullStrengthsAndItsOwnClass) {
 }
 
 TEST(ShearCommand, AnalyzeAFolderAsTableAndCsv) {
-  const CliRun table = runCli("shear analyze " + std::string("'") + POWDERTWIN_SOURCE_DIR + "/data/shear'");
+  const ShearCliRun table = runCli("shear analyze " + std::string("'") + POWDERTWIN_SOURCE_DIR + "/data/shear'");
   ASSERT_EQ(table.code, 0);
   EXPECT_NE(table.out.find("Repeats: mean ± standard deviation"), std::string::npos);
   EXPECT_NE(table.out.find("easy-flowing"), std::string::npos);
-  const CliRun csv = runCli("shear analyze --csv " + data("nmc622-old_03kPa_r3.csv"));
+  const ShearCliRun csv = runCli("shear analyze --csv " + data("nmc622-old_03kPa_r3.csv"));
   ASSERT_EQ(csv.code, 0);
   EXPECT_NE(csv.out.find("file,sample,locus,sigma_pre"), std::string::npos);
 }
 
 TEST(ShearCommand, BadInputExitsTwoAndPrintsNoNumbers) {
-  const fs::path bad = scratch("truncated.txt");
+  const fs::path bad = shearScratch("truncated.txt");
   {
     std::ofstream f(bad);
     f << "Time [s];Normal stress [Pa];Shear stress [Pa]\n0;4000;10\n1;4000\n";
   }
-  const CliRun r = runCli("shear analyze --json " + data("nmc622-old_04kPa_r1.txt") + " '" + bad.string() + "'");
+  const ShearCliRun r = runCli("shear analyze --json " + data("nmc622-old_04kPa_r1.txt") + " '" + bad.string() + "'");
   EXPECT_EQ(r.code, 2);
   EXPECT_TRUE(r.out.empty()) << r.out;
-  EXPECT_EQ(runCli("shear analyze '" + scratch("missing.txt").string() + "'").code, 2);
+  EXPECT_EQ(runCli("shear analyze '" + shearScratch("missing.txt").string() + "'").code, 2);
   EXPECT_EQ(runCli("shear analyze --json --csv " + data("nmc622-old_04kPa_r1.txt")).code, 2);
   EXPECT_EQ(runCli("shear analyze --columns 'speed=3' " + data("nmc622-old_04kPa_r1.txt")).code, 2);
-  const CliRun keep = runCli("shear analyze --keep-going --csv " + data("nmc622-old_04kPa_r1.txt") + " '" + bad.string() + "'");
+  const ShearCliRun keep = runCli("shear analyze --keep-going --csv " + data("nmc622-old_04kPa_r1.txt") + " '" + bad.string() + "'");
   EXPECT_EQ(keep.code, 2);
   EXPECT_NE(keep.out.find("nmc622-old_04kPa_r1.txt"), std::string::npos);
   EXPECT_EQ(keep.out.find("truncated.txt"), std::string::npos);
@@ -205,9 +205,9 @@ TEST(ShearCommand, BadInputExitsTwoAndPrintsNoNumbers) {
 TEST(ShearCommand, AFileOfNoBreakSpacesIsBadInputNotACrash) {
   for (const auto& [name, bytes] : {std::pair<std::string, std::string>{"nbsp-utf8.txt", "\xC2\xA0\xC2\xA0\n"},
                                     std::pair<std::string, std::string>{"nbsp-latin1.txt", "\xA0\r\n\xA0"}}) {
-    const fs::path file = scratch(name);
+    const fs::path file = shearScratch(name);
     std::ofstream(file, std::ios::binary) << bytes;
-    const CliRun r = runCli("shear analyze '" + file.string() + "'");
+    const ShearCliRun r = runCli("shear analyze '" + file.string() + "'");
     EXPECT_EQ(r.code, 2) << name;
     EXPECT_TRUE(r.out.empty()) << r.out;
     std::ifstream err(stderrFile());
@@ -219,15 +219,15 @@ TEST(ShearCommand, AFileOfNoBreakSpacesIsBadInputNotACrash) {
 
 TEST(ShearCommand, PlotWritesPngAndSvg) {
   for (const char* ext : {"png", "svg"}) {
-    const fs::path out = scratch(std::string("plot.") + ext);
+    const fs::path out = shearScratch(std::string("plot.") + ext);
     fs::remove(out);
-    const CliRun r = runCli("shear plot " + data("nmc622-new_flowfunction.txt") + " --locus 2 -o '" + out.string() + "'");
+    const ShearCliRun r = runCli("shear plot " + data("nmc622-new_flowfunction.txt") + " --locus 2 -o '" + out.string() + "'");
     ASSERT_EQ(r.code, 0) << ext;
     ASSERT_TRUE(fs::exists(out));
     EXPECT_GT(fs::file_size(out), 5000u);
   }
-  EXPECT_EQ(runCli("shear plot " + data("nmc622-new_flowfunction.txt") + " --locus 9 -o '" + scratch("x.png").string() + "'").code, 2);
-  EXPECT_EQ(runCli("shear plot " + data("nmc622-new_flowfunction.txt") + " -o '" + scratch("x.pdf").string() + "'").code, 2);
+  EXPECT_EQ(runCli("shear plot " + data("nmc622-new_flowfunction.txt") + " --locus 9 -o '" + shearScratch("x.png").string() + "'").code, 2);
+  EXPECT_EQ(runCli("shear plot " + data("nmc622-new_flowfunction.txt") + " -o '" + shearScratch("x.pdf").string() + "'").code, 2);
 }
 
 TEST(ShearCommand, CompareGivesTheR2OfTheWholeCurvesAndAnOverlay) {
@@ -238,7 +238,7 @@ TEST(ShearCommand, CompareGivesTheR2OfTheWholeCurvesAndAnOverlay) {
   t.shearFractions = {0.4, 0.6, 0.8};
   SynthesisOptions o;
   o.finalPreshear = true;
-  const fs::path measured = scratch("compare-measured.txt");
+  const fs::path measured = shearScratch("compare-measured.txt");
   std::ofstream(measured, std::ios::binary) << writeShearSeries(synthesizeShearTest({t}, o, 1), englishTabStyle());
   const double k = 0.01;
   o.sampleInterval *= k, o.firstPreshear *= k, o.preshear *= k, o.shear *= k, o.peakTime *= k, o.preshearRise *= k;
@@ -248,12 +248,12 @@ TEST(ShearCommand, CompareGivesTheR2OfTheWholeCurvesAndAnOverlay) {
   for (double& tau : fast.shearStress) tau *= 1.1;
   ExportStyle style = englishTabStyle();
   style.phaseColumn = true;
-  const fs::path simulated = scratch("compare-simulated.txt");
+  const fs::path simulated = shearScratch("compare-simulated.txt");
   std::ofstream(simulated, std::ios::binary) << writeShearSeries(fast, style);
 
-  const fs::path plot = scratch("compare.png");
+  const fs::path plot = shearScratch("compare.png");
   fs::remove(plot);
-  const CliRun r = runCli("shear compare '" + measured.string() + "' '" + simulated.string() + "' --json --plot '" +
+  const ShearCliRun r = runCli("shear compare '" + measured.string() + "' '" + simulated.string() + "' --json --plot '" +
                           plot.string() + "'");
   ASSERT_EQ(r.code, 0) << r.out;
   const auto j = nlohmann::json::parse(r.out);
@@ -270,11 +270,11 @@ TEST(ShearCommand, CompareGivesTheR2OfTheWholeCurvesAndAnOverlay) {
                 0.03 * p.at("tau_measured_pa").get<double>());
   EXPECT_GT(fs::file_size(plot), 5000u);
   // A file against itself agrees exactly; the text output says so.
-  const CliRun self = runCli("shear compare '" + measured.string() + "' '" + measured.string() + "'");
+  const ShearCliRun self = runCli("shear compare '" + measured.string() + "' '" + measured.string() + "'");
   ASSERT_EQ(self.code, 0) << self.out;
   EXPECT_NE(self.out.find("R^2 1.000"), std::string::npos) << self.out;
   // Typed points hold no curve.
-  const CliRun typed = runCli("shear compare " + data("nmc622-old_04kPa_typed-points.txt") + " '" + simulated.string() + "'");
+  const ShearCliRun typed = runCli("shear compare " + data("nmc622-old_04kPa_typed-points.txt") + " '" + simulated.string() + "'");
   EXPECT_EQ(typed.code, 2);
   std::ifstream err(stderrFile());
   const std::string message((std::istreambuf_iterator<char>(err)), std::istreambuf_iterator<char>());

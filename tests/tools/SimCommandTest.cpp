@@ -16,16 +16,16 @@ using powdertwin::clitest::run;
 
 namespace {
 
-fs::path scratch(const std::string& name) { return powdertwin::clitest::scratchFolder("cli-sim", name); }
+fs::path simScratch(const std::string& name) { return powdertwin::clitest::scratchFolder("cli-sim", name); }
 
 // A small drum (104 particles) so each run takes a fraction of a second.
-const std::string kSmall = "--radius 0.012 --length 0.004 --fill 0.4 --settle-seconds 0.04 --quiet";
+const std::string kQuietSmallDrum = "--radius 0.012 --length 0.004 --fill 0.4 --settle-seconds 0.04 --quiet";
 
 }  // namespace
 
 TEST(SimDrumCli, WritesTrajectoryXdmfAndCheckpointThatResumes) {
-  const fs::path dir = scratch("ok");
-  const Result a = run("sim drum " + kSmall + " --rpm 60 --seconds 0.02 --frame-interval 0.005 --seed 11 --out " +
+  const fs::path dir = simScratch("ok");
+  const Result a = run("sim drum " + kQuietSmallDrum + " --rpm 60 --seconds 0.02 --frame-interval 0.005 --seed 11 --out " +
                        (dir / "run.h5").string() + " --checkpoint " + (dir / "run.ck").string() + " --json");
   ASSERT_EQ(a.code, 0) << a.out;
   EXPECT_TRUE(fs::exists(dir / "run.h5"));
@@ -47,10 +47,10 @@ TEST(SimDrumCli, WritesTrajectoryXdmfAndCheckpointThatResumes) {
 }
 
 TEST(SimDrumCli, VideoOfTheRecordedPartReadsBackThroughTheDrumAnalysis) {
-  const fs::path dir = scratch("video");
+  const fs::path dir = simScratch("video");
   std::ofstream(dir / "set.json") << R"({"contacts": {"particle_wall": {"static_friction": 0.4}},
     "scenes": {"drum": {"rpm": 60, "fill": 0.4}}})";
-  const Result a = run("sim drum " + kSmall + " --params " + (dir / "set.json").string() +
+  const Result a = run("sim drum " + kQuietSmallDrum + " --params " + (dir / "set.json").string() +
                        " --spin-up 0.1 --seconds 0.08 --video " + (dir / "twin.mp4").string() + " --json");
   ASSERT_EQ(a.code, 0) << a.out;
   const auto j = nlohmann::json::parse(a.out);
@@ -70,15 +70,15 @@ TEST(SimDrumCli, VideoOfTheRecordedPartReadsBackThroughTheDrumAnalysis) {
 }
 
 TEST(SimDrumCli, TooLargeTimeStepExitsTwoNamingTheRayleighLimit) {
-  const fs::path dir = scratch("dt");
-  const Result r = run("sim drum " + kSmall + " --dt 1e-4 --seconds 0.01 --out " + (dir / "run.h5").string());
+  const fs::path dir = simScratch("dt");
+  const Result r = run("sim drum " + kQuietSmallDrum + " --dt 1e-4 --seconds 0.01 --out " + (dir / "run.h5").string());
   EXPECT_EQ(r.code, 2) << r.out;
   EXPECT_NE(r.out.find("Rayleigh"), std::string::npos) << r.out;
   EXPECT_FALSE(fs::exists(dir / "run.h5"));
 }
 
 TEST(SimDrumCli, BadParameterFileExitsTwoWithLineAndColumn) {
-  const fs::path dir = scratch("json");
+  const fs::path dir = simScratch("json");
   std::ofstream(dir / "bad.json") << "{\n  \"rpm\": 44,\n  \"length\": 0.01,,\n}\n";
   const Result r = run("sim drum --params " + (dir / "bad.json").string() + " --out " + (dir / "run.h5").string());
   EXPECT_EQ(r.code, 2) << r.out;
@@ -87,7 +87,7 @@ TEST(SimDrumCli, BadParameterFileExitsTwoWithLineAndColumn) {
   const Result u = run("sim drum --params " + (dir / "unknown.json").string() + " --out " + (dir / "run.h5").string());
   EXPECT_EQ(u.code, 2) << u.out;
   EXPECT_NE(u.out.find("frobnicate"), std::string::npos) << u.out;
-  const Result neg = run("sim drum " + kSmall + " --fill -1 --out " + (dir / "run.h5").string());
+  const Result neg = run("sim drum " + kQuietSmallDrum + " --fill -1 --out " + (dir / "run.h5").string());
   EXPECT_EQ(neg.code, 2) << neg.out;
   EXPECT_NE(neg.out.find("fill"), std::string::npos) << neg.out;
 }

@@ -19,10 +19,10 @@ using powdertwin::clitest::run;
 
 namespace {
 
-fs::path scratch(const std::string& name) { return powdertwin::clitest::scratchFolder("cli-simshear", name); }
+fs::path simShearScratch(const std::string& name) { return powdertwin::clitest::scratchFolder("cli-simshear", name); }
 
 // A small cell on a short protocol (two shear points): about ten seconds.
-const std::string kSmall =
+const std::string kSmallCell =
     "--inner-radius 0.010 --outer-radius 0.020 --wall-height 0.024 --floor-bars 8 --lid-bars 8 --bar-height 0.002 "
     "--particles 1000 --sigma-pre 3000 --fractions 0.4,0.8 --shear-speed 0.8 --preshear-max 0.6 --shear-max 0.5 "
     "--threads 2 --quiet";
@@ -30,8 +30,8 @@ const std::string kSmall =
 }  // namespace
 
 TEST(SimShearCli, ExportIsReadByShearAnalyzeAndJsonNamesTheRun) {
-  const fs::path dir = scratch("ok");
-  const Result a = run("sim shear " + kSmall + " --seed 7 --static-friction 0.5 --export " + (dir / "twin.txt").string() +
+  const fs::path dir = simShearScratch("ok");
+  const Result a = run("sim shear " + kSmallCell + " --seed 7 --static-friction 0.5 --export " + (dir / "twin.txt").string() +
                            " --out " + (dir / "run.h5").string() + " --frame-interval 0.2 --json",
                        false);
   ASSERT_EQ(a.code, 0) << a.out;
@@ -62,18 +62,18 @@ TEST(SimShearCli, ExportIsReadByShearAnalyzeAndJsonNamesTheRun) {
 }
 
 TEST(SimShearCli, BadInputIsRefusedNamingTheParameter) {
-  const Result fraction = run("sim shear " + kSmall + " --fractions 0.5,1.5 --json");
+  const Result fraction = run("sim shear " + kSmallCell + " --fractions 0.5,1.5 --json");
   EXPECT_EQ(fraction.code, 2) << fraction.out;
   EXPECT_NE(fraction.out.find("fraction"), std::string::npos) << fraction.out;
-  const Result dt = run("sim shear " + kSmall + " --dt 0.001 --json");
+  const Result dt = run("sim shear " + kSmallCell + " --dt 0.001 --json");
   EXPECT_EQ(dt.code, 2) << dt.out;
   EXPECT_NE(dt.out.find("time step"), std::string::npos) << dt.out;
-  std::string crossed = kSmall;
+  std::string crossed = kSmallCell;
   crossed.replace(crossed.find("--outer-radius 0.020"), 20, "--outer-radius 0.005");
   const Result radii = run("sim shear " + crossed + " --json");
   EXPECT_EQ(radii.code, 2) << radii.out;
   EXPECT_NE(radii.out.find("outer radius"), std::string::npos) << radii.out;
-  const Result nothing = run("sim shear " + kSmall);
+  const Result nothing = run("sim shear " + kSmallCell);
   EXPECT_EQ(nothing.code, 2) << nothing.out;
   EXPECT_NE(nothing.out.find("nothing to write"), std::string::npos) << nothing.out;
   const Result help = run("sim shear --help");
@@ -95,9 +95,9 @@ TEST(SimShearCli, MatchRunsAtTheMeasuredLoadsAndComparesTheCurves) {
   o.finalPreshear = true;
   ShearSeries s = synthesizeShearTest({t}, o, 3);
   s.metadata.preshearNormalStress = 3000.0;
-  const fs::path dir = scratch("match");
+  const fs::path dir = simShearScratch("match");
   std::ofstream(dir / "measured.txt", std::ios::binary) << writeShearSeries(s, englishTabStyle());
-  const Result r = run("sim shear " + kSmall + " --match " + (dir / "measured.txt").string() + " --json", false);
+  const Result r = run("sim shear " + kSmallCell + " --match " + (dir / "measured.txt").string() + " --json", false);
   ASSERT_EQ(r.code, 0) << r.out;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["parameters"]["setup"]["sigma_pre"], "3000 Pa") << "the set load, not --sigma-pre's";
@@ -112,7 +112,7 @@ TEST(SimShearCli, MatchRunsAtTheMeasuredLoadsAndComparesTheCurves) {
   EXPECT_GE(c["phases"].size(), 4u);  // pre-shear, shear, pre-shear, shear
   EXPECT_EQ(c["measured"], (dir / "measured.txt").string());
   // Typed points cannot be matched.
-  const Result typed = run("sim shear " + kSmall + " --match " + std::string(POWDERTWIN_SOURCE_DIR) +
+  const Result typed = run("sim shear " + kSmallCell + " --match " + std::string(POWDERTWIN_SOURCE_DIR) +
                            "/data/shear/nmc622-old_04kPa_typed-points.txt --json");
   EXPECT_EQ(typed.code, 2);
   EXPECT_NE(typed.out.find("not a time series"), std::string::npos) << typed.out;
