@@ -10,8 +10,21 @@ namespace powdertwin::calibration {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
+std::string freeParameterProblem(const FreeParameter& fp) {
+  const params::ParameterInfo* info = params::findParameter(fp.name);
+  if (!info) return "unknown parameter (known: " + params::parameterNameList() + ")";
+  if (!(fp.lower < fp.upper)) return "the lower bound must be below the upper one";
+  if (fp.lower < info->lower || fp.upper > info->upper)
+    return "bounds must lie within " + std::to_string(info->lower) + " .. " + std::to_string(info->upper) + " (" +
+           info->meaning + ")";
+  return {};
+}
+
 CalibrationConfig readCalibrationConfig(const fs::path& file, bool requireFree) {
-  const json j = readJsonFile(file);
+  return calibrationConfigFromJson(readJsonFile(file), file, requireFree);
+}
+
+CalibrationConfig calibrationConfigFromJson(const json& j, const fs::path& file, bool requireFree) {
   JsonFields top(j, file.string());
   CalibrationConfig c;
   c.file = file;
@@ -70,17 +83,12 @@ CalibrationConfig readCalibrationConfig(const fs::path& file, bool requireFree) 
     if (!free->is_object()) top.fail("free", "expected {\"name\": [low, high], ...}");
     for (auto it = free->begin(); it != free->end(); ++it) {
       const std::string key = "free." + it.key();
-      const params::ParameterInfo* info = params::findParameter(it.key());
-      if (!info)
-        throw InputError(file.string(), "'" + key + "': unknown parameter (known: " + params::parameterNameList() + ")");
+      if (!params::findParameter(it.key())) throw InputError(file.string(), "'" + key + "': " + freeParameterProblem({it.key()}));
       if (!it->is_array() || it->size() != 2 || !(*it)[0].is_number() || !(*it)[1].is_number())
         throw InputError(file.string(), "'" + key + "': expected bounds [low, high]");
       FreeParameter fp{it.key(), (*it)[0].get<double>(), (*it)[1].get<double>()};
-      if (!(fp.lower < fp.upper))
-        throw InputError(file.string(), "'" + key + "': the lower bound must be below the upper one");
-      if (fp.lower < info->lower || fp.upper > info->upper)
-        throw InputError(file.string(), "'" + key + "': bounds must lie within " + std::to_string(info->lower) + " .. " +
-                                            std::to_string(info->upper) + " (" + info->meaning + ")");
+      if (const std::string problem = freeParameterProblem(fp); !problem.empty())
+        throw InputError(file.string(), "'" + key + "': " + problem);
       c.free.push_back(fp);
     }
   }

@@ -21,6 +21,8 @@
 #include "libanalysis/twin/ShearTwin.h"
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "libanalysis/params/ParameterSet.h"
 #include "libanalysis/twin/DrumTwin.h"
 
@@ -62,5 +64,13 @@ struct CalibrationConfig {
 // Throws InputError naming the file and the key. `requireFree`: calibrate needs free parameters,
 // diagnose does not.
 CalibrationConfig readCalibrationConfig(const std::filesystem::path& file, bool requireFree);
+// The same for a config already parsed (a form being filled in): `file` names it in messages and
+// its folder is where relative paths start.
+CalibrationConfig calibrationConfigFromJson(const nlohmann::json& j, const std::filesystem::path& file, bool requireFree);
+
+// Why these bounds cannot be searched (an unknown name, lower not below upper, outside the name's
+// physical range of params::parameterCatalogue()), in the words the config reader uses after
+// "'free.NAME': "; empty when they can.
+std::string freeParameterProblem(const FreeParameter& parameter);
 
 }  // namespace powdertwin::calibration
