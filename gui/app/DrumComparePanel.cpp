@@ -23,6 +23,7 @@
 #include "gui/app/ChartPanel.h"
 #include "gui/app/DrumFrameView.h"
 #include "gui/app/DrumRecording.h"
+#include "gui/app/QtJson.h"
 #include "gui/app/Quantity.h"
 #include "gui/app/ResultTable.h"
 #include "gui/charts/DrumCharts.h"
@@ -48,10 +49,6 @@ constexpr long kMatchFrames = 10;
 // Live pictures of the running twin reach the window at most this often (and never more often
 // than twice the time the analysis of its frames so far takes, so the run is not slowed).
 constexpr std::chrono::milliseconds kLiveInterval(250);
-
-QJsonObject toQJson(const nlohmann::json& j) {
-  return QJsonDocument::fromJson(QByteArray::fromStdString(j.dump())).object();
-}
 
 }  // namespace
 

@@ -23,18 +23,12 @@
 #include "gui/app/ChartPanel.h"
 #include "gui/app/DrumFrameView.h"
 #include "gui/app/DrumRecording.h"
+#include "gui/app/QtJson.h"
 #include "gui/app/Quantity.h"
 #include "gui/app/ResultTable.h"
 #include "gui/charts/DrumCharts.h"
 
 namespace powdertwin::gui {
-namespace {
-
-QJsonObject toQJson(const nlohmann::json& j) {
-  return QJsonDocument::fromJson(QByteArray::fromStdString(j.dump())).object();
-}
-
-}  // namespace
 
 DrumView::DrumView(BackgroundTask& task, QWidget* parent) : View(task, parent) {
   // Left: recording, settings and results.
