@@ -19,8 +19,10 @@
 #include <exception>
 #include <functional>
 #include <memory>
+#include <stdexcept>
 
 #include "gui/app/BackgroundTask.h"
+#include "gui/app/DiagnosisReport.h"
 #include "gui/app/ErrorDialog.h"
 #include "gui/app/Quantity.h"
 #include "gui/app/ResultFolder.h"
@@ -83,6 +85,18 @@ DiagnosisView::DiagnosisView(BackgroundTask& task, QWidget* parent) : View(task,
                                                   tr("Calibration and diagnosis configs (*.json)"));
     if (!config.isEmpty()) runConfig(config, out);
   });
+  exportReport_ = new QPushButton(tr("Export report…"));
+  exportReport_->setObjectName("diagnosisExportReport");
+  connect(exportReport_, &QPushButton::clicked, this, [this] {
+    const QString start = QFileInfo(path_).absoluteDir().filePath("diagnosis_report.html");
+    const QString path = QFileDialog::getSaveFileName(this, tr("Export the diagnosis report"), start, tr("HTML page (*.html)"));
+    if (path.isEmpty()) return;
+    try {
+      exportReport(path);
+    } catch (...) {
+      showError(this, describeError(std::current_exception(), tr("Exporting the diagnosis report")));
+    }
+  });
   auto* bar = new QHBoxLayout;
   bar->addWidget(fileLabel_, 1);
   bar->addWidget(new QLabel(tr("Effects to try:")));
@@ -95,6 +109,7 @@ DiagnosisView::DiagnosisView(BackgroundTask& task, QWidget* parent) : View(task,
   }
   bar->addWidget(run);
   bar->addWidget(open);
+  bar->addWidget(exportReport_);
 
   verdict_ = new QLabel;
   verdict_->setObjectName("diagnosisVerdict");
@@ -267,7 +282,9 @@ void DiagnosisView::show(const QString& path, json r) {
   QDir folder = QFileInfo(path).absoluteDir();
   QFileInfoList images = folder.entryInfoList({"overlay_*.png"}, QDir::Files, QDir::Name);
   if (images.isEmpty() && folder.cdUp()) images = folder.entryInfoList({"overlay_*.png"}, QDir::Files, QDir::Name);
+  overlayFiles_.clear();
   for (const QFileInfo& image : images) {
+    overlayFiles_ << image.absoluteFilePath();
     auto* caption = new QLabel(image.fileName());
     auto* picture = new QLabel;
     picture->setObjectName("diagnosisOverlay");
@@ -278,12 +295,26 @@ void DiagnosisView::show(const QString& path, json r) {
   if (images.isEmpty())
     overlayList_->addWidget(new QLabel(tr("No overlays beside this result (tools/run demo draws them as overlay_*.png).")));
   overlayList_->addStretch(1);
+  exportReport_->setEnabled(true);
   emit contentChanged();
+}
+
+void DiagnosisView::exportReport(const QString& path) const {
+  if (result_.is_null()) throw std::invalid_argument("there is no diagnosis to report on: open or run one first");
+  DiagnosisReport report;
+  report.source = path_;
+  report.verdictHtml = verdict_->text();
+  const QList<QTableWidget*> tables{perCondition_, candidates_, residual_};
+  for (QTableWidget* t : tables) report.tables.append({pages_->tabText(pages_->indexOf(t)), t->model()});
+  report.images = overlayFiles_;
+  writeDiagnosisReport(path, report);
 }
 
 QJsonObject DiagnosisView::saveState() const {
   QJsonObject state;
   if (!path_.isEmpty()) state["files"] = QJsonArray{path_};
+  state["effects_tried"] = QJsonArray::fromStringList(effects());
+  state["page"] = pages_->currentIndex();
   if (!result_.is_null()) {
     state["effect"] = QString::fromStdString(result_["effect"].get<std::string>());
     state["error_before"] = numberAt(result_, "error_before");
@@ -295,6 +326,12 @@ QJsonObject DiagnosisView::saveState() const {
 void DiagnosisView::restoreState(const QJsonObject& state) {
   const QJsonArray files = state.value("files").toArray();
   if (!files.isEmpty()) openFiles({files.first().toString()});
+  if (state.value("effects_tried").isArray()) {
+    QStringList names;
+    for (const auto& n : state.value("effects_tried").toArray()) names << n.toString();
+    setEffects(names);
+  }
+  pages_->setCurrentIndex(state.value("page").toInt(0));
 }
 
 void DiagnosisView::clear() {
@@ -306,6 +343,8 @@ void DiagnosisView::clear() {
   perCondition_->setRowCount(0);
   candidates_->setRowCount(0);
   residual_->setRowCount(0);
+  overlayFiles_.clear();
+  exportReport_->setEnabled(false);
 }
 
 QList<NamedTable> DiagnosisView::tables() const {

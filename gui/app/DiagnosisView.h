@@ -5,7 +5,8 @@
 // Tables 5-7), the candidate effects with their scores, the residual features of the starting
 // model with their noise, and the overlays found beside it or one folder up (overlay_*.png, where
 // `tools/run demo` draws them). Opening a folder that
-// holds a diagnosis.json, or the file itself, shows it.
+// holds a diagnosis.json, or the file itself, shows it. *Export report…* writes all of it as one
+// self-contained HTML page (DiagnosisReport).
 #include <QString>
 
 #include <nlohmann/json.hpp>
@@ -14,6 +15,7 @@
 
 class QCheckBox;
 class QLabel;
+class QPushButton;
 class QScrollArea;
 class QTableWidget;
 class QTabWidget;
@@ -48,14 +50,19 @@ class DiagnosisView : public View {
   // The effects to try (names of the library); the rest are unticked.
   void setEffects(const QStringList& names);
   QStringList effects() const;
+  // Writes the report of the diagnosis shown (HTML, the overlays embedded), atomically; throws
+  // when there is none or it cannot be written.
+  void exportReport(const QString& path) const;
 
  private:
   void show(const QString& path, nlohmann::json result);
 
   QString path_;
   nlohmann::json result_;
+  QStringList overlayFiles_;  // the overlays shown
   QList<QCheckBox*> effectBoxes_;
   QLabel* fileLabel_;
+  QPushButton* exportReport_;
   QLabel* verdict_;
   QTabWidget* pages_;
   QTableWidget* perCondition_;

@@ -2,18 +2,23 @@
 // diagnosis.json is the library's toJson of the result, what `powdertwin diagnose --out DIR` and
 // `--json` write) opened into it shows the verdict, the error before and after per condition,
 // the candidates with their scores, the residual and the overlays beside it; a JSON file that is
-// not a diagnosis is refused naming the file and the missing key.
+// not a diagnosis is refused naming the file and the missing key; the report exported holds what
+// the tab shows.
 #include <gtest/gtest.h>
 
 #include <QDir>
+#include <QFile>
 #include <QImage>
 #include <QLabel>
+#include <QPushButton>
+#include <QRegularExpression>
 #include <QTableWidget>
 #include <QTemporaryDir>
 
 #include <fstream>
 #include <memory>
 
+#include "DiagnosisSample.h"
 #include "GuiTestSupport.h"
 #include "gui/app/BackgroundTask.h"
 #include "gui/app/DiagnosisView.h"
@@ -27,51 +32,13 @@
 namespace powdertwin::gui {
 namespace {
 
+using testing::airDragResult;
+using testing::writeDiagnosisFolder;
 using testing::app;
 using testing::runCli;
 using testing::findErrorDialog;
 using testing::saveScreenshot;
 using testing::waitUntil;
-
-// A result of the shape a three-speed drum diagnosis gives (air drag found), as the library writes it.
-diagnosis::DiagnosisResult airDragResult() {
-  diagnosis::DiagnosisResult r;
-  r.effect = "air_drag";
-  r.verdict = "air_drag removes 94 % of the residual, more than the recalibrated existing parameters by 41 (noise 12)";
-  r.parameters = params::plainModel();
-  r.parameters.drag.alphaCG = 189.8;
-  r.errorBefore = 3.35;
-  r.errorAfter = 0.19;
-  r.startObjective = 420.0;
-  r.observations = 18;
-  r.simulations = 54;
-  r.existing.effect = "existing";
-  r.existing.estimates = {{"static_friction", 0.61, 0.55, 0.66}};
-  r.existing.objective = 63.0;
-  r.existing.removed = 0.85;
-  r.existing.simulations = 15;
-  for (const char* effect : {"air_drag", "rolling_resistance", "wall_friction", "cohesion"}) {
-    diagnosis::CandidateScore c;
-    c.effect = effect;
-    c.estimates = {{std::string(effect) == "air_drag" ? "alpha_cg" : "value", 189.8, 178.7, 200.9}};
-    c.objective = std::string(effect) == "air_drag" ? 22.0 : 70.0;
-    c.removed = std::string(effect) == "air_drag" ? 0.948 : 0.83;
-    c.simulations = 13;
-    r.candidates.push_back(c);
-  }
-  const double rpm[] = {44, 98, 132};
-  for (int i = 0; i < 3; ++i) {
-    diagnosis::ConditionError e;
-    e.label = "lab_" + std::to_string(static_cast<int>(rpm[i])) + "rpm";
-    e.speed = rpm[i];
-    e.dxBefore = 1.0 + i, e.dyBefore = -0.5 * i, e.dxAfter = 0.1 * i, e.dyAfter = 0.05;
-    e.deviationXBefore = 8.7 + i, e.deviationYBefore = 2.0, e.deviationXAfter = 2.7, e.deviationYAfter = 1.0;
-    e.angleBefore = -2.0 * i, e.angleAfter = 0.3;
-    r.perCondition.push_back(e);
-    r.residual.push_back({e.label, rpm[i], "centroid_x_r", 0.10, 0.12 + 0.01 * i, 0.004});
-  }
-  return r;
-}
 
 TEST(DiagnosisView, ShowsTheResultADiagnosisWrote) {
   app();
@@ -195,6 +162,56 @@ TEST(DiagnosisView, ACancelledRunKeepsItsHistoriesAndWritesNoResult) {
   EXPECT_FALSE(QFileInfo::exists(dir.filePath("out/diagnosis.json")));
   EXPECT_TRUE(QFileInfo(dir.filePath("out/history")).isDir());
   EXPECT_TRUE(view->result().is_null());
+}
+
+// Export report writes the tab as one HTML page: every cell the tables show, the verdict, and the
+// overlay embedded as a PNG that decodes to the image beside the result.
+TEST(DiagnosisView, ExportsItsReportWithTheNumbersAndImagesItShows) {
+  app();
+  QTemporaryDir out;
+  const QString folder = writeDiagnosisFolder(out.path());
+  std::unique_ptr<MainWindow> window(createMainWindow());
+  window->show();
+  auto* view = qobject_cast<DiagnosisView*>(window->view("diagnosis"));
+  auto* button = view->findChild<QPushButton*>("diagnosisExportReport");
+  EXPECT_FALSE(button->isEnabled()) << "nothing to report yet";
+  EXPECT_THROW(view->exportReport(out.filePath("none.html")), std::invalid_argument);
+  window->openPaths({QDir(folder).filePath("diagnosis.json")});
+  ASSERT_FALSE(view->result().is_null());
+  EXPECT_TRUE(button->isEnabled());
+
+  const QString report = out.filePath("report/diagnosis.html");
+  ASSERT_TRUE(QDir().mkpath(out.filePath("report")));
+  view->exportReport(report);
+  EXPECT_EQ(QDir(out.filePath("report")).entryList(QDir::Files), QStringList{"diagnosis.html"}) << "no temporary left";
+  QFile file(report);
+  ASSERT_TRUE(file.open(QIODevice::ReadOnly));
+  const QString html = QString::fromUtf8(file.readAll());
+  for (const char* name : {"diagnosisPerCondition", "diagnosisCandidates", "diagnosisResidual"}) {
+    auto* table = view->findChild<QTableWidget*>(name);
+    ASSERT_GT(table->rowCount(), 0) << name;
+    for (int r = 0; r < table->rowCount(); ++r)
+      for (int c = 0; c < table->columnCount(); ++c)
+        EXPECT_TRUE(html.contains("<td>" + table->item(r, c)->text().toHtmlEscaped() + "</td>") ||
+                    html.contains("<td><b>" + table->item(r, c)->text().toHtmlEscaped() + "</b></td>"))
+            << name << " row " << r << " column " << c << ": " << table->item(r, c)->text().toStdString();
+    EXPECT_TRUE(html.contains("<th>" + table->horizontalHeaderItem(0)->text().toHtmlEscaped() + "</th>"));
+  }
+  EXPECT_TRUE(html.contains("<td><b>air_drag</b></td>")) << "the chosen effect stands out";
+  EXPECT_TRUE(html.contains(QLocale().toString(3.35, 'f', 2)) && html.contains(QLocale().toString(0.19, 'f', 2)));
+  EXPECT_TRUE(html.contains(view->findChild<QLabel*>("diagnosisVerdict")->text()));
+
+  // The overlay is in the page itself and is the image the folder holds.
+  const QRegularExpression uri("src='data:image/png;base64,([A-Za-z0-9+/=]+)'");
+  const auto match = uri.match(html);
+  ASSERT_TRUE(match.hasMatch());
+  QImage embedded;
+  ASSERT_TRUE(embedded.loadFromData(QByteArray::fromBase64(match.captured(1).toLatin1()), "PNG"));
+  const QImage original(out.filePath("overlay_after_98rpm.png"));
+  EXPECT_EQ(embedded.size(), original.size());
+  EXPECT_EQ(embedded.pixel(10, 10), original.pixel(10, 10));
+  EXPECT_TRUE(html.contains("overlay_after_98rpm.png"));
+  saveScreenshot(*window, "diagnosis_report_exported");
 }
 
 }  // namespace
