@@ -1,4 +1,5 @@
 // The standard window: the views a lab works with, in the order of the workflow.
+#include "gui/app/CalibrationForm.h"
 #include "gui/app/CalibrationView.h"
 #include "gui/app/CompareView.h"
 #include "gui/app/DiagnosisView.h"
@@ -20,9 +21,13 @@ MainWindow* createMainWindow() {
   // The drum comparison's twin runs with what the Simulation tab holds.
   compare->setTwinSettingsSource([simulation] { return simulation->settings(); });
   window->addView(compare);
-  window->addView(new CalibrationView(window->task()));
+  auto* parameters = new ParameterSetView(window->task());
+  auto* calibration = new CalibrationView(window->task());
+  // A calibration built in its tab may start from the set the Parameters tab holds.
+  calibration->form()->setStartSetSource([parameters] { return parameters->parameterSet(); });
+  window->addView(calibration);
   window->addView(new DiagnosisView(window->task()));
-  window->addView(new ParameterSetView(window->task()));
+  window->addView(parameters);
   return window;
 }
 

@@ -8,6 +8,7 @@
 #include <QJsonArray>
 #include <QLabel>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QSplitter>
 #include <QTableWidget>
 #include <QVBoxLayout>
@@ -18,6 +19,7 @@
 #include <memory>
 
 #include "gui/app/BackgroundTask.h"
+#include "gui/app/CalibrationForm.h"
 #include "gui/app/ChartPanel.h"
 #include "gui/app/ErrorDialog.h"
 #include "gui/app/Quantity.h"
@@ -81,12 +83,27 @@ CalibrationView::CalibrationView(BackgroundTask& task, QWidget* parent) : View(t
   lower->addWidget(convergence_);
   lower->setStretchFactor(0, 1);
   lower->setStretchFactor(1, 1);
+  form_ = new CalibrationForm;
+  connect(form_, &CalibrationForm::runRequested, this, &CalibrationView::runConfig);
+  auto* formScroll = new QScrollArea;
+  formScroll->setWidget(form_);
+  formScroll->setWidgetResizable(true);
+  formScroll->setMinimumWidth(460);
+  auto* resultSide = new QWidget;
+  auto* resultLayout = new QVBoxLayout(resultSide);
+  resultLayout->setContentsMargins(0, 0, 0, 0);
+  resultLayout->addLayout(bar);
+  resultLayout->addWidget(summary_);
+  resultLayout->addWidget(estimates_);
+  resultLayout->addWidget(lower, 1);
+  auto* sides = new QSplitter(Qt::Horizontal);
+  sides->addWidget(formScroll);
+  sides->addWidget(resultSide);
+  sides->setStretchFactor(0, 0);
+  sides->setStretchFactor(1, 1);
   auto* layout = new QVBoxLayout(this);
-  layout->addLayout(bar);
-  layout->addWidget(summary_);
-  layout->addWidget(estimates_);
-  layout->addWidget(lower, 1);
-  clear();
+  layout->addWidget(sides);
+  clearResult();
 }
 
 QString CalibrationView::fileFilter() const { return tr("Calibration results (calibration.json)"); }
@@ -123,7 +140,7 @@ void CalibrationView::redrawConvergence() {
 }
 
 void CalibrationView::runConfig(const QString& config, const QString& out) {
-  clear();
+  clearResult();  // the form keeps what it holds
   summary_->setText(tr("Calibrating to the measurements of %1 …").arg(QFileInfo(config).fileName().toHtmlEscaped()));
   const std::string file = config.toStdString(), folder = out.toStdString();
   task().start(tr("Calibration of %1").arg(QFileInfo(config).fileName()), [this, file, folder](TaskContext& context) {
@@ -170,6 +187,18 @@ void CalibrationView::show(const QString& path, json r) {
   path_ = path;
   result_ = std::move(r);
   fileLabel_->setText(QDir::toNativeSeparators(path));
+  // The form shows the config the result came from, when it is still there and reads.
+  if (result_.contains("config") && result_["config"].is_string()) {
+    const QString config = QString::fromStdString(result_["config"].get<std::string>());
+    try {
+      if (QFileInfo::exists(config)) {
+        form_->loadConfig(config);
+        form_->setOutFolder(QFileInfo(path).absolutePath());
+      }
+    } catch (const std::exception&) {
+      // The result stands without it; the form keeps what it held.
+    }
+  }
   // The trials as the result lists them, named by their parameters (the live rows were numbered).
   trials_->setRowCount(0);
   trials_->setColumnCount(0);
@@ -223,15 +252,23 @@ QJsonObject CalibrationView::saveState() const {
   QJsonObject state;
   if (!path_.isEmpty()) state["files"] = QJsonArray{path_};
   if (!result_.is_null()) state["objective"] = numberAt(result_["objective"], "value");
+  state["form"] = form_->saveState();
   return state;
 }
 
 void CalibrationView::restoreState(const QJsonObject& state) {
   const QJsonArray files = state.value("files").toArray();
   if (!files.isEmpty()) openFiles({files.first().toString()});
+  // After the result: the form as it was left, not the config the result names.
+  if (state.value("form").isObject()) form_->restoreState(state.value("form").toObject());
 }
 
 void CalibrationView::clear() {
+  clearResult();
+  form_->clear();
+}
+
+void CalibrationView::clearResult() {
   path_.clear();
   result_ = json();
   objectives_.clear();

@@ -3,7 +3,9 @@
 // library call the command line makes) and shows it as it goes — the table of trials filling in
 // and the convergence plot — then the calibrated values with their 95 % intervals and the
 // identifiability warnings in words; Cancel stops it with its trials kept for the next run.
-// Opening a folder that holds a calibration.json, or the file itself, shows a finished one.
+// Opening a folder that holds a calibration.json, or the file itself, shows a finished one. The
+// form beside it (CalibrationForm) builds a config from measurements and free parameters and
+// runs it the same way.
 #include <QString>
 
 #include <nlohmann/json.hpp>
@@ -15,6 +17,8 @@ class QLabel;
 class QTableWidget;
 
 namespace powdertwin::gui {
+
+class CalibrationForm;
 
 class CalibrationView : public View {
   Q_OBJECT
@@ -38,6 +42,8 @@ class CalibrationView : public View {
   // The result shown (null until one is done or open); the trials seen so far.
   const nlohmann::json& result() const { return result_; }
   int trialsShown() const;
+  // The config form; its Run runs here.
+  CalibrationForm* form() const { return form_; }
 
  private:
   struct TrialRow {
@@ -49,12 +55,14 @@ class CalibrationView : public View {
     std::string error, source;
   };
   void addTrial(const TrialRow& t);
+  void clearResult();
   void show(const QString& path, nlohmann::json result);
   void redrawConvergence();
 
   QString path_;
   nlohmann::json result_;
   std::vector<double> objectives_;  // NaN for a failed trial
+  CalibrationForm* form_;
   QLabel* fileLabel_;
   QLabel* summary_;
   QTableWidget* estimates_;

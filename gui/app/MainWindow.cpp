@@ -41,14 +41,64 @@ bool isProjectFile(const QString& path) {
   return QFileInfo(path).suffix().compare(kProjectSuffix, Qt::CaseInsensitive) == 0;
 }
 
-// Views keep absolute paths; the project stores them relative to itself ("files" arrays).
-QJsonObject mapFiles(QJsonObject state, const std::function<QString(const QString&)>& map) {
-  if (state.value("files").isArray()) {
-    QJsonArray mapped;
-    for (const auto& entry : state.value("files").toArray()) mapped.append(map(entry.toString()));
-    state["files"] = mapped;
+// Views keep absolute paths; the project stores them relative to itself: every "files" array
+// (paths that must exist) and "folders" array (places written to, which may not exist yet), at
+// any depth of a view's state (a calibration's form keeps its videos, its start and its folder).
+QJsonValue mapPaths(const QJsonValue& value, const std::function<QString(const QString&)>& map) {
+  if (value.isArray()) {
+    QJsonArray out;
+    for (const auto& entry : value.toArray()) out.append(mapPaths(entry, map));
+    return out;
+  }
+  if (!value.isObject()) return value;
+  QJsonObject state = value.toObject();
+  for (auto it = state.begin(); it != state.end(); ++it) {
+    if ((it.key() == QLatin1String("files") || it.key() == QLatin1String("folders")) && it.value().isArray()) {
+      QJsonArray mapped;
+      for (const auto& entry : it.value().toArray()) mapped.append(entry.isString() ? QJsonValue(map(entry.toString())) : entry);
+      it.value() = mapped;
+    } else {
+      it.value() = mapPaths(it.value(), map);
+    }
   }
   return state;
+}
+
+QJsonObject mapFiles(const QJsonObject& state, const std::function<QString(const QString&)>& map) {
+  return mapPaths(state, map).toObject();
+}
+
+// The state without the "files" entries that no longer exist (a result folder deleted since),
+// each appended to `missing`; the view then opens the rest.
+QJsonValue withoutMissing(const QJsonValue& value, QStringList& missing) {
+  if (value.isArray()) {
+    QJsonArray out;
+    for (const auto& entry : value.toArray()) out.append(withoutMissing(entry, missing));
+    return out;
+  }
+  if (!value.isObject()) return value;
+  QJsonObject state = value.toObject();
+  for (auto it = state.begin(); it != state.end(); ++it) {
+    if (it.key() == QLatin1String("files") && it.value().isArray()) {
+      QJsonArray kept;
+      for (const auto& entry : it.value().toArray()) {
+        if (entry.isString() && !entry.toString().isEmpty() && !QFileInfo::exists(entry.toString())) missing << entry.toString();
+        else kept.append(entry);
+      }
+      it.value() = kept;
+    } else {
+      it.value() = withoutMissing(it.value(), missing);
+    }
+  }
+  return state;
+}
+
+// "…/gui/calibration.json (its folder …/gui no longer exists)".
+QString describeMissing(const QString& path) {
+  const QString folder = QFileInfo(path).absolutePath();
+  if (!QFileInfo::exists(folder))
+    return QObject::tr("%1 (its folder %2 no longer exists)").arg(QDir::toNativeSeparators(path), QDir::toNativeSeparators(folder));
+  return QDir::toNativeSeparators(path);
 }
 
 }  // namespace
@@ -293,13 +343,22 @@ void MainWindow::openPaths(const QStringList& given) {
 void MainWindow::openProject(const QString& path) {
   try {
     const Project project = loadProject(path);
+    QStringList gone;  // "Calibration: …" per file or folder of the project that is not there any more
     for (View* v : views_) {
       v->clear();
       if (project.views.contains(v->key())) {
-        v->restoreState(mapFiles(project.views.value(v->key()).toObject(),
-                                 [&](const QString& stored) { return fromProjectPath(path, stored); }));
+        QStringList missing;
+        const QJsonObject state = mapFiles(project.views.value(v->key()).toObject(),
+                                           [&](const QString& stored) { return fromProjectPath(path, stored); });
+        v->restoreState(withoutMissing(state, missing).toObject());
+        for (const QString& m : missing) gone << tr("%1: %2").arg(v->title(), describeMissing(m));
       }
     }
+    if (!gone.isEmpty())
+      showErrorFor(tr("Opening the project"),
+                   std::make_exception_ptr(InputError(
+                       path.toStdString(), "the project refers to what no longer exists, and opened without it: " +
+                                               gone.join("; ").toStdString())));
     projectPath_ = QFileInfo(path).absoluteFilePath();
     if (project.currentTab >= 0 && project.currentTab < tabs_->count()) tabs_->setCurrentIndex(project.currentTab);
     noteOpened(projectPath_);

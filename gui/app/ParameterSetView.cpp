@@ -19,6 +19,7 @@
 #include <functional>
 
 #include "gui/app/ErrorDialog.h"
+#include "gui/app/Quantity.h"
 #include "libanalysis/common/InputError.h"
 #include "libanalysis/common/JsonFields.h"
 #include "libanalysis/common/TextFile.h"
@@ -70,9 +71,7 @@ json typedValue(const json& old, const QString& text) {
     const qlonglong n = t.toLongLong(&ok);
     if (ok) return n;
   }
-  double d = QLocale().toDouble(t, &ok);
-  if (!ok) d = QLocale::c().toDouble(t, &ok);
-  if (ok) return d;
+  if (const auto d = parseNumber(t)) return *d;
   if (t == "null") return nullptr;
   return t.toStdString();
 }

@@ -27,4 +27,13 @@ QString formatStress(double pascal, int decimals) {
 
 QString formatAngle(double degrees, int decimals) { return formatQuantity(degrees, QStringLiteral("°"), decimals); }
 
+std::optional<double> parseNumber(const QString& text) {
+  const QString t = text.trimmed();
+  bool ok = false;
+  double d = QLocale().toDouble(t, &ok);
+  if (!ok) d = QLocale::c().toDouble(t, &ok);
+  if (!ok) return std::nullopt;
+  return d;
+}
+
 }  // namespace powdertwin::gui

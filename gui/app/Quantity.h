@@ -3,6 +3,8 @@
 // always with their unit. SI values come in; the display unit is chosen here.
 #include <QString>
 
+#include <optional>
+
 namespace powdertwin::gui {
 
 // "4.52 kPa" / "4,52 kPa"; NaN shows as "–".
@@ -13,5 +15,8 @@ QString formatQuantity(double value, const QString& unit, int decimals);
 inline double toKilopascal(double pascal) { return pascal / 1000.0; }
 QString formatStress(double pascal, int decimals = 2);
 QString formatAngle(double degrees, int decimals = 1);
+
+// A number as typed: in the user's locale or with a decimal point; nothing when it is none.
+std::optional<double> parseNumber(const QString& text);
 
 }  // namespace powdertwin::gui

@@ -9,8 +9,10 @@
 #include <QFileInfo>
 #include <QFormLayout>
 #include <QGroupBox>
+#include <QJsonArray>
 #include <QJsonDocument>
 #include <QLabel>
+#include <QListWidget>
 #include <QPushButton>
 #include <QScrollArea>
 #include <QSpinBox>
@@ -136,6 +138,12 @@ SimulationView::SimulationView(BackgroundTask& task, QWidget* parent) : View(tas
   rightLayout->setContentsMargins(0, 0, 0, 0);
   rightLayout->addWidget(endView_, 1);
   rightLayout->addWidget(stats_);
+  savedList_ = new QListWidget;
+  savedList_->setObjectName("simSavedRuns");
+  savedList_->setMaximumHeight(90);
+  savedList_->setToolTip(tr("Runs saved as HDF5 + XDMF (the project keeps them)"));
+  rightLayout->addWidget(new QLabel(tr("Saved runs")));
+  rightLayout->addWidget(savedList_);
 
   auto* splitter = new QSplitter(Qt::Horizontal);
   splitter->addWidget(left);
@@ -491,7 +499,7 @@ void SimulationView::run() {
   });
 }
 
-QString SimulationView::saveRun(const QString& path) const {
+QString SimulationView::saveRun(const QString& path) {
   if (!result_) throw std::invalid_argument("there is no completed run to save");
   std::filesystem::path target = path.toStdString();
   if (target.extension() != ".h5") target += ".h5";
@@ -501,7 +509,28 @@ QString SimulationView::saveRun(const QString& path) const {
   std::filesystem::path xdmf = target;
   xdmf.replace_extension(".xdmf");
   writeTextAtomically(xdmf, dem::trajectoryXdmf(target.filename().string(), result_->particles, result_->frameTimes));
+  const QString file = QFileInfo(QString::fromStdString(target.string())).absoluteFilePath();
+  savedRuns_.removeIf([&](const SavedRun& r) { return r.file == file; });  // saved over: listed once, as now
+  savedRuns_.append({file, static_cast<qint64>(result_->particles), result_->steps,
+                     static_cast<qint64>(result_->frameTimes.size()), result_->time, result_->angleDeg});
+  listSavedRuns();
+  emit contentChanged();
   return QString::fromStdString(xdmf.string());
+}
+
+void SimulationView::listSavedRuns() {
+  savedList_->clear();
+  for (const SavedRun& r : savedRuns_) {
+    auto* item = new QListWidgetItem(tr("%1 · %2 particles · %3 simulated · %4 steps · %5 frames · dynamic angle %6°")
+                                         .arg(QFileInfo(r.file).fileName())
+                                         .arg(r.particles)
+                                         .arg(formatQuantity(r.time, "s", 4))
+                                         .arg(r.steps)
+                                         .arg(r.frames)
+                                         .arg(formatNumber(r.angleDeg, 1)));
+    item->setToolTip(QDir::toNativeSeparators(r.file));
+    savedList_->addItem(item);
+  }
 }
 
 QJsonObject SimulationView::saveState() const {
@@ -517,6 +546,11 @@ QJsonObject SimulationView::saveState() const {
                                     {"frames", static_cast<qint64>(result_->frameTimes.size())},
                                     {"particle_steps_per_s", result_->particleStepsPerSecond}};
   }
+  QJsonArray runs;
+  for (const SavedRun& r : savedRuns_)
+    runs.append(QJsonObject{{"files", QJsonArray{r.file}}, {"particles", r.particles}, {"steps", r.steps},
+                            {"frames", r.frames}, {"time", r.time}, {"angle_deg", r.angleDeg}});
+  state["saved_runs"] = runs;
   return state;
 }
 
@@ -537,6 +571,16 @@ void SimulationView::restoreState(const QJsonObject& state) {
   s.conditions.threads = state.value("threads").toInt(s.conditions.threads);
   s.conditions.forceTimeStep = state.value("force_time_step").toBool();
   setSettings(s);
+  // The runs saved before; one whose file is gone was dropped (and named) by the window.
+  savedRuns_.clear();
+  for (const auto& v : state.value("saved_runs").toArray()) {
+    const QJsonObject r = v.toObject();
+    const QJsonArray files = r.value("files").toArray();
+    if (files.isEmpty()) continue;
+    savedRuns_.append({files.first().toString(), r.value("particles").toInteger(), r.value("steps").toInteger(),
+                       r.value("frames").toInteger(), r.value("time").toDouble(), r.value("angle_deg").toDouble()});
+  }
+  listSavedRuns();
 }
 
 }  // namespace powdertwin::gui

@@ -4,6 +4,7 @@
 // the particles coloured by speed, the simulated time and particle-steps per second while it
 // runs, Cancel, and saving the run as HDF5 + XDMF and the parameters as a parameter set.
 #include <QElapsedTimer>
+#include <QList>
 #include <QTemporaryDir>
 
 #include <functional>
@@ -20,6 +21,7 @@ class QComboBox;
 class QDoubleSpinBox;
 class QFormLayout;
 class QLabel;
+class QListWidget;
 class QPushButton;
 class QSpinBox;
 
@@ -58,9 +60,17 @@ class SimulationView : public View {
   // Simulated time and steps of the run in progress or the last one.
   double simulatedTime() const { return liveTime_; }
   long long stepsDone() const { return liveSteps_; }
-  // Writes the last completed run to path (.h5) and the XDMF file beside it, atomically.
-  // Throws on failure. Returns the XDMF path.
-  QString saveRun(const QString& path) const;
+  // Writes the last completed run to path (.h5) and the XDMF file beside it, atomically, and
+  // lists it among the saved runs (which the project keeps). Throws on failure. Returns the XDMF
+  // path.
+  QString saveRun(const QString& path);
+  // The runs saved (their .h5 files), oldest first, with what each run gave.
+  struct SavedRun {
+    QString file;
+    qint64 particles = 0, steps = 0, frames = 0;
+    double time = 0.0, angleDeg = 0.0;
+  };
+  const QList<SavedRun>& savedRuns() const { return savedRuns_; }
 
  signals:
   void runFinished(bool completed);
@@ -72,6 +82,7 @@ class SimulationView : public View {
   void buildEditor(QFormLayout* geometry, QFormLayout* particles, QFormLayout* contact, QFormLayout* drag,
                    QFormLayout* runForm);
   void validate();
+  void listSavedRuns();
   void showLive(const std::vector<EndViewParticle>& particles, double time, long long steps, double pps,
                 const QString& phase);
 
@@ -85,6 +96,8 @@ class SimulationView : public View {
   QLabel* derived_;
   QLabel* validationLabel_;
   QLabel* stats_;
+  QListWidget* savedList_;
+  QList<SavedRun> savedRuns_;
   QPushButton* run_;
   QPushButton* save_;
   QPushButton* saveParams_;
