@@ -23,6 +23,16 @@ option(POWDERTWIN_BUILD_BENCH "Build the benchmarks" ON)
 option(POWDERTWIN_BUILD_FUZZERS "Build the libFuzzer targets in tests/fuzz (clang only)" OFF)
 option(POWDERTWIN_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
+# Unity builds: the sources of a target are compiled eight to a translation unit, so the heavy
+# headers (CLI11, nlohmann-json, GoogleTest, Qt, OpenCV) are parsed once per eight files. On two
+# cores this is the difference between CI fitting its time or not; the DEM core opts out
+# (libdem/CMakeLists.txt) so that its inner loops are compiled exactly as they are measured.
+option(POWDERTWIN_UNITY_BUILD "Compile each target's sources in batches (faster builds)" ON)
+if(POWDERTWIN_UNITY_BUILD)
+  set(CMAKE_UNITY_BUILD ON)
+  set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
+endif()
+
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(PowderTwinWarnings)
 

@@ -8,7 +8,9 @@ endforeach()
 
 add_library(powdertwin_dem ${POWDERTWIN_DEM_SOURCES})
 add_library(PowderTwin::dem ALIAS powdertwin_dem)
-set_target_properties(powdertwin_dem PROPERTIES EXPORT_NAME dem OUTPUT_NAME powdertwin-dem)
+# UNITY_BUILD OFF: one translation unit per source, so inlining in the contact loops is the one
+# the benchmarks measured (the top-level unity build would change it).
+set_target_properties(powdertwin_dem PROPERTIES EXPORT_NAME dem OUTPUT_NAME powdertwin-dem UNITY_BUILD OFF)
 target_include_directories(powdertwin_dem PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>
