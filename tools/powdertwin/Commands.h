@@ -41,10 +41,9 @@ std::vector<std::filesystem::path> expandShearInputs(const std::vector<std::stri
 // One evaluated locus as `shear analyze --json` prints it (ShearCommand.cpp).
 nlohmann::json locusJson(const shear::EvaluatedLocus& locus);
 
-// A simulated shear series (twin or engine): its export dialect (RST-01 English tab with lid
-// height, phase and shear area), its evaluation as of a measured export (`problem` says why
-// none came out), and the points and loci as text (SimShearCommand.cpp).
-shear::ExportStyle twinExportStyle();
+// A simulated shear series (twin or engine, exported with twin::writeShearTwinExport): its
+// evaluation as of a measured export (`problem` says why none came out), and the points and
+// loci as text (SimShearCommand.cpp).
 std::vector<shear::EvaluatedLocus> evaluateSimulatedSeries(const shear::ShearSeries& series, const std::string& name,
                                                            std::string& problem);
 void printLoci(const std::vector<shear::EvaluatedLocus>& loci, const std::string& problem);

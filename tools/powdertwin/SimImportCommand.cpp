@@ -21,6 +21,7 @@
 #include "libanalysis/shear/ShearEvaluation.h"
 #include "libanalysis/shear/ShearExportWriter.h"
 #include "libanalysis/twin/ShearTwin.h"
+#include "libanalysis/twin/ShearTwinExport.h"
 #include "libdem/io/AtomicFile.h"
 #include "powdertwin/Version.h"
 #include "tools/powdertwin/Commands.h"
@@ -125,7 +126,7 @@ void importShear(const ImportOptions& o, const CLI::App& cmd) {
   series.metadata.sample = set.name.empty() ? "imported shear cell run" : set.name;
   series.metadata.cell = "RST-XS annular cell, " + (record ? record->engine : std::string("engine")) + " run";
   series.metadata.preshearNormalStress = s.sigmaPre;
-  if (!o.exportFile.empty()) writeTextAtomically(o.exportFile, shear::writeShearSeries(series, twinExportStyle()));
+  if (!o.exportFile.empty()) twin::writeShearTwinExport(o.exportFile, series);
   std::string problem;
   const auto loci = evaluateSimulatedSeries(series, o.exportFile.empty() ? file.string() : o.exportFile, problem);
   if (o.json) {

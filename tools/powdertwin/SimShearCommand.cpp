@@ -15,9 +15,9 @@
 #include "libanalysis/params/ParameterSetJson.h"
 #include "libanalysis/shear/ShearCurveComparison.h"
 #include "libanalysis/shear/ShearEvaluation.h"
-#include "libanalysis/shear/ShearExportReader.h"
-#include "libanalysis/shear/ShearExportWriter.h"
 #include "libanalysis/twin/ShearTwin.h"
+#include "libanalysis/twin/ShearTwinExport.h"
+#include "libanalysis/twin/ShearTwinMatch.h"
 #include "libdem/core/Errors.h"
 #include "libdem/io/AtomicFile.h"
 #include "libdem/io/Trajectory.h"
@@ -45,15 +45,6 @@ std::atomic<bool> gShearInterrupted{false};
 extern "C" void onShearInterrupt(int) { gShearInterrupted.store(true); }
 
 }  // namespace
-
-shear::ExportStyle twinExportStyle() {
-  shear::ExportStyle style = shear::englishTabStyle();
-  style.name = "powdertwin shear cell twin";
-  style.lidHeight = true;
-  style.phaseColumn = true;
-  style.shearArea = true;
-  return style;
-}
 
 std::vector<shear::EvaluatedLocus> evaluateSimulatedSeries(const shear::ShearSeries& series, const std::string& name,
                                                            std::string& problem) {
@@ -86,18 +77,7 @@ void runSimShear(const SimShearOptions& o, const ParameterFlags& flags, const Sc
   twin::ShearCellSetup s = resolveShearSetup(set, scene);
   // --match: the measured test's loads, and afterwards its whole curve against the twin's.
   shear::ShearSeries measured;
-  if (!o.match.empty()) {
-    const shear::ShearExport ex = shear::readShearExport(o.match);
-    if (ex.kind != shear::ShearExport::Kind::TimeSeries)
-      throw InputError(o.match, "holds evaluated points, not a time series: --match needs the series");
-    const std::vector<shear::EvaluatedLocus> loci = shear::evaluateShearExport(ex);
-    try {
-      twin::matchMeasuredLoads(s, ex.metadata, loci.front().result.points);
-    } catch (const std::invalid_argument& e) {
-      throw InputError(o.match, std::string("first locus: ") + e.what());
-    }
-    measured = shear::firstLocusSeries(ex.series);
-  }
+  if (!o.match.empty()) measured = twin::matchMeasuredExport(o.match, s);
   const exchange::Backend backend = resolveBackend(backendFlags);
   if (!exchange::isEmbeddedLocal(backend) && !o.out.empty())
     throw std::invalid_argument("--out (a trajectory) is for the embedded twin; the engine's run folder keeps its output");
@@ -145,7 +125,7 @@ void runSimShear(const SimShearOptions& o, const ParameterFlags& flags, const Sc
     simulate();
   }
   bar.done();
-  if (!o.exportFile.empty()) writeTextAtomically(o.exportFile, shear::writeShearSeries(result.series, twinExportStyle()));
+  if (!o.exportFile.empty()) twin::writeShearTwinExport(o.exportFile, result.series);
 
   // The same evaluation as a measured export.
   std::string problem;
