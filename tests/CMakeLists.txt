@@ -56,11 +56,18 @@ powdertwin_test_suite(export libanalysis/export LIBS powdertwin_analysis ZLIB::Z
 powdertwin_test_suite(calibration libanalysis/calibration LIBS powdertwin_analysis)
 powdertwin_test_suite(cli tools LIBS powdertwin_analysis)
 # The closed loop on the bundled LIGGGHTS-made drum sets: one ctest test per GoogleTest test, run
-# side by side with the others (each diagnosis runs two simulations at a time).
+# side by side with the others (each diagnosis runs two simulations at a time). The two that take
+# longest (every effect calibrated) beyond the first carry the label `long` as well: `tools/run
+# test` leaves them out so that CI keeps its 30 minutes, `tools/run test --all` runs them.
 powdertwin_test_suite(loop loop NO_TESTS LIBS powdertwin_analysis)
-foreach(_case NamesTheMissingEffectAndCutsTheError NamesNoEffectOnTheControl)
+foreach(_case NamesTheMissingEffectAndCutsTheError NamesNoEffectOnTheControl NamesNoEffectOnTheControlOfAnotherSeed
+              NamesTheMissingEffectOnAnotherSeed NamesAirDragOnTheSetWithDrag)
+  set(_labels loop)
+  if(_case MATCHES "OnAnotherSeed$|AirDrag")
+    set(_labels loop long)
+  endif()
   add_test(NAME loop.${_case} COMMAND test_loop --gtest_filter=DiagnosisOnBundledSets.${_case})
-  set_tests_properties(loop.${_case} PROPERTIES LABELS loop TIMEOUT 2400 COST 30000
+  set_tests_properties(loop.${_case} PROPERTIES LABELS "${_labels}" TIMEOUT 2400 COST 30000
                        ENVIRONMENT "OMP_WAIT_POLICY=passive")
 endforeach()
 powdertwin_test_suite(gui gui LIBS powdertwin_gui_app Qt6::Test

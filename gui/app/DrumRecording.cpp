@@ -21,6 +21,15 @@ QStringList drumSuffixes() {
   return {"mp4", "avi", "mov", "mkv", "m4v", "wmv", "png", "bmp", "jpg", "jpeg", "tif", "tiff"};
 }
 
+// A picture that so far shows only the drum circle the analysis found.
+DrumPicture drumCirclePicture(const drum::DrumAnalysis& a) {
+  DrumPicture picture;
+  picture.overlay.hasDrum = true;
+  picture.overlay.drumCentre = QPointF(a.drum.cx, a.drum.cy);
+  picture.overlay.drumRadius = a.drum.r;
+  return picture;
+}
+
 }  // namespace
 
 bool isDrumRecordingFile(const QFileInfo& file) { return drumSuffixes().contains(file.suffix().toLower()); }
@@ -79,11 +88,8 @@ std::shared_ptr<DrumRecording> drumRecordingOf(const QString& path, drum::DrumAn
 
 DrumPicture detectionPicture(const DrumRecording& rec, int index, QColor tint) {
   const drum::DrumAnalysis& a = rec.analysis;
-  DrumPicture picture;
+  DrumPicture picture = drumCirclePicture(a);
   DrumOverlay& overlay = picture.overlay;
-  overlay.hasDrum = true;
-  overlay.drumCentre = QPointF(a.drum.cx, a.drum.cy);
-  overlay.drumRadius = a.drum.r;
   if (rec.frames.empty()) return picture;
   const int frame = std::clamp(index, 0, static_cast<int>(rec.frames.size()) - 1);
   const cv::Mat& gray = rec.frames[static_cast<std::size_t>(frame)];
@@ -124,11 +130,8 @@ DrumPicture detectionPicture(const DrumRecording& rec, int index, QColor tint) {
 
 DrumPicture averagePicture(const DrumRecording& rec) {
   const drum::DrumAnalysis& a = rec.analysis;
-  DrumPicture picture;
+  DrumPicture picture = drumCirclePicture(a);
   DrumOverlay& overlay = picture.overlay;
-  overlay.hasDrum = true;
-  overlay.drumCentre = QPointF(a.drum.cx, a.drum.cy);
-  overlay.drumRadius = a.drum.r;
   if (a.occupancy.empty()) return picture;
   cv::Mat gray;
   a.occupancy.convertTo(gray, CV_8U, -255.0, 255.0);

@@ -1,8 +1,9 @@
 // The closed loop on data made by an independent engine: the bundled drum sets (LIGGGHTS runs
 // rendered as lab footage by a renderer that is not the twin's camera, data/drum/README.md).
 // On a set with an effect the starting model lacks the diagnosis must name it and cut the error
-// to a third or less; on the control it must name none. The expectations are stated here, not
-// read from the data. CI runs the twin at reduced length (0.7 s spin-up, 0.6 s recorded);
+// to a third or less; on the control it must name none; both hold for a second pouring seed of
+// the same sets (lab-a-s49979693, lab-c-s49979693). The expectations are stated here, not read
+// from the data. CI runs the twin at reduced length (0.7 s spin-up, 0.6 s recorded);
 // the full-length figures for every set are in docs/diagnosis.md (tools/bench/diagnosis_bench.sh).
 #include <gtest/gtest.h>
 
@@ -37,8 +38,10 @@ diagnosis::DiagnosisResult diagnoseSet(const std::string& set) {
 
 }  // namespace
 
-TEST(DiagnosisOnBundledSets, NamesTheMissingEffectAndCutsTheError) {
-  const diagnosis::DiagnosisResult r = diagnoseSet("a");
+namespace {
+
+void expectRollingResistanceFound(const std::string& set) {
+  const diagnosis::DiagnosisResult r = diagnoseSet(set);
   EXPECT_EQ(r.effect, "rolling_resistance") << r.verdict;
   EXPECT_LE(r.errorAfter, r.errorBefore / 3.0);
   EXPECT_GT(r.errorBefore, 2.0);  // the effect moves the bed clearly beyond the noise
@@ -50,8 +53,34 @@ TEST(DiagnosisOnBundledSets, NamesTheMissingEffectAndCutsTheError) {
   EXPECT_LT(best.estimates[0].value, 0.3);
 }
 
-TEST(DiagnosisOnBundledSets, NamesNoEffectOnTheControl) {
-  const diagnosis::DiagnosisResult r = diagnoseSet("c");
+void expectAirDragFound(const std::string& set) {
+  const diagnosis::DiagnosisResult r = diagnoseSet(set);
+  EXPECT_EQ(r.effect, "air_drag") << r.verdict;
+  EXPECT_LE(r.errorAfter, r.errorBefore / 3.0);
+  EXPECT_GT(r.errorBefore, 2.0);
+  ASSERT_FALSE(r.candidates.empty());
+  const auto& best = r.candidates.front();
+  ASSERT_EQ(best.estimates.size(), 1u);
+  EXPECT_EQ(best.estimates[0].name, "drag_alpha");
+  EXPECT_GT(best.estimates[0].value, 150.0);
+  EXPECT_LT(best.estimates[0].value, 250.0);
+}
+
+void expectNoEffect(const std::string& set) {
+  const diagnosis::DiagnosisResult r = diagnoseSet(set);
   EXPECT_EQ(r.effect, "none") << r.verdict;
   EXPECT_LT(r.errorAfter, 2.0);
 }
+
+}  // namespace
+
+TEST(DiagnosisOnBundledSets, NamesTheMissingEffectAndCutsTheError) { expectRollingResistanceFound("a"); }
+
+TEST(DiagnosisOnBundledSets, NamesNoEffectOnTheControl) { expectNoEffect("c"); }
+
+TEST(DiagnosisOnBundledSets, NamesAirDragOnTheSetWithDrag) { expectAirDragFound("b"); }
+
+// The same sets poured with another seed: the outcome is the physics', not one bed's.
+TEST(DiagnosisOnBundledSets, NamesTheMissingEffectOnAnotherSeed) { expectRollingResistanceFound("a-s49979693"); }
+
+TEST(DiagnosisOnBundledSets, NamesNoEffectOnTheControlOfAnotherSeed) { expectNoEffect("c-s49979693"); }
