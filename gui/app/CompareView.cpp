@@ -1,5 +1,7 @@
 #include "gui/app/CompareView.h"
 
+#include <QComboBox>
+#include <QDir>
 #include <QFileDialog>
 #include <QGridLayout>
 #include <QHBoxLayout>
@@ -12,6 +14,8 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 
+#include <atomic>
+#include <chrono>
 #include <cmath>
 
 #include "gui/app/BackgroundTask.h"
@@ -23,6 +27,8 @@
 #include "gui/charts/ShearCharts.h"
 #include "libanalysis/common/InputError.h"
 #include "libanalysis/shear/ShearExportReader.h"
+#include "libanalysis/twin/ShearTwinExport.h"
+#include "libanalysis/twin/ShearTwinMatch.h"
 
 namespace powdertwin::gui {
 namespace {
@@ -30,6 +36,26 @@ namespace {
 QString phaseText(shear::ShearPhase phase) {
   return phase == shear::ShearPhase::PreShear ? QObject::tr("pre-shear") : QObject::tr("shear to failure");
 }
+
+// The quick look: a cell half the size with a thousand particles and short phases (about ten
+// seconds on two threads), the loads still the measurement's.
+twin::ShearCellSetup smallShearCell(twin::ShearCellSetup s) {
+  s.innerRadius = 0.010;
+  s.outerRadius = 0.020;
+  s.wallHeight = 0.024;
+  s.floorBars = 8;
+  s.lidBars = 8;
+  s.barHeight = 0.002;
+  s.particles = 1000;
+  s.shearSpeed = 0.8;
+  s.preshearMax = 0.6;
+  s.shearMax = 0.5;
+  return s;
+}
+
+// The simulated curve of a running twin reaches the window at most this often (and never more
+// often than twice what comparing its samples so far costs, so the run is not slowed).
+constexpr std::chrono::milliseconds kShearLiveInterval(250);
 
 }  // namespace
 
@@ -43,6 +69,19 @@ CompareView::CompareView(BackgroundTask& task, QWidget* parent) : View(task, par
   auto* openSimulated = new QPushButton(tr("Open simulation…"));
   openSimulated->setObjectName("compareOpenSimulated");
   auto* swap = new QPushButton(tr("Swap"));
+  runTwin_ = new QPushButton(tr("Run twin…"));
+  runTwin_->setObjectName("compareRunTwin");
+  runTwin_->setToolTip(tr("Runs the ring shear cell twin with the Simulation tab's parameters at the measurement's "
+                          "loads (as powdertwin sim shear --match), into an export opened as the simulation"));
+  runTwin_->setEnabled(false);
+  twinCell_ = new QComboBox;
+  twinCell_->setObjectName("compareTwinCell");
+  twinCell_->addItem(tr("Default cell"));
+  twinCell_->setItemData(0, tr("The parameter set's shear cell (its shear_cell section, else the RST-XS cell)"),
+                         Qt::ToolTipRole);
+  twinCell_->addItem(tr("Small fast cell"));
+  twinCell_->setItemData(1, tr("1000 particles in a cell half the size, short phases: a quick look"), Qt::ToolTipRole);
+  connect(runTwin_, &QPushButton::clicked, this, &CompareView::chooseTwinExport);
   connect(openMeasured, &QPushButton::clicked, this, [this] { chooseFile(Which::Measured); });
   connect(openSimulated, &QPushButton::clicked, this, [this] { chooseFile(Which::Simulated); });
   connect(swap, &QPushButton::clicked, this, [this] {
@@ -57,6 +96,8 @@ CompareView::CompareView(BackgroundTask& task, QWidget* parent) : View(task, par
   files->addWidget(simulatedLabel_, 1, 1);
   files->addWidget(openSimulated, 1, 2);
   files->addWidget(swap, 0, 3, 2, 1);
+  files->addWidget(twinCell_, 0, 4);
+  files->addWidget(runTwin_, 1, 4);
   files->setColumnStretch(1, 1);
 
   summary_ = new QLabel;
@@ -114,7 +155,124 @@ QString CompareView::fileFilter() const { return shearExportFilter(); }
 bool CompareView::accepts(const QFileInfo& file) const { return isShearExportFile(file) || isDrumRecordingFile(file); }
 
 void CompareView::setTwinSettingsSource(DrumComparePanel::TwinSettingsSource source) {
+  twinSettings_ = source;
   drum_->setTwinSettingsSource(std::move(source));
+}
+
+void CompareView::setTwinCell(TwinCell cell) { twinCell_->setCurrentIndex(cell == TwinCell::Small ? 1 : 0); }
+
+CompareView::TwinCell CompareView::twinCell() const {
+  return twinCell_->currentIndex() == 1 ? TwinCell::Small : TwinCell::Default;
+}
+
+params::ParameterSet CompareView::twinParameterSet() const {
+  return twinSettings_ ? twinSettings_().set : DrumRunSettings{}.set;
+}
+
+twin::ShearCellSetup CompareView::twinSetup() const {
+  const DrumRunSettings s = twinSettings_ ? twinSettings_() : DrumRunSettings{};
+  // What `sim shear` takes with no scene flags: the set's shear_cell section.
+  twin::ShearCellSetup setup = twin::shearCellSetup(s.set);
+  if (twinCell() == TwinCell::Small) setup = smallShearCell(setup);
+  setup.threads = s.conditions.threads;  // the Simulation tab's threads
+  return setup;
+}
+
+void CompareView::chooseTwinExport() {
+  if (!measured_) return;
+  const QFileInfo measured(measured_->path);
+  const QString suggestion =
+      QFileInfo(measured.absoluteDir(), QStringLiteral("twin_") + measured.completeBaseName() + ".txt").filePath();
+  const QString path = QFileDialog::getSaveFileName(this, tr("Export of the twin run"), suggestion, shearExportFilter());
+  if (!path.isEmpty()) runTwin(path);
+}
+
+void CompareView::runTwin(const QString& exportPath) {
+  if (!measured_ || twinRunning_) return;
+  const params::ParameterSet parameters = twinParameterSet();
+  const twin::ShearCellSetup cell = twinSetup();
+  const QString measuredPath = measured_->path;
+  twinRunning_ = true;
+  live_.reset();
+  liveSamples_ = 0;
+  livePhase_.clear();
+  twinNote_ = tr("The twin (%1, %2 particles) runs at the loads of %3")
+                  .arg(twinCell() == TwinCell::Small ? tr("small fast cell") : tr("default cell"))
+                  .arg(cell.particles)
+                  .arg(QFileInfo(measuredPath).fileName());
+  refresh();
+
+  // The run ends with the job that ran it (not with one queued before it), or when the queue
+  // holding it was dropped by a cancel.
+  auto begun = std::make_shared<std::atomic<bool>>(false);
+  auto ended = std::make_shared<QMetaObject::Connection>();
+  *ended = connect(&task(), &BackgroundTask::finished, this, [this, begun, ended] {
+    if (!begun->load() && task().isRunning()) return;
+    disconnect(*ended);
+    if (!twinRunning_) return;
+    twinRunning_ = false;
+    live_.reset();
+    refresh();
+  });
+
+  task().start(tr("Running the shear twin against %1").arg(QFileInfo(measuredPath).fileName()),
+               [this, parameters, cell, measuredPath, exportPath, begun](TaskContext& context) -> std::function<void()> {
+    begun->store(true);
+    using Clock = std::chrono::steady_clock;
+    twin::ShearCellSetup setup = cell;
+    const shear::ShearSeries measured = twin::matchMeasuredExport(measuredPath.toStdString(), setup);
+    context.checkCancelled();
+
+    shear::ShearSeries sofar;
+    std::string phase = "settling";
+    auto nextLive = Clock::now();
+    twin::ShearTwinHooks hooks;
+    hooks.cancel = context.cancelFlag();
+    hooks.progress = [&](const std::string& p, double f) {
+      phase = p;
+      context.reportProgress(0.97 * f, QObject::tr("Shear twin: %1").arg(QString::fromStdString(p)));
+    };
+    hooks.onSample = [&](const twin::ShearSample& sample) {
+      sofar.time.push_back(sample.time);
+      sofar.normalStress.push_back(sample.normalStress);
+      sofar.shearStress.push_back(sample.shearStress);
+      sofar.lidHeight.push_back(sample.lidHeight);
+      sofar.phase.push_back(sample.phase);
+      const auto now = Clock::now();
+      if (now < nextLive) return;
+      // The samples so far against the measurement, as the finished run will be; too few to
+      // hold a phase show as a count only.
+      std::optional<shear::ShearCurveComparison> live;
+      try {
+        live = shear::compareShearCurves(measured, sofar);
+      } catch (const std::invalid_argument&) {
+      }
+      nextLive = Clock::now() + std::max<Clock::duration>(kShearLiveInterval, 2 * (Clock::now() - now));
+      const std::size_t n = sofar.size();
+      const QString p = QString::fromStdString(phase);
+      context.postToUi([this, live, n, p] { showLive(live, n, p); });
+    };
+    const twin::ShearTwinResult run = twin::runShearTwin(parameters, setup, hooks);
+    if (run.cancelled) throw TaskCancelled{};
+    context.reportProgress(0.98, QObject::tr("Writing %1").arg(QFileInfo(exportPath).fileName()));
+    twin::writeShearTwinExport(exportPath.toStdString(), run.series);
+    // Read back like an opened export, so the comparison is `shear compare MEASURED EXPORT`'s.
+    std::shared_ptr<const Side> done = readSide(exportPath);
+    return [this, done] {
+      twinRunning_ = false;
+      live_.reset();
+      set(done, Which::Simulated);
+      emit fileOpened(done->path);
+    };
+  });
+}
+
+void CompareView::showLive(std::optional<shear::ShearCurveComparison> live, std::size_t samples, const QString& phase) {
+  if (!twinRunning_) return;
+  if (live) live_ = std::move(live);
+  liveSamples_ = samples;
+  livePhase_ = phase;
+  refresh();
 }
 
 void CompareView::openFiles(const QStringList& paths) {
@@ -144,16 +302,19 @@ void CompareView::chooseFile(Which which) {
   if (!path.isEmpty()) open(path, which);
 }
 
+std::shared_ptr<const CompareView::Side> CompareView::readSide(const QString& path) {
+  auto side = std::make_shared<Side>();
+  side->path = path;
+  side->exported = shear::readShearExport(path.toStdString());
+  if (side->exported.kind != shear::ShearExport::Kind::TimeSeries)
+    throw InputError(path.toStdString(), "holds evaluated points, not a time series: a comparison needs the series");
+  side->loci = shear::evaluateShearExport(side->exported);
+  return side;
+}
+
 void CompareView::open(const QString& path, Which which) {
-  task().start(tr("Reading %1").arg(QFileInfo(path).fileName()), [this, path, which](TaskContext& context) {
-    auto side = std::make_shared<Side>();
-    side->path = path;
-    side->exported = shear::readShearExport(path.toStdString());
-    if (side->exported.kind != shear::ShearExport::Kind::TimeSeries)
-      throw InputError(path.toStdString(), "holds evaluated points, not a time series: a comparison needs the series");
-    context.checkCancelled();
-    side->loci = shear::evaluateShearExport(side->exported);
-    std::shared_ptr<const Side> done = side;
+  task().start(tr("Reading %1").arg(QFileInfo(path).fileName()), [this, path, which](TaskContext&) {
+    std::shared_ptr<const Side> done = readSide(path);
     return std::function<void()>([this, done, which] {
       set(done, which);
       emit fileOpened(done->path);
@@ -169,9 +330,30 @@ void CompareView::set(std::shared_ptr<const Side> side, Which which) {
 
 void CompareView::refresh() {
   measuredLabel_->setText(measured_ ? QFileInfo(measured_->path).fileName() : tr("(none)"));
-  simulatedLabel_->setText(simulated_ ? QFileInfo(simulated_->path).fileName() : tr("(none)"));
+  simulatedLabel_->setText(twinRunning_ ? tr("twin running (%n sample(s) so far)", nullptr, static_cast<int>(liveSamples_))
+                           : simulated_  ? QFileInfo(simulated_->path).fileName()
+                                         : tr("(none)"));
+  runTwin_->setEnabled(measured_ != nullptr && !twinRunning_);
+  twinCell_->setEnabled(!twinRunning_);
   comparison_.reset();
   phases_->setRowCount(0);
+  if (twinRunning_) {
+    // The twin's curve so far on the measured time axis; the R² and the table wait for its end.
+    summary_->setText(twinNote_ +
+                      (liveSamples_ > 0 ? tr(": %n sample(s) so far, %1; the R² and the table fill when it ends.", nullptr,
+                                             static_cast<int>(liveSamples_))
+                                              .arg(livePhase_)
+                                        : tr("…")));
+    if (live_) {
+      const shear::ShearCurveComparison copy = *live_;
+      const QString title = tr("Twin running: its curve so far");
+      curvesChart_->setFactory([copy, title] { return charts::shearComparisonChart(copy, title); });
+    } else {
+      curvesChart_->setFactory({});
+    }
+    lociChart_->setFactory({});
+    return;
+  }
   if (!measured_ || !simulated_) {
     summary_->setText(tr("Open a measured shear test and a simulated one (a twin's export, "
                          "<tt>powdertwin sim shear --export</tt>) to compare them."));
@@ -231,6 +413,7 @@ QJsonObject CompareView::saveState() const {
   if (comparison_ && std::isfinite(comparison_->r2)) state["r2"] = comparison_->r2;
   state["drum"] = drum_->saveState();
   state["page"] = pages_->currentWidget() == drum_ ? QStringLiteral("drum") : QStringLiteral("shear");
+  state["twin_cell"] = twinCell() == TwinCell::Small ? QStringLiteral("small") : QStringLiteral("default");
   return state;
 }
 
@@ -238,6 +421,7 @@ void CompareView::restoreState(const QJsonObject& state) {
   const QString measured = state.value("measured").toString(), simulated = state.value("simulated").toString();
   if (!measured.isEmpty()) open(measured, Which::Measured);
   if (!simulated.isEmpty()) open(simulated, Which::Simulated);
+  setTwinCell(state.value("twin_cell").toString() == QStringLiteral("small") ? TwinCell::Small : TwinCell::Default);
   drum_->restoreState(state.value("drum").toObject());
   pages_->setCurrentIndex(state.value("page").toString() == QStringLiteral("drum") ? 1 : 0);
 }
