@@ -174,9 +174,9 @@ BedModel calibrateBed(const cv::Mat& gray, const DrumGeometry& drum, const BedMa
       const uchar* in = m.inside.ptr<uchar>(v);
       for (int u = 0; u < W; ++u)
         if (in[u]) {
-          const int k = p[u] > t0 ? 1 : 0;
-          sum[k] += p[u];
-          ++count[k];
+          const int side = p[u] > t0 ? 1 : 0;
+          sum[side] += p[u];
+          ++count[side];
         }
     }
     const long minority = std::min(count[0], count[1]);
