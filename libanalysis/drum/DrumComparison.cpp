@@ -25,9 +25,12 @@ cv::Mat simulationMaskOnExperiment(const DrumAnalysis& e, const DrumGeometry& sd
 DrumComparison compareDrums(const DrumAnalysis& e, const DrumAnalysis& s) {
   DrumComparison c;
   c.experimentPx = e.centroidPx;
-  c.simulationPx = s.centroidPx;
+  // The simulation's centroid in the experiment's picture, by the transform that takes its drum
+  // circle onto the experiment's (the overlay's): the paper's deviation compares pixel positions,
+  // which only means something in one frame. With the same camera this is the centroid itself.
+  c.simulationPx = {e.drum.cx + s.centroidR.x * e.drum.r, e.drum.cy + s.centroidR.y * e.drum.r};
   auto pct = [](double sim, double exp) { return exp != 0 ? (sim - exp) / exp * 100.0 : std::nan(""); };
-  c.deviationPercent = {pct(s.centroidPx.x, e.centroidPx.x), pct(s.centroidPx.y, e.centroidPx.y)};
+  c.deviationPercent = {pct(c.simulationPx.x, e.centroidPx.x), pct(c.simulationPx.y, e.centroidPx.y)};
   c.shiftR = s.centroidR - e.centroidR;
   cv::Mat diff;
   cv::bitwise_xor(e.meanMask(), simulationMaskOnExperiment(e, s), diff);

@@ -15,8 +15,10 @@
 namespace powdertwin::drum {
 
 struct DrumComparison {
+  // Centroids in the experiment's picture: the simulation's is carried there by the similarity
+  // that takes its drum circle onto the experiment's (the identity for the same camera).
   cv::Point2d experimentPx, simulationPx;
-  cv::Point2d deviationPercent;   // per axis, signed
+  cv::Point2d deviationPercent;   // per axis, signed, of those pixel positions (paper Tables 5-7)
   cv::Point2d shiftR;             // simulation minus experiment, drum radii, x right, y down
   double mismatchAreaPx = 0.0;    // experiment-image pixels where exactly one mask is bed
   double mismatchFraction = 0.0;  // of the drum's disc
