@@ -73,6 +73,12 @@ TEST(DrumComparison, DifferentCamerasAreMappedOntoTheExperimentDrum) {
   EXPECT_NEAR(c.shiftR.x, 0.0, 0.01);
   EXPECT_NEAR(c.shiftR.y, 0.0, 0.01);
   EXPECT_NEAR(c.angleDifferenceDeg, 0.0, 1.0);
+  // The paper's deviation is formed in the experiment's picture: the other camera's offset
+  // (its drum 20 px left of and smaller than the experiment's) is no deviation of the bed.
+  EXPECT_NEAR(c.deviationPercent.x, 0.0, 1.0);
+  EXPECT_NEAR(c.deviationPercent.y, 0.0, 1.0);
+  EXPECT_NEAR(c.simulationPx.x, c.experimentPx.x, 1.5);
+  EXPECT_NEAR(c.simulationPx.y, c.experimentPx.y, 1.5);
 }
 
 // One frame's mask of the other camera lands on the experiment's drum as the time average does:
