@@ -40,30 +40,23 @@ diagnosis::DiagnosisResult diagnoseSet(const std::string& set) {
 
 namespace {
 
-void expectRollingResistanceFound(const std::string& set) {
+// The effect named, the error cut to a third or less, and its one parameter fitted between lo and
+// hi (around the value the LIGGGHTS runs were made with, data/drum/README.md's last section).
+void expectEffectFound(const std::string& set, const char* effect, const char* parameter, double lo, double hi) {
   const diagnosis::DiagnosisResult r = diagnoseSet(set);
-  EXPECT_EQ(r.effect, "rolling_resistance") << r.verdict;
+  EXPECT_EQ(r.effect, effect) << r.verdict;
   EXPECT_LE(r.errorAfter, r.errorBefore / 3.0);
   EXPECT_GT(r.errorBefore, 2.0);  // the effect moves the bed clearly beyond the noise
   ASSERT_FALSE(r.candidates.empty());
   const auto& best = r.candidates.front();
   ASSERT_EQ(best.estimates.size(), 1u);
-  EXPECT_EQ(best.estimates[0].name, "rolling_friction");
-  EXPECT_GT(best.estimates[0].value, 0.1);
-  EXPECT_LT(best.estimates[0].value, 0.3);
+  EXPECT_EQ(best.estimates[0].name, parameter);
+  EXPECT_GT(best.estimates[0].value, lo);
+  EXPECT_LT(best.estimates[0].value, hi);
 }
 
-void expectAirDragFound(const std::string& set) {
-  const diagnosis::DiagnosisResult r = diagnoseSet(set);
-  EXPECT_EQ(r.effect, "air_drag") << r.verdict;
-  EXPECT_LE(r.errorAfter, r.errorBefore / 3.0);
-  EXPECT_GT(r.errorBefore, 2.0);
-  ASSERT_FALSE(r.candidates.empty());
-  const auto& best = r.candidates.front();
-  ASSERT_EQ(best.estimates.size(), 1u);
-  EXPECT_EQ(best.estimates[0].name, "drag_alpha");
-  EXPECT_GT(best.estimates[0].value, 150.0);
-  EXPECT_LT(best.estimates[0].value, 250.0);
+void expectRollingResistanceFound(const std::string& set) {
+  expectEffectFound(set, "rolling_resistance", "rolling_friction", 0.1, 0.3);
 }
 
 void expectNoEffect(const std::string& set) {
@@ -78,7 +71,7 @@ TEST(DiagnosisOnBundledSets, NamesTheMissingEffectAndCutsTheError) { expectRolli
 
 TEST(DiagnosisOnBundledSets, NamesNoEffectOnTheControl) { expectNoEffect("c"); }
 
-TEST(DiagnosisOnBundledSets, NamesAirDragOnTheSetWithDrag) { expectAirDragFound("b"); }
+TEST(DiagnosisOnBundledSets, NamesAirDragOnTheSetWithDrag) { expectEffectFound("b", "air_drag", "drag_alpha", 150.0, 250.0); }
 
 // The same sets poured with another seed: the outcome is the physics', not one bed's.
 TEST(DiagnosisOnBundledSets, NamesTheMissingEffectOnAnotherSeed) { expectRollingResistanceFound("a-s49979693"); }
