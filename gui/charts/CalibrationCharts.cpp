@@ -41,7 +41,19 @@ QChart* convergenceChart(const std::vector<double>& objectives) {
   chart->addSeries(best);
   auto* x = addValueAxis(*chart, Qt::AlignBottom, QStringLiteral("Trial"));
   x->setLabelFormat(QStringLiteral("%d"));
-  x->setRange(0.5, std::max<double>(2.0, static_cast<double>(objectives.size()) + 0.5));
+  const double trialsShown = std::max<double>(2.0, static_cast<double>(objectives.size()));
+  x->setRange(0.5, trialsShown + 0.5);
+  // Ticks on whole trials only (a %d label on a tick at 1.75 would read "2" twice): every
+  // trial, or every 2nd, 5th, 10th ... so that about ten are labelled.
+  double step = 1.0;
+  for (const double s : {1.0, 2.0, 5.0, 10.0, 20.0, 50.0, 100.0, 200.0, 500.0})
+    if (trialsShown / s <= 10.0) {
+      step = s;
+      break;
+    }
+  x->setTickType(QValueAxis::TicksDynamic);
+  x->setTickAnchor(step > 1.0 ? 0.0 : 1.0);
+  x->setTickInterval(step);
   auto* y = new QLogValueAxis;
   y->setTitleText(QStringLiteral("Objective (noise units²)"));
   y->setLabelFormat(QStringLiteral("%g"));
@@ -51,7 +63,10 @@ QChart* convergenceChart(const std::vector<double>& objectives) {
     s->attachAxis(x);
     s->attachAxis(y);
   }
-  if (std::isfinite(lo)) y->setRange(lo / 1.5, hi * 1.5);
+  // Whole decades, so that the axis has at least two labels, with the minor lines between them.
+  if (std::isfinite(lo))
+    y->setRange(std::pow(10.0, std::floor(std::log10(lo / 1.5))), std::pow(10.0, std::ceil(std::log10(hi * 1.5))));
+  y->setMinorTickCount(8);
   return chart;
 }
 

@@ -7,6 +7,7 @@
 #include <QFontMetricsF>
 #include <QLegend>
 #include <QLegendMarker>
+#include <QLogValueAxis>
 #include <QRegularExpression>
 #include <QTextDocument>
 #include <QValueAxis>
@@ -14,12 +15,14 @@
 #include <cmath>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "GuiTestSupport.h"
 #include "gui/app/BackgroundTask.h"
 #include "gui/app/ChartPanel.h"
 #include "gui/app/MainWindow.h"
 #include "gui/app/ShearView.h"
+#include "gui/charts/CalibrationCharts.h"
 #include "gui/charts/ChartExport.h"
 #include "gui/charts/ChartStyle.h"
 
@@ -139,6 +142,27 @@ TEST(ChartText, AnEqualAspectChartHasRoundTicksOnBothAxes) {
     // The longer axis' grid lines fall on the shorter one's.
     const double ratio = std::max(x->tickInterval(), y->tickInterval()) / std::min(x->tickInterval(), y->tickInterval());
     EXPECT_NEAR(ratio, std::round(ratio), 1e-9);
+  }
+}
+
+// The calibration's convergence chart: ticks on whole trials (a %d label on a tick at 0.75 read
+// "0 1 2 2 3"), and a log axis of whole decades, so that it has at least two labels.
+TEST(ChartText, TheConvergenceChartTicksWholeTrialsAndWholeDecades) {
+  app();
+  for (const std::vector<double>& objectives : {std::vector<double>{330.8, 148.3, 361.5}, std::vector<double>(37, 5.0)}) {
+    SCOPED_TRACE(std::to_string(objectives.size()) + " trials");
+    std::unique_ptr<QChart> chart(charts::convergenceChart(objectives));
+    auto* x = qobject_cast<QValueAxis*>(chart->axes(Qt::Horizontal).value(0));
+    auto* y = qobject_cast<QLogValueAxis*>(chart->axes(Qt::Vertical).value(0));
+    ASSERT_NE(x, nullptr);
+    ASSERT_NE(y, nullptr);
+    ASSERT_EQ(x->tickType(), QValueAxis::TicksDynamic);
+    EXPECT_EQ(x->tickInterval(), std::round(x->tickInterval()));
+    EXPECT_EQ(x->tickAnchor(), std::round(x->tickAnchor()));
+    EXPECT_LE((x->max() - x->min()) / x->tickInterval(), 11.0);
+    const double decades = std::log10(y->max()) - std::log10(y->min());
+    EXPECT_GE(decades, 1.0 - 1e-9);
+    EXPECT_NEAR(decades, std::round(decades), 1e-9);
   }
 }
 
