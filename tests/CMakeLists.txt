@@ -78,6 +78,26 @@ add_test(NAME gui.UnknownTabIsRefused
                  -DEXPECT_CODE=2 "-DEXPECT_TEXT=--tab nosuch: no such view (the views are: shear, drum, simulation, compare, calibration, diagnosis, parameters)"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/ExpectExit.cmake)
 set_tests_properties(gui.UnknownTabIsRefused PROPERTIES LABELS gui ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+# --screenshot renders each view with the files given (exit 0 and "wrote" only when no error
+# dialog came up): the two Compare pages, the Parameters tab with a bundled set, the Calibration
+# and Diagnosis tabs as they open.
+file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/screenshots)
+set(_shots
+    "compare_shear|--tab compare ${PROJECT_SOURCE_DIR}/data/shear/nmc622-old_04kPa_r1.txt ${PROJECT_SOURCE_DIR}/data/shear/nmc622-old_04kPa_r2.txt"
+    "compare_drum|--tab compare ${PROJECT_SOURCE_DIR}/data/drum/lab-c_44rpm.mp4 ${PROJECT_SOURCE_DIR}/data/drum/sim-lab_44rpm.mp4"
+    "parameters|--tab parameters ${PROJECT_SOURCE_DIR}/data/params/nmc622-old_004kPa.json"
+    "calibration|--tab calibration"
+    "diagnosis|--tab diagnosis")
+foreach(_shot IN LISTS _shots)
+  string(REPLACE "|" ";" _parts "${_shot}")
+  list(GET _parts 0 _name)
+  list(GET _parts 1 _args)
+  set(_png ${PROJECT_BINARY_DIR}/screenshots/cli_${_name}.png)
+  add_test(NAME gui.ScreenshotOf_${_name}
+           COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:powdertwin-gui> "-DARGS=--screenshot ${_png} ${_args}"
+                   -DEXPECT_CODE=0 "-DEXPECT_TEXT=wrote ${_png}" -P ${CMAKE_CURRENT_SOURCE_DIR}/ExpectExit.cmake)
+  set_tests_properties(gui.ScreenshotOf_${_name} PROPERTIES LABELS gui ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+endforeach()
 # Cross-checks against the reference engines (LIGGGHTS, LAMMPS) run inside the tests. LIGGGHTS
 # settles one bed first (a ctest fixture); each case that turns it is a test process of its own,
 # so ctest runs them side by side (each engine on one thread). A high cost starts them early.
