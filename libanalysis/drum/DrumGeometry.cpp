@@ -8,10 +8,13 @@
 
 #include "libanalysis/common/InputError.h"
 #include "libanalysis/common/JsonFields.h"
+#include "libanalysis/common/Median.h"
 #include "libdem/io/AtomicFile.h"
 #include "powdertwin/Version.h"
 
 namespace powdertwin::drum {
+
+using stats::median;
 
 cv::Rect DrumGeometry::bounds(cv::Size image) const {
   const int x0 = std::max(0, static_cast<int>(std::floor(cx - r)));
@@ -40,11 +43,6 @@ DrumGeometry kasaFit(const std::vector<cv::Point2d>& pts) {
   return r2 > 0 ? DrumGeometry{cx, cy, std::sqrt(r2)} : DrumGeometry{};
 }
 
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::nth_element(v.begin(), v.begin() + static_cast<long>(v.size() / 2), v.end());
-  return v[v.size() / 2];
-}
 
 // Offset (within half a sample) of the vertex of the parabola through a peak sample g0 and its
 // neighbours gm, gp.

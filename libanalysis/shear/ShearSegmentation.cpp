@@ -6,7 +6,11 @@
 #include <string>
 #include <utility>
 
+#include "libanalysis/common/Median.h"
+
 namespace powdertwin::shear {
+
+using stats::median;
 
 namespace {
 
@@ -19,12 +23,6 @@ struct Plateau {
   std::size_t phaseBegin = 0, phaseEnd = 0;
 };
 
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
-  std::nth_element(v.begin(), mid, v.end());
-  return *mid;
-}
 
 std::string kPa(double pa) {
   char buf[32];

@@ -2,15 +2,12 @@
 
 #include <algorithm>
 
+#include "libanalysis/common/Median.h"
+
 namespace powdertwin::shear {
 
-namespace {
-double median(std::vector<double> v) {
-  const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
-  std::nth_element(v.begin(), mid, v.end());
-  return *mid;
-}
-}  // namespace
+using stats::median;
+
 
 SteadyStateCheck checkSteadyState(const std::vector<double>& time, const std::vector<double>& tau, std::size_t begin,
                                   std::size_t end, double sensorNoise, double tolerance) {

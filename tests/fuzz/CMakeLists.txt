@@ -4,6 +4,9 @@
 # The sources under test are compiled into the target with the sanitizers and the fuzzer's
 # coverage instrumentation; nothing else of the project is rebuilt.
 set(_fuzz_flags -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g -O1)
+# One translation unit per source: each target compiles its own pick of the library's sources,
+# and those are batched differently from the library's own unity build.
+set(CMAKE_UNITY_BUILD OFF)
 set(_shear_reader_sources
   ${PROJECT_SOURCE_DIR}/libanalysis/common/DelimitedFields.cpp
   ${PROJECT_SOURCE_DIR}/libanalysis/common/InputError.cpp
