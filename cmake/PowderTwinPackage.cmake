@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Installs the two libraries with their headers and an exported CMake package, so that
 #   find_package(PowderTwin REQUIRED)
 #   target_link_libraries(app PRIVATE PowderTwin::dem PowderTwin::analysis)

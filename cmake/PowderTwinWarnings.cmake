@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Warnings on for the project's own targets; third-party headers come in as SYSTEM
 # (imported targets), so only our code is judged. POWDERTWIN_WERROR turns them into errors.
 add_library(powdertwin_warnings INTERFACE)

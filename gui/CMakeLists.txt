@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # gui/charts: the one chart path (Qt Charts). The desktop application draws these charts in
 # widgets; the CLI renders the same charts offscreen to PNG/SVG.
 # gui/app: the desktop application powdertwin-gui.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # libanalysis: measurement readers and evaluation, comparison, calibration, export.
 # Each sub-folder lists its own sources in Sources.cmake (appended to POWDERTWIN_ANALYSIS_SOURCES).
 set(POWDERTWIN_ANALYSIS_SOURCES)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # libdem: the DEM core. Depends on Eigen, OpenMP and HDF5 only; knows nothing of analysis or GUI.
 # Each sub-folder lists its own sources in Sources.cmake (appended to POWDERTWIN_DEM_SOURCES).
 set(POWDERTWIN_DEM_SOURCES)

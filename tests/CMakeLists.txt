@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # One GoogleTest program per folder: every *.cpp in it joins that folder's suite.
 include(GoogleTest)
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Runs PROGRAM with ARGS (a command line, split as a shell would) and fails unless it exits
 # with EXPECT_CODE and its output (stdout and stderr) contains EXPECT_TEXT: a check of a
 # program's refusal, message included.

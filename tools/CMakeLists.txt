@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The powdertwin command-line program: one binary, one source file per sub-command group.
 file(GLOB POWDERTWIN_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/powdertwin/*.cpp)
 add_executable(powdertwin ${POWDERTWIN_CLI_SOURCES})

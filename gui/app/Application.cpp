@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The standard window: the views a lab works with, in the order of the workflow.
 #include "gui/app/CalibrationForm.h"
 #include "gui/app/CalibrationView.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Long work (reading and evaluating files, running the DEM drum) runs on a worker thread so the
 // window never freezes. The job polls TaskContext::checkCancelled() often (at least every few

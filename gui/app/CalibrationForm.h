@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The config of a calibration put together in the Calibration tab instead of a text editor: the
 // measurements (drum videos with the rpm each was recorded at, ring shear exports), the starting

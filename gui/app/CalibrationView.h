@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Calibration view: runs `powdertwin calibrate CONFIG --out DIR` on the background task (the
 // library call the command line makes) and shows it as it goes — the table of trials filling in

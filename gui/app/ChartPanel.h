@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // A chart on screen that can also be written to PNG or SVG. The chart is built by a factory
 // (the same function from gui/charts that the CLI uses), so the exported file is drawn by the

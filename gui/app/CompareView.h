@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Compare view: a measured shear test and a simulated one (the twin's export, `sim shear
 // --export`) side by side and overlaid — both series on the measured time axis, both yield loci

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The Diagnosis tab written out as one HTML page that stands on its own: the verdict, each table
 // of the tab as it shows it (error before and after per condition in the manner of the paper's

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Diagnosis view: the result of `powdertwin diagnose CONFIG --out DIR` (DIR/diagnosis.json, the
 // same JSON as `--json`): the verdict — which effect the model lacked, or none — with the fitted

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The drum page of the Compare view: a lab video and a twin run of the same rpm, both analysed
 // by analyzeDrum with the options of `powdertwin drum compare` (the rpm from a '<N>rpm' token in

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // One drum frame with what the analysis found drawn over it: the drum's inner circle, the bed
 // mask (tinted), the free surface, the fitted angle line and the bed centroid.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // One drum recording as the views show it: the drum analysis of libanalysis (analyzeDrum, what
 // `powdertwin drum analyze` and `drum compare` print), the bed model the analysis calibrated

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Drum view: a rotating-drum video (or image sequence, or one averaged image) through the
 // drum analysis of libanalysis — the same analyzeDrum() call as `powdertwin drum analyze`.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Turns an exception into words a lab technician can act on (which file, which line and column,
 // what was wrong) and shows them in a message box that does not block the caller.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The main window: one tab per view, files opened by dialog, drag and drop, the command line
 // or the recent-files list, the project file, and the progress bar with its Cancel button for

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Parameter sets view: opens a parameter set (docs/parameters.md), shows every value of it with
 // its unit in one table, lets each be edited — checked as it is typed by the library's own

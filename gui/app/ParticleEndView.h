@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The live end view of the DEM drum: the particles seen along the drum axis (as the lab camera
 // sees the transparent end wall), coloured by speed, with the drum's inner circle and a colour bar.

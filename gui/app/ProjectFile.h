@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The project file (JSON): which files each view had open, its settings and its results, plus
 // the program version that wrote it. Saved atomically (QSaveFile: temporary file, then rename).

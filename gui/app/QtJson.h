@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The library's JSON (nlohmann) and Qt's, for views that keep library results in the project file.
 #include <QByteArray>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Numbers as the user reads them: in the user's locale (decimal comma where it is used) and
 // always with their unit. SI values come in; the display unit is chosen here.

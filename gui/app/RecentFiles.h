@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The recent-files list, kept in QSettings so it survives restarts.
 #include <QString>

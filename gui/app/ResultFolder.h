@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The folder a command-line job writes its result into (`calibrate --out DIR`, `diagnose --out
 // DIR`), as the views that show such results open and start them.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // A two-column "quantity | value" table whose rows carry a machine key (the CLI's JSON key)
 // so tests and exports can find a value without depending on its wording or locale.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Shear test view: ring shear tester exports (Schulze RST-01) read and evaluated by
 // libanalysis — readShearExport() and evaluateShearExport(), the calls of

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Simulation view: the drum twin (libanalysis/twin/DrumTwin, what `powdertwin sim drum` runs).
 // An editor of the parameter set and the drum conditions with validation, a live end view of

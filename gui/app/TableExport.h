@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Every table of the application exports as CSV. The screen shows rounded, locale-formatted
 // text with units; Qt::UserRole holds the export form: a cell's unrounded number (in the unit

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // How long a job still needs, from how far it came in how long: a lab technician starting a
 // calibration wants to know whether to wait or come back after lunch.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // One tab of the main window. Every view (Shear test, Drum, Simulation, and later Comparison
 // and Diagnosis) offers the same few things, so the window can open files into it, save it

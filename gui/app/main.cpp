@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // powdertwin-gui: the desktop application. Files named on the command line open at start
 // (shear-test exports, drum videos or images, a .ptproj project).
 #include <QApplication>

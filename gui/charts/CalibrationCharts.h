@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Charts of a calibration: the objective of every trial in the order simulated, with the best
 // so far (the convergence plot of the CLI's report and the desktop application's live view).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Renders a chart to a file without a screen: PNG (raster, at a chosen pixel size) or SVG
 // (vector). The CLI and the GUI's "Export plot" both come through here.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The look shared by the application's charts (and their PNG/SVG exports): white plot area,
 // light grid, axis titles with units, one colour per quantity.

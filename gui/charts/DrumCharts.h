@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Charts of one drum recording (the GUI's Drum view; the CLI may render them offscreen):
 // the bed centroid and the dynamic / flowing angle over time. x is time in s when the frame

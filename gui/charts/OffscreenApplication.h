@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Charts need a QApplication. A command-line program that renders them creates one, on the
 // offscreen platform when there is no display, so batch jobs run on headless machines.

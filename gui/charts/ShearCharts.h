@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Charts of one shear test, the same for the GUI's shear view and the CLI's `shear plot`:
 // the recorded series with the points the segmentation found, and the σ–τ diagram with the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Charts across several shear tests: the flow function (σc over σ1) and the static and dynamic
 // friction coefficients over normal stress, each point the mean over repeats with ± one

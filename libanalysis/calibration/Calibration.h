@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Calibration: the free parameters that bring the twin's simulated observations closest to the
 // measured ones, in few simulations, with an interval for each and a warning where the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The config of `powdertwin calibrate` and `powdertwin diagnose` (paths relative to the file):
 //   {"start": "start.json",

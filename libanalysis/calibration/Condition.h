@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // One measured condition of a calibration or diagnosis (a drum video at its speed, a shear
 // export at its pre-shear stress): what was measured, with its noise, and how the twin

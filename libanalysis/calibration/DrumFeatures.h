@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // What calibration and diagnosis compare of a drum recording, per condition: the time-averaged
 // centroid per axis (in drum radii, so it does not depend on the camera), the dynamic and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The response surface of calibration: a polynomial of at most second degree in the free
 // parameters (scaled to [0, 1]), fitted by weighted least squares to the simulated values. DEM

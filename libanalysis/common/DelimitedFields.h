@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Splitting one line of a delimited table into fields, remembering where each field starts
 // so that an error can point at the column. Also guesses the delimiter of a table.

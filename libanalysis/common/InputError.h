@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The one error type for a measurement file (or user input) that cannot be used.
 // It names the file, the line and the column (1-based; 0 = not applicable) and what was

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Reading the JSON files users write (parameter sets, calibration and diagnosis configs):
 // a parse error names the line and column; every value is checked as it is taken, and an

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The median of a sample: the robust level and scatter (median absolute deviation) estimates of
 // the shear segmentation, the steady-state check and the drum circle fit. An even count gives the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Strict number parsing for measurement tables: a decimal point or a decimal comma (one per
 // file), optional sign and exponent, nothing else. NaN, infinity, thousands separators and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Turns the bytes of a lab text export into UTF-8. Instrument PCs write UTF-8 (with or
 // without a byte-order mark) or the Windows "ANSI" code page; we accept UTF-8 when the bytes

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Reads a whole file into memory with a clear error for a missing, unreadable or oversized file.
 #include <cstddef>

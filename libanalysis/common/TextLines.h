@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Splits decoded text into numbered lines; LF, CRLF and lone CR all end a line.
 #include <cstddef>

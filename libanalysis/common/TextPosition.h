@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Where a byte offset lies in a text, as the 1-based line and column an error message names
 // (columns count bytes, as editors that show byte columns do).

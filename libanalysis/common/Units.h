@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Quantities with units in the files users write: "4700 kg/m^3", "5 MPa", "2 mm". Parameter
 // files carry the unit of every dimensional value, so a modulus typed in MPa can never be

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The closed loop: find the residual between the measurements and the starting model, trace it
 // to the effect the model lacks, add that effect, and report the error before and after.

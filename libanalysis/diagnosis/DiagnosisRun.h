@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // A diagnosis as `powdertwin diagnose CONFIG --out DIR` runs it, for every front end (the command
 // line, the desktop application): the config read, its measurements analysed, the diagnosis run

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The effects a diagnosis can add to a model: each one parameter of the parameter set that is
 // switched off (or at a default) in a starting model, with the range it is calibrated over and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Avalanches from the time series of the dynamic angle: in the slumping/avalanching regime the
 // surface steepens slowly and then drops suddenly. A drop of the angle from a running maximum by

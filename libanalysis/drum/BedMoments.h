@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Area and centroid of the bed's pixels (the paper's "average black pixel position").
 #include <opencv2/core.hpp>

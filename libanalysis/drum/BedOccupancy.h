@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // How many frames each working pixel was bed, for the time-averaged mask. The counts are kept
 // as the bit planes of one binary counter per pixel: adding a packed mask is a ripple carry

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Binary masks packed 64 pixels to a word, and their erosion and dilation by a union of centred
 // rectangles (what the elliptic cleaning kernel decomposes into). A rectangle's horizontal run

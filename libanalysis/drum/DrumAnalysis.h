@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // One drum recording from file to result: frames -> drum geometry -> bed masks -> per-frame
 // measurements -> time averages. The same path evaluates lab footage and the frames of the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The virtual lab camera: renders particle positions into a frame exactly as the camera in the
 // lab sees the drum's transparent end, so that footage of a DEM run and footage of the real

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Experiment versus simulation, both analysed the same way (DrumAnalysis):
 //  - deviation of the time-averaged bed centroid per axis in %, (sim - exp) / exp x 100 of the

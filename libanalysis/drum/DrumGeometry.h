@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The drum's inner circle in an image: centre (cx, cy) and radius r in pixels, with the image's
 // origin at the centre of its top-left pixel, x to the right, y down (OpenCV's convention).

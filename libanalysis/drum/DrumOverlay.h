@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Overlay pictures in the style of the paper's Figures 8-10: experiment bed light gray,
 // simulation bed black, both outlines drawn (experiment orange, simulation blue, so each stays

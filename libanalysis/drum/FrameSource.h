@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Where drum frames come from: a video file (whatever OpenCV's FFmpeg backend decodes), an
 // image sequence (a folder of images or a glob such as "run/frame_*.png"), or one image

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The bed's free surface: per image column the topmost pixel of the bed's largest connected
 // region, and the angles and shape terms derived from it.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Froude number of a rotating drum, Fr = ω² R / g (paper eq. 20), and the flow regime it
 // indicates (Mellmann's map, boundaries taken where his ranges meet):

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The light blur of the working image against sensor noise: a 3 x 3 Gaussian of sigma 0.8
 // pixels on 8-bit gray, with exactly the values of cv::GaussianBlur(src, dst, {3, 3}, 0.8)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // What a drum recording's file name says about it: lab videos are named after their drum speed
 // ("exp_44rpm.mp4", "lab-c 98 rpm.avi"), which `powdertwin drum compare` and the desktop

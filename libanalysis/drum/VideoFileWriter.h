@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Writes frames to a video file as the lab's cameras do (H.264 in .mp4, Motion-JPEG in .avi),
 // atomically: frames go to a temporary file beside the target, which replaces the target only

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Where a twin's simulation runs: the embedded engine (the default, the fast path the loop is
 // tested on), or LIGGGHTS / LAMMPS through an exported deck (EngineDeck.h) with N MPI ranks;

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The rotating-drum twin as an engine deck (EngineDeck.h): the twin's drum (axis along y from 0
 // to L, gravity -z, turning about +y), its particles where the twin places them before settling

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Another engine's drum run read back: the frames of its particle dumps (EngineDump.h) pass
 // through the twin's virtual camera and drum analysis unchanged (twin::renderTwinFrame,

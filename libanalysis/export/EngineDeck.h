@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Input decks for the engines a lab runs its production simulations on: LIGGGHTS 3.8 (Debian's
 // `liggghts`, `pair_style gran`) and LAMMPS (Debian's `lammps`, `pair_style granular`). A deck is

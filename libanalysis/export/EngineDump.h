@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Text dumps of LIGGGHTS and LAMMPS runs (dump custom: "ITEM: TIMESTEP", "ITEM: NUMBER OF
 // ATOMS", "ITEM: BOX BOUNDS", "ITEM: ATOMS <columns>"), read back so that another engine's run

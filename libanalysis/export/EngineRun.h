@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Runs an external engine (LIGGGHTS, LAMMPS) on a deck in its folder: launched without a shell
 // (fork + exec), with N ranks through Debian's Open MPI `mpirun` when N > 1, its screen output in

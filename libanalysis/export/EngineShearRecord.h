@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The record an exported shear cell deck writes (ShearCellDeck.h, shear_raw.txt): one row per
 // sample, "# step time Fx Fy Fz Tx Ty Tz zlid phase cycle" (columns found by name), read into

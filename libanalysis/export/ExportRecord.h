@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // export.json beside an exported deck: the engine, the scene, the deck's facts (ExportedDeck) and
 // the parameter set with the scene's section, so that reading the run back (`sim import`) knows

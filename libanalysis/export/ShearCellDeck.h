@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The ring shear cell twin as an engine deck (EngineDeck.h). LIGGGHTS: the twin's cell (trough of
 // floor, side walls and floor bars as one turning mesh, the barred lid as a servo-driven mesh

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // One simulation as a SLURM batch job: a job script in the run folder that runs the command
 // there and writes its exit code, submitted with `sbatch` (launched without a shell). The caller

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The names by which calibration, diagnosis and the command line address single values of a
 // parameter set ("rolling_friction", "wall_friction", ...). Particle-particle values carry the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The one parameter set of PowderTwin: what a calibration produces and hands on, what the
 // twins, the command line, the desktop application and the exported decks all read. The

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The JSON form of a parameter set, read and written in this one place. Dimensional values
 // carry their unit ("4700 kg/m^3", or {"value": 4700, "unit": "kg/m^3"}); dimensionless

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Start values of a calibration from the ring shear tester, as the paper took them: the
 // particle-particle friction coefficients from the slopes of the yield loci (mu = tan phi,

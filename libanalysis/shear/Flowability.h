@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Flowability ffc = σ1/σc and Jenike's classes: < 1 not flowing, 1–2 very cohesive,
 // 2–4 cohesive, 4–10 easy-flowing, > 10 free-flowing. A locus without cohesion (τc ≤ 0) has

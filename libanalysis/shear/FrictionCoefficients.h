@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Friction coefficients of a shear test per normal stress (the paper's Figure 4): static
 // μs = τ_peak/σ (incipient flow), dynamic μd = τ_steady/σ (steady shear after the peak),

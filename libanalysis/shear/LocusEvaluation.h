@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Everything one yield locus yields: the fitted locus, both Mohr circles, σ1, σ2, σc, ffc and
 // its class, φe, φlin, φsf, τc, σt and the friction coefficients. A pre-shear point clearly

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // A Mohr stress circle in the σ–τ plane with its centre on the σ-axis.
 #include "libanalysis/shear/ShearPoints.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Consolidation differences between the pre-shears of one locus: each shear point was
 // consolidated by the pre-shear just before it, whose τpre,i differs a little from the locus's

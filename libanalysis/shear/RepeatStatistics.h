@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Mean ± standard deviation over repeated measurements (the paper's Table 1 gives the
 // simple, i.e. sample, standard deviation with n − 1).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The columns a shear-test export can hold, how labs name them (English and German), and
 // the column-mapping option for layouts the names do not reveal.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // How well a simulated shear test follows a measured one over its whole course, as the R² of
 // the paper's Table 4: every measured sample against the simulated value at the same moment of

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Features of a shear curve's shape that the shear points do not carry, read off the paired
 // phases of a comparison for the measured and the simulated curve alike: how far τ overshoots

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // From a read export to its evaluated loci, and across files to the repeat statistics
 // (mean ± standard deviation per sample and pre-shear stress, the paper's Table 1) and the

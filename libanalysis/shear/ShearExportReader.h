@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The tolerant reader for ring-shear-tester text exports (Schulze RST-01 / RST-CONTROL and
 // what labs make of them): an optional metadata block (key, delimiter, value), a header row,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Writes shear tests in the text dialects labs hand over, so that the reader can be tested
 // against every one of them and sample data can be made. Each dialect is a set of choices;

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // A shear export from its file to its evaluated loci, as `shear analyze` takes it. A long time
 // series (a flow function left running for a day and recorded at 100 Hz, millions of rows) is

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The evaluated points of one yield locus: the steady-state (pre-shear) points and, for
 // each shear to failure, its normal stress, its peak (incipient flow) and the steady value

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Segmentation: finds in a ShearSeries each pre-shear (steady-state flow at the consolidation
 // stress) and each shear to failure (a lower normal stress, a peak = incipient flow, then a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // A shear-test time series as a ring shear tester records it, in SI units. The export
 // reader and the ring-shear twin both produce this value, and one evaluation path consumes it,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Units a shear-test export may use, converted to SI at the reader's edge.
 #include <optional>

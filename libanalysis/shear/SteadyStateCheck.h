@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Is a stretch of the shear stress at steady state? A line is fitted through τ(t) over the
 // stretch; its drift (the change of the line across the stretch) must be small against what

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The Mohr circle of steady-state flow: through the pre-shear point, centre on the σ-axis,
 // tangent to the yield locus at σ ≤ σ_pre. Its ends are the consolidation stresses σ1, σ2.

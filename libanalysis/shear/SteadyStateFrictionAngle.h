@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Angle of internal friction at steady-state flow φsf. We use the ratio of shear to normal
 // stress in the shear zone at steady flow, i.e. at the pre-shear point:

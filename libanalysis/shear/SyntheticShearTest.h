@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // A virtual ring shear test with a known answer: a yield locus built from its steady-state
 // Mohr circle (closed forms), and the time series an RST-01 would record for it (pre-shear to

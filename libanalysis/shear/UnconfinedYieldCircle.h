@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The Mohr circle through the origin tangent to the yield locus: its σ1 is the unconfined
 // yield strength σc. With φ = atan(slope): σc = 2 τc cosφ / (1 − sinφ). A locus without

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The linearised yield locus τ = τc + tan(φlin)·σ, a least-squares line through the points
 // of incipient flow of one consolidation (the pre-shear point is not part of the fit, as in

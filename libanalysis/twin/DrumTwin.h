@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The rotating-drum twin: a parameter set and the measured conditions in, footage of the
 // virtual camera and its drum analysis out. The frames go through the same analysis as lab

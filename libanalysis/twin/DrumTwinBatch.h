@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Several drum-twin conditions side by side (a speed series, the candidates of a calibration
 // step): one condition per worker, each on one engine thread. A 1,968-sphere drum keeps one

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The ring shear cell twin: a parameter set and the tester's protocol in, the time series an
 // RST-01 records out (time, normal stress, shear stress, lid height, phase labels), evaluated by

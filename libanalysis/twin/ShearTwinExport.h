@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The twin's RST-01 export (`sim shear --export`, `sim import --export`, the Compare view's twin
 // run): the instrument's English tab style with the lid height, the phase labels and the shear

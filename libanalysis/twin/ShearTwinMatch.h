@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The twin run against a measured test (`powdertwin sim shear --match`, the Compare view's
 // "Run twin…"): the measured export's loads set into the cell's protocol, and the measured

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Quadratic air drag of the paper, eqs. 21-22:
 //   F = alpha_CG zeta rho_f pi/4 d^2 w^2/2, opposing w = v - v_air,

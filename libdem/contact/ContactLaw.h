@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // One contact, composed from the laws in this folder. The composition is resolved at compile
 // time: the pair and wall loops are instantiated once per feature set (rolling resistance on

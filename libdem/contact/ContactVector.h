@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // A plain 3-vector of doubles for the contact laws. Each law is written once on this type and
 // serves both the wall contacts and the batched pair loop, which evaluates many contacts in

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Hertz-Mindlin normal force with restitution damping, as LIGGGHTS 3.8 'model hertz':
 //   s = sqrt(R* delta), kn = 4/3 Y* s, Sn = 2 Y* s,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Rolling resistance, LIGGGHTS 3.8's two usual models (`rolling_friction cdt` and `epsd2`).
 // w is the relative angular velocity omega_i - omega_j (at a wall the particle's absolute

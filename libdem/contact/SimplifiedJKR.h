@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Simplified JKR cohesion (LIGGGHTS 'cohesion sjkr'): an attractive normal force F = k A
 // (paper eq. 15), k the cohesion energy density [J/m^3], A the area of the overlap circle.

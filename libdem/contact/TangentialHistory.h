@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Tangential force: incremental spring with history and a Coulomb cap with separate static
 // and dynamic friction coefficients.

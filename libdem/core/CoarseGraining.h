@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Coarse graining (paper eq. 18): simulated particles are f = d_sim / d_real times larger.
 // Only the radius is scaled; every other parameter is used as given, as LIGGGHTS 3.8 does and as

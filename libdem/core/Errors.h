@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Error types of the DEM core. libdem stands alone (no libanalysis), so it has its own:
 // ParameterError for a bad set-up (the CLI maps std::invalid_argument to exit 2) and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Materials (bulk elastic properties) and the contact properties of each pair of materials.
 // A particle type and every wall carry a material index; the table resolves every pair once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Spheres as a structure of arrays: one array per quantity, indexed alike. The engine keeps
 // the arrays sorted by neighbour-search cell for locality; id is the stable identity.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // 3-vectors of the engine are Eigen's fixed-size doubles (no alignment requirement, inlined).
 #include <Eigen/Core>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Atomic output: write everything to a temporary file beside the target, then rename it
 // over the target. A run killed half-way leaves the old file or the new one, never half a file.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // HDF5 trajectories of a DEM run and the XDMF file that lets ParaView open them.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Uniform cell grid for the neighbour search. Particles are sorted by cell (linear cell index,
 // stable), so the particles of a cell are one contiguous index range: this gives the pair loop

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Verlet half list (each pair once, j > i) in compressed rows, with the contact history of
 // every pair stored beside it. Pairs closer than r_i + r_j + skin are listed; the list is

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The rotating-drum twin: a horizontal cylinder with two flat end walls, axis along y,
 // centre line x = z = 0, from y = 0 to y = L, gravity along -z (the geometry of the lab drum

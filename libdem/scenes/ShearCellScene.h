@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The ring shear cell twin's geometry (a Schulze RST-XS annular cell, docs/shear-twin.md): an
 // annular trough that turns about +z (floor z = 0 with radial bars, inner and outer side walls)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // A discrete particle size distribution as the scenes take it: (diameter m, mass fraction)
 // classes whose fractions add up to 1 (at one density, mass fractions are volume fractions).

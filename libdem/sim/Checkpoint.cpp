@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Checkpoints of a Simulation: a small binary file (little-endian doubles and integers in a
 // fixed order behind a magic tag) holding the complete dynamic state, written atomically.
 #include <algorithm>

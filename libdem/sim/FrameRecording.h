@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Runs a simulation and hands its state to observers at fixed step intervals: the one frame
 // loop behind HDF5 trajectories, the twins' virtual cameras and the desktop application's

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The particle-pair part of a force evaluation over a range of the half list's rows.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The DEM engine: spheres, walls, contact laws, neighbour search, velocity-Verlet, OpenMP.
 //

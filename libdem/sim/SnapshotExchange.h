@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Hands snapshots from the simulation thread to a viewer thread (the GUI's live end view).
 // The run's progress callback calls publish(); the viewer calls takeLatest() whenever it

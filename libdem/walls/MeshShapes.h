@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Triangle meshes built in code: quads, closed boxes, annuli, faceted tubes and radial bars, the
 // parts of a ring shear cell's trough and lid (and of the mesh tests). Every builder appends to

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Triangle-mesh walls read from STL (ASCII or binary).
 //

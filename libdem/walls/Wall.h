@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Walls: analytic planes and cylinders, and triangle meshes. Each wall has its own material,
 // a motion (translation velocity, angular velocity about an axis through an origin) and an

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # libFuzzer targets (clang only): configure a separate build with
 #   CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DPOWDERTWIN_BUILD_FUZZERS=ON
 #   cmake --build build-fuzz --target fuzz_shear_export

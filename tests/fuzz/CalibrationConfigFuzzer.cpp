@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // libFuzzer target: any bytes as the config of `calibrate` and `diagnose` (one format), read as
 // both commands read it. The config's folder holds a start set, a video and a shear export under
 // the names the seeds use, so that paths relative to the config resolve as they would for a user.

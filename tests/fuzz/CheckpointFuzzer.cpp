@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // libFuzzer target: any bytes as a DEM checkpoint, loaded into the simulation it would continue
 // (a barred trough mesh, a plane wall, a cylinder, a few particles with rolling springs), then a
 // few steps run from it. A bad checkpoint may only end in dem::FileFormatError, a bad state it

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The scene the checkpoint fuzzer loads its inputs into, shared with the corpus' replay in the
 // ordinary build: a barred trough mesh that turns, a plane wall, a cylinder, and six particles

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The fuzzers' committed corpora (tests/fuzz/corpus/NAME), replayed through the ordinary build's
 // test suites, so that every input the fuzzer kept runs in CI too: each must read or be refused

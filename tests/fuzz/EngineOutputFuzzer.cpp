@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // libFuzzer targets: any bytes through the readers of other engines' output, as `sim import`
 // reads them: a LIGGGHTS/LAMMPS text dump (fuzz_engine_dump) and the shear deck's record
 // (fuzz_shear_record). A bad file may only end in powdertwin::InputError.

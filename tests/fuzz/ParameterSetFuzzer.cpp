@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // libFuzzer target: any bytes as a parameter-set file, as --params and every command reading a
 // set takes them. A bad file may only end in powdertwin::InputError, with the validation's
 // warnings collected. A set that reads must write and read back to the same JSON: what

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // libFuzzer target: any bytes as a desktop project file (.ptproj), opened as File > Open
 // project opens it. A file that is not a project, or broken JSON, may only end in
 // powdertwin::InputError naming it.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // libFuzzer target: any bytes through the shear-export reader and, when they read, through
 // segmentation and evaluation, as `powdertwin shear analyze` does. A bad file may only end in
 // powdertwin::InputError; anything else (a crash, a sanitizer report, another exception) is a bug.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // libFuzzer target: any bytes as an STL mesh (ASCII or binary), and when they read, through what
 // a mesh wall does with it before the first step: welding, adjacency, the search grid, and a
 // contact query at its centre. A bad file may only end in dem::FileFormatError.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The Calibration tab's form driven through its widgets: a small calibration put together from a
 // drum video (its rpm from the file name), the Parameters tab's set and one free parameter with
 // typed bounds, run, and compared with `powdertwin calibrate --json` on the config the tab wrote;

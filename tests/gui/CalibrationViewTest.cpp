@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The Calibration view driven through the main window: a small calibration run in it fills the
 // table of trials and the convergence plot as it goes and ends with the values, intervals and
 // objective `powdertwin calibrate --json` gives for the same config; the folder it wrote opens

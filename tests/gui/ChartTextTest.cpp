@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The charts' text at the window's default size: every line of a title fits across the chart,
 // and the legend lies inside the chart, below the plot and its axis titles, with room for its
 // rows (the first release cut legends to "Yiel…" and the Mohr chart's subtitle to "φli…").

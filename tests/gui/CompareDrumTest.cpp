@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The Compare view's drum page driven through the main window: a lab video and a simulation
 // video opened into it show the deviations `powdertwin drum compare --json` prints for the same
 // files, one slider moves both sides to the same frame, the overlay is the one `powdertwin drum

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The shear page's "Run twin…": the ring shear cell twin launched against a measured test in the
 // small fast cell fills the simulated curve in while it runs, writes its export and opens it, so
 // the R² and the phase table are what `powdertwin shear compare --json` prints for the measured

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The Compare view driven through the main window: a measured shear test and a twin-like one
 // opened into it show the R², the phase table and both charts that `powdertwin shear compare
 // --json` computes for the same files; typed points are refused with a dialog naming the file.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // A diagnosis result for the GUI tests that show one without running a diagnosis: the shape a
 // three-speed drum diagnosis gives (air drag found), as the library's toJson writes it.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The Diagnosis view driven through the main window: the folder a diagnosis wrote (its
 // diagnosis.json is the library's toJson of the result, what `powdertwin diagnose --out DIR` and
 // `--json` write) opened into it shows the verdict, the error before and after per condition,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The Drum view driven through the real widgets: a drum video opened through the main window
 // shows the numbers `powdertwin drum analyze --json` prints for the same file, the frame with
 // its overlays, the scrubber, the time-averaged image and charts; a file that is not a video

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The application frame: tabs, background work with cancel, error dialogs naming file, line and
 // column, the project file, the recent-files list, locale-aware numbers and CSV export.
 #include <gtest/gtest.h>

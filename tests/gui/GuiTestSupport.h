@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Shared by the GUI tests: one QApplication per test program (offscreen platform, set by CMake),
 // settings kept in a throw-away folder, screenshots into $POWDERTWIN_SCREENSHOTS, and a way to

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Long work in the window: the status bar says how long the running job still needs, and closing
 // the window while it runs asks first — keep working, close once it is done, or stop it and close.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The Parameters view driven through the main window: a bundled set opened into it shows what
 // `powdertwin params check --json` reads; a value typed into the table is checked at every
 // keystroke with the message `params check` gives for the same file; the set saves atomically and

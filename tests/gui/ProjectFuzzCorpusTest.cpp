@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The project-file fuzzer's corpus (tests/fuzz/corpus/project_file), replayed through the
 // ordinary build: every input opens as a project, or is refused as InputError naming the file.
 #include <gtest/gtest.h>

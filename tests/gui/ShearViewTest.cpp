@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The Shear test view driven through the real widgets: bundled RST-01 exports opened through
 // the main window show, row by row, the values `powdertwin shear analyze --json` prints for the
 // same files; the repeats tab shows its mean ± std; a broken export gives an error dialog with

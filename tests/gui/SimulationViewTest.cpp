@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The Simulation view driven through the real widgets: the parameter editor refuses what
 // libdem refuses, a short run shows progress and live particles and stops within a second
 // when cancelled, and a completed run is saved as HDF5 + XDMF with what `powdertwin sim drum`

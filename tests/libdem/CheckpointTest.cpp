@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Checkpoints continue bit-identically; trajectories hold what was simulated.
 #include <gtest/gtest.h>
 #include <hdf5.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Closed-form checks of the contact laws: restitution, Hertz force and contact time,
 // static/dynamic friction on an incline, rolling resistance, SJKR pull-off, coarse graining.
 #include <gtest/gtest.h>

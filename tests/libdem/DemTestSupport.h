@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Small builders shared by the DEM tests: one material, one pair property set.
 #include <random>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The drum scene: contact properties per pair and the air frame reach the engine.
 #include <gtest/gtest.h>
 

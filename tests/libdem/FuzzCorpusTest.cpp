@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The STL and checkpoint fuzzers' corpora (tests/fuzz), replayed through the ordinary build.
 #include <gtest/gtest.h>
 

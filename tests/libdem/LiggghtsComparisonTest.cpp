@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The contact law against LIGGGHTS 3.8 itself: an oblique, sliding and spinning collision of
 // two spheres (Hertz, tangential history, mu_s = mu_d) run by /usr/bin/liggghts inside the test
 // and by the engine; the final velocities and spins must agree.

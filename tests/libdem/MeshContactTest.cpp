@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Mesh walls: one contact per face, edge or vertex touched (none counted twice), one-sided
 // closed surfaces, a sphere held in a concave corner by two normal forces, a sphere rolling
 // over a convex edge without a jolt.

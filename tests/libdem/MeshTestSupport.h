@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The mesh-wall tests' ring shear cell in miniature, from the shapes of libdem/walls/MeshShapes.h.
 #include <cmath>

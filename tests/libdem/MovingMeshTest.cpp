@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Moving meshes: a turning mesh carries its geometry round (bars push particles on a
 // frictionless floor), a fast bar does not tunnel through a particle between list builds, a
 // force-controlled mesh lid settles at its load, a sheared bed stays inside its barred cell,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The batched pair loop reads a material pair's coefficients either per contact (several
 // particle materials) or as constants (one particle material). Both must give the same run,
 // for every feature set the loop is compiled for: a pile settling on a floor with one

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The ring shear cell scene: its closed-form geometry, the lid put down on a settled bed and
 // held at its load by the servo, the turning trough's bars carrying the bed against the held lid.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Engine-level checks: energy conservation, air drag terminal velocity, time-step refusal,
 // divergence stop, determinism for a fixed thread count.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Every way an STL file can be unusable is refused with a message that names the file, the place
 // (line and column, or byte) and what was expected: the messages themselves are checked.
 #include <gtest/gtest.h>

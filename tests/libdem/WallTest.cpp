@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Walls: force-controlled lid, STL meshes (ASCII and binary) against the analytic plane,
 // rotation validity, the live snapshot exchange.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The closed loop on data made by an independent engine: the bundled drum sets (LIGGGHTS runs
 // rendered as lab footage by a renderer that is not the twin's camera, data/drum/README.md).
 // On a set with an effect the starting model lacks the diagnosis must name it and cut the error

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Installs the build tree into a scratch prefix, builds tests/package/consumer against it with
 # find_package(PowderTwin), runs it and checks what it computed.
 # -DBUILD_DIR=<build tree> -DCONSUMER=<consumer source> -DWORK=<scratch folder>

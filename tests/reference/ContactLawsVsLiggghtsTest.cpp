@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The contact laws against LIGGGHTS 3.8 on small problems of our own (the deck
 // tests/reference/liggghts/spheres_wall.in, run inside the test, and the DEM core on the same
 // state): rolling resistance, CDT and EPSD2 (a sphere rolling on a plane slows down; a sphere

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // One rotating-drum case run by both codes: LIGGGHTS 3.8 turns a settled bed with
 // liggghts/drum_rotate.in and dumps it once a frame; the drum twin turns the same bed (or one it

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The DEM core and the drum twin against LIGGGHTS 3.8 on the same drum: the plain model
 // (Hertz-Mindlin with history, e = 0.5, mu 0.6 / 0.3 / 0.1, 12 mm long drum, 1,968 spheres of
 // 2 mm, dt 2e-5 s). LIGGGHTS runs inside the tests from our decks (tests/reference/liggghts/):

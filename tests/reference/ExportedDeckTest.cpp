@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Every exported deck runs in the real engine (Debian's liggghts and lammps), and what it writes
 // reads back through the same readers as the twins' output; the exported drum at 44 rpm, run for
 // 1.2 s of rotation by LIGGGHTS and by LAMMPS (0.7 s recorded; CI's length, the 2 s run is in

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Runs the reference engine LIGGGHTS (Debian package `liggghts`) on a deck of ours inside a
 // test, and reads its dump files back, so the DEM core can be compared on the same problem.

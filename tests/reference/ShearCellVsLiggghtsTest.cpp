@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The ring shear cell twin against LIGGGHTS 3.8 on the same cell (tools/bench/shear_cell): the
 // default cell with a bed of 2,600 spheres (the full one holds 4,148), consolidated at 4 kPa and
 // pre-shorn for 0.8 s (smaller and shorter so that the check fits CI; the full bed and 1.2 s agreed

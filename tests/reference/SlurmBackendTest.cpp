@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The scheduler path against a real single-node SLURM (Debian's slurm-wlm and munge), started on
 // this machine by tools/slurm/local_cluster.sh for these tests and stopped after them: a drum
 // condition submitted as a job on the LIGGGHTS backend and on the embedded one (the program's

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // One small problem run by LIGGGHTS 3.8 (tests/reference/liggghts/spheres_wall.in) and by the DEM
 // core alike: a few spheres against one wall (a plane or a triangle mesh, possibly turning), with

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Wall contacts against LIGGGHTS 3.8 on small problems of our own (the deck
 // tests/reference/liggghts/spheres_wall.in run inside the test, and the DEM core on the same
 // state): an oblique, spinning impact on a plane (primitive wall) and on the same plane as a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Runs the powdertwin program (POWDERTWIN_CLI) as a user's script would: its exit code and its
 // output, for the command-line tests.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Crash safety from the outside: a simulation, a calibration and a diagnosis are killed with
 // SIGKILL at random moments and run again with the same command until they finish; the result
 // must be the one an uninterrupted run gives, and every file left at any moment must be whole.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // powdertwin diagnose from the outside: bad input refused with exit 2 and what was wrong named.
 // (The diagnosis itself on the bundled LIGGGHTS-made sets: tests/loop/DiagnosisOnBundledSetsTest.cpp.)
 #include <gtest/gtest.h>

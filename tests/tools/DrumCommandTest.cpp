@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // powdertwin drum analyze | overlay | compare: exit codes, JSON keys, outputs.
 #include <gtest/gtest.h>
 #include <sys/wait.h>

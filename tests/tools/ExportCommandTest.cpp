@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // powdertwin export, sim import and the backend flags from the outside: files written, JSON keys
 // (a contract with users' scripts), exit codes and messages.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // powdertwin params from-shear / check from the outside.
 #include <gtest/gtest.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // powdertwin shear analyze / plot as a lab would run them: exit codes, JSON keys, files.
 #include <gtest/gtest.h>
 

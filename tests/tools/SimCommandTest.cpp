@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // powdertwin sim drum / bench drum from the outside: files written, exit codes, messages.
 #include <gtest/gtest.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // powdertwin sim shear from the outside: the export that shear analyze reads, the JSON, the
 // trajectory, and bad input refused with exit 2 and the parameter named.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // A calibration or diagnosis config small enough for a test: one bundled video, the small drum,
 // a short recording, six candidates.

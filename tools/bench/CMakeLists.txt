@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Benchmarks print figures; they are not tests. Each bench_*.cpp is one Google Benchmark program.
 find_package(benchmark REQUIRED)
 file(GLOB POWDERTWIN_BENCHES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Footage of a drum for the benchmarks: a bed of 2 mm spheres below a surface whose angle swings
 // a little from frame to frame, seen by the virtual camera with a lab's gradient, noise and blur.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The drum twin as a user runs it: the plain model, 1,968 spheres, settle, 1.5 s spin-up and
 // 2 s recorded at 25 fps through the virtual camera and the drum analysis. Prints wall seconds
 // of one condition on two engine threads, of one condition on one thread, and of three

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Drum video analysis speed: frames per second analysed (decode + drum + bed + measurements)
 // next to the pure decode rate of the same H.264 file, for a 400x400 and a 1920x1080 video made
 // in a temporary folder by the virtual camera. Target: analysis adds at most 25 % to decoding.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Peak memory of the command-line program on large inputs: a ring shear export of about 200 MB
 // and a ten-minute 1920x1080 drum video, both made here in a temporary folder. Each is processed
 // by `powdertwin` in a child process, whose peak resident set (wait4's ru_maxrss) is printed

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Evaluating 1,000 shear-test exports: read (decode, detect the dialect, parse), segment,
 // fit the locus, construct both Mohr circles. Prints files per second, from memory and from
 // files in a temporary folder.

@@ -1,4 +1,5 @@
 #!/bin/bash
+# SPDX-License-Identifier: Apache-2.0
 # Calibration on LIGGGHTS-made drum footage (data/drum, made by tools/recipes/drum/make_loop_data.sh
 # with the values in data/drum/README.md): how many simulations it takes to recover them.
 #

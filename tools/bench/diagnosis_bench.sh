@@ -1,4 +1,5 @@
 #!/bin/bash
+# SPDX-License-Identifier: Apache-2.0
 # The diagnosis on the bundled LIGGGHTS-made drum sets at full length (data/drum/lab-*.json:
 # 1.0 s spin-up, 1.6 s recorded, three speeds each): per set the effect named, the fitted
 # parameter with its interval, the error before and after, the simulations and the wall time.

@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: Apache-2.0
 """Triangle meshes of the benchmark drum for LIGGGHTS (ASCII STL, SI units).
 
 drum_cylinder.stl: the mantle, radius R, y from 0 to L, `around` facets around the axis

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The drum twin against LIGGGHTS 3.8 at full length: the five cases of
 // tests/reference/DrumReferenceCase.h (44, 98, 132 rpm; CDT rolling resistance; air drag),
 // 1.5 s spin-up and 2 s recorded by default. LIGGGHTS settles one bed; per case LIGGGHTS turns

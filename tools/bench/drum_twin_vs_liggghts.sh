@@ -1,4 +1,5 @@
 #!/bin/bash
+# SPDX-License-Identifier: Apache-2.0
 # The drum twin against LIGGGHTS 3.8 at full length: the plain model (R 27 mm, L 12 mm, 1,968
 # spheres of 2 mm, dt 2e-5 s) at 44, 98 and 132 rpm, with CDT rolling resistance (mu_r 0.3,
 # 44 rpm) and with air drag (alpha_CG 90, eqs. 21-22, air at rest, 98 rpm); 1.5 s spin-up and

@@ -1,4 +1,5 @@
 #!/bin/bash
+# SPDX-License-Identifier: Apache-2.0
 # Times the embedded DEM core against LIGGGHTS 3.8 (1 and 2 MPI ranks) and LAMMPS
 # (1 and 2 ranks) on the same rotating drum, started from the same settled bed, and prints
 # particle-steps per second and the ratios.

@@ -1,4 +1,5 @@
 #!/bin/bash
+# SPDX-License-Identifier: Apache-2.0
 # The backends side by side on one drum condition, and the cost of the SLURM path per candidate.
 #
 #   tools/bench/engine_backends.sh [BUILD_DIR] [WORK_DIR]

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: Apache-2.0
 """The pre-shear overshoot of twin exports (sim shear --export, with the phase column).
 
 For each pre-shear: tau smoothed over 20 samples (0.2 s at the twin's 100 Hz); the overshoot is

@@ -1,4 +1,5 @@
 #!/bin/bash
+# SPDX-License-Identifier: Apache-2.0
 # The paper's Table 4 with the shear cell twin: the R² of every bundled shear test (data/shear, the
 # first repeat) against the twin run with the paper's parameter set for its material and stress
 # (data/params, Tables 2 and 3) at the test's own loads (sim shear --match). Beside it the R² of the

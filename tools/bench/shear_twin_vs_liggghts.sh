@@ -1,4 +1,5 @@
 #!/bin/bash
+# SPDX-License-Identifier: Apache-2.0
 # The ring shear cell twin against LIGGGHTS 3.8 (tools/bench/shear_cell): the default cell
 # (ri 16 mm, ro 32 mm, 16 + 16 bars, 4,148 spheres of 2 mm), mu 0.6 particle-particle, 0.5
 # particle-wall, e 0.5, pre-shear at 4 kPa and shears at 0.4, 0.6 and 0.8 of it, each code on

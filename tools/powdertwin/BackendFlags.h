@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Where a command's simulations run (--backend, --ranks, --scheduler, --partition, --run-dir),
 // one table for sim drum, sim shear, calibrate and diagnose (libanalysis/export/Backend.h).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // powdertwin bench drum: the speed of the embedded DEM core on the reference drum.
 // Builds and settles the drum (not timed), then times N rotating steps.
 #include <chrono>

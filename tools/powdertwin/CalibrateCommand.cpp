@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // powdertwin calibrate CONFIG.json: measurements in, a calibrated parameter set with intervals
 // out; the trials are written as they finish (DIR/history.jsonl), so a killed calibration
 // resumes where it stopped when run again with the same --out.

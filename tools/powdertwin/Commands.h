@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Each sub-command group registers itself on the top-level app from its own file.
 // Callbacks throw powdertwin::InputError (or std::invalid_argument) for bad input: main maps

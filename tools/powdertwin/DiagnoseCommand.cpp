@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // powdertwin diagnose CONFIG.json: the closed loop. The measured conditions are simulated with
 // the starting model, the residual is traced to the effect the model lacks (or to none), that
 // effect is calibrated in, and the error before and after is reported per condition.

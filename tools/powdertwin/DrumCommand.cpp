@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // powdertwin drum analyze | overlay | compare: drum videos and images -> bed centroid, dynamic
 // angle, fill, expansion, avalanches; experiment versus simulation deviations and overlays.
 #include <unistd.h>

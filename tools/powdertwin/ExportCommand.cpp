@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // powdertwin export liggghts|lammps PARAMS.json --scene drum|shear: writes a complete input deck
 // of a twin's scene (and what it reads) into a folder, from which it runs as written with the
 // engine. What the engine cannot express is printed on stderr and in the deck's header.

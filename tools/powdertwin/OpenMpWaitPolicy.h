@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // OpenMP threads that wait at a barrier spin by default. On a machine shared with other jobs
 // the spinning thread takes the core its partner needs, and a two-thread DEM run becomes

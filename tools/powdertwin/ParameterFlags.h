@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The material flags every command that runs or exports a twin shares (--params P.json, then
 // --static-friction, --wall-friction, ...): a flag given on the command line overrides the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // powdertwin params from-shear | check: parameter sets from the tester's exports, and checks of
 // parameter files (the one format of libanalysis/params).
 #include <cmath>

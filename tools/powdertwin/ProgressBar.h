@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // A progress bar on stderr for long runs: only on a terminal, so logs and pipes stay clean.
 #include <unistd.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The scene flags of the twins (drum geometry and run, shear cell geometry and protocol), one
 // table for the commands that run a twin or export it (`sim drum`, `sim shear`, `export`), so

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // powdertwin shear analyze | plot: ring-shear-tester exports -> yield loci, Mohr circles, ffc.
 #include <QApplication>
 #include <QChart>

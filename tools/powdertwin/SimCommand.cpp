@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // powdertwin sim drum: runs the embedded DEM twin of the rotating drum from a parameter set and
 // renders the recorded part through the virtual camera into a video that `drum analyze` reads;
 // optionally an HDF5 trajectory (with an XDMF file beside it for ParaView) and a checkpoint

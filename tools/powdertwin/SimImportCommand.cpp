@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // powdertwin sim import: another engine's run (LIGGGHTS or LAMMPS, e.g. an exported deck's) read
 // back and measured as the embedded twin's runs are: drum dumps through the virtual camera and
 // the drum analysis (video, trajectory, JSON), the shear cell's lid record through the shear

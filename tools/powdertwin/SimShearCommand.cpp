@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // powdertwin sim shear: runs the embedded DEM twin of the ring shear cell through the tester's
 // protocol and writes the series as an RST-01 export (which `shear analyze` reads), optionally
 // an HDF5 trajectory, and the evaluated points and locus (the same evaluation as a measurement).

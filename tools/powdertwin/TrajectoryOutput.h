@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The trajectory a `sim` command writes (--out RUN.h5): frames go to a temporary file that
 // replaces RUN.h5 only when the run has finished (an interrupted run leaves the old file or

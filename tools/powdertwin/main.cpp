@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // powdertwin: the command-line program for batch work. Exit codes: 0 success, 2 bad input
 // (unreadable file, wrong option, invalid parameter), 1 internal failure.
 #include <cstdio>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // make_drum_videos: renders a LIGGGHTS drum dump (custom style with id, x, y, z, radius columns)
 // through the virtual lab camera (powdertwin::drum::DrumCamera) into an H.264 mp4.
 // Driven by tools/recipes/drum/make_drum_data.sh, which makes data/drum/ (see its README.md).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // make_paper_params: writes data/params/, the parameter sets of the paper's Tables 2 and 3 (the
 // ring shear simulations of aged and fresh NMC-622, one set per normal stress), in the one
 // parameter-set format. See data/params/README.md.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // make_shear_data: writes data/shear/ — virtual RST-01 exports of aged ("old") and fresh
 // ("new") NMC-622 at the paper's pre-shear normal stresses 3, 4, 5, 8, 10 kPa, three repeats
 // each, in several export dialects, plus a flow-function run and typed tables of evaluated

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // render_lab_footage: renders a LIGGGHTS/LAMMPS drum dump the way a lab camera films the drum,
 // for the closed-loop sample data (tools/recipes/drum/make_loop_data.sh, data/drum/README.md).
 // Deliberately not the twin's virtual camera (libanalysis/drum/DrumCamera): its own geometry

@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: Apache-2.0
 """Writes the main job's report (report.html) from what the job wrote into its folder.
 
 usage: make_report.py OUT_DIR

@@ -1,4 +1,5 @@
 #!/bin/bash
+# SPDX-License-Identifier: Apache-2.0
 # A single-node SLURM cluster on this machine, for the scheduler path's tests and benchmarks:
 # munged and slurmctld + slurmd of Debian's slurm-wlm with a generated configuration, all state
 # in one folder, nothing in /etc touched.

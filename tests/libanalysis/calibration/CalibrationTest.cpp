@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Calibration's method on conditions whose response is known in closed form (the optimiser and
 // its uncertainty are checked here; the twin-made and LIGGGHTS-made drum data are in
 // tests/reference and tools/bench), and the config's errors.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The calibration-config fuzzer's corpus (tests/fuzz/corpus/calibration_config), replayed through
 // the ordinary build in a folder like the fuzzer's: a start set, a video and a shear export
 // beside the config. Every input reads, or is refused as InputError.

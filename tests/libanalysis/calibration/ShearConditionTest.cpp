@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Shear tests as calibration conditions: what a ring shear export contributes (tau_pre and the
 // peaks, and the whole curve's misfit, with their noise), the config's "shear" section, and the twin simulating the measured
 // condition (its own export read back as a measurement lands within the noise of itself).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // JSON text as every reader of our JSON files takes it: broken text and numbers no double can hold
 // are InputErrors naming the file, line and column, never the JSON library's own exceptions.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Shared text reading: encodings, line endings, delimiters, numbers.
 #include <gtest/gtest.h>
 

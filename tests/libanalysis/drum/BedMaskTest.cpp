@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The packed per-frame path against plain OpenCV on the same frames: the bed mask against
 // threshold + cv::morphologyEx, the moments against cv::moments, the free surface against
 // cv::connectedComponentsWithStats, the occupancy counts against summed masks.

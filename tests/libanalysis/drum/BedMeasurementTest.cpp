@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Centroid, area, fill and surface angles on synthetic frames with a known bed.
 #include <gtest/gtest.h>
 

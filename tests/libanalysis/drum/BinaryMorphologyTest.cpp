@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Packed-mask morphology against OpenCV's own erode / dilate / morphologyEx with the same kernel
 // and border: random masks, masks touching every border, widths around the 64-pixel word size,
 // kernels wider than a word.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The virtual camera's projection and that its frames go through the same analysis.
 #include <gtest/gtest.h>
 

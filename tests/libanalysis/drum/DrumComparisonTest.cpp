@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Experiment versus simulation deviations and the overlay picture.
 #include <gtest/gtest.h>
 

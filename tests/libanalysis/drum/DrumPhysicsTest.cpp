@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Froude number and flow regime (closed form, the paper's values), avalanche detection.
 #include <gtest/gtest.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The drum search on frames of the virtual camera whose empty drum is barely lighter or darker
 // than the drum wall (a light bed on a dark drum, or a dim back light): the wall's outer edge is
 // then the strongest circular edge, and the inner circle must still be found.

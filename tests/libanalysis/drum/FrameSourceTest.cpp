@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Videos, image sequences and single images in; corrupt, truncated, empty and foreign files out.
 #include <gtest/gtest.h>
 

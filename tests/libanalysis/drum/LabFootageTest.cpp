@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The drum analysis on what a lab camera adds to a bed of known shape: radial vignetting, a
 // light mount ring around a dark rim with the bed up to the top, specular highlights on a dark bed, colour footage with a coloured powder, a bad first frame and
 // an exposure that drifts while recording. Every case is checked against the closed-form

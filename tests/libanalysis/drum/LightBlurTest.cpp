@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The working image's blur against cv::GaussianBlur with the same size and sigma.
 #include <gtest/gtest.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The drum speed a recording's file name gives: the number before "rpm" in the name only.
 #include <gtest/gtest.h>
 

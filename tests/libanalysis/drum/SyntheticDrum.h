@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Synthetic drum frames with an exactly known bed: the disc of the drum cut by a straight free
 // surface (a circular segment), whose area and centroid have closed forms:

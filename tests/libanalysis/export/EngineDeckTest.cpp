@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The decks' pieces that can be checked without an engine: the damping mapping for LAMMPS, the
 // materials per pair, the caveats, the particle data and the meshes (the engines run the decks
 // in tests/reference/ExportedDeckTest.cpp).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Reading other engines' output: gzipped dumps with spins, the shear deck's record, and the errors
 // that name the file and the line.
 #include <gtest/gtest.h>

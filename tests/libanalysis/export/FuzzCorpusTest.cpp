@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The corpora of the readers of other engines' output (tests/fuzz/corpus/engine_dump and
 // shear_record), replayed through the ordinary build: every input reads, or is refused as
 // InputError. The fuzz build runs them under the sanitizers; this keeps them in every run.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The parameter-set fuzzer's corpus (tests/fuzz/corpus/parameter_set), replayed through the
 // ordinary build: every input reads, or is refused as InputError.
 #include <gtest/gtest.h>

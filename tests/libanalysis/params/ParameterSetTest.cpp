@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The parameter set's one JSON form: units, validation messages that name the key, round trips.
 #include <gtest/gtest.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The bundled exports in data/shear: every file reads and evaluates to the construction the
 // recipe recorded in truth.json, within what the sensor noise allows.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The fuzzer's minimised corpus (tests/fuzz/corpus/shear_export), replayed through the ordinary
 // build: every input reads and evaluates, or is refused as InputError, never anything else.
 #include <gtest/gtest.h>

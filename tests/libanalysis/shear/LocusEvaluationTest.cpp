@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The evaluation's judgements: a pre-shear point above the locus within or beyond the fit's
 // uncertainty, a locus without cohesion, and the scaling of shear points to the mean pre-shear.
 #include <gtest/gtest.h>

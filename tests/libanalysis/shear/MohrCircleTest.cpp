@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Closed-form loci: build the steady-state circle first, derive its tangent line and a
 // pre-shear point on it, and check that the evaluation returns that circle, σc and φe.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The R² of a simulated against a measured shear test (the paper's Table 4): the same test run a
 // hundred times faster is the same curve; a τ off by a factor gives the closed-form R²; a peak
 // reached at another moment of its phase is still compared with the measured peak; phases one

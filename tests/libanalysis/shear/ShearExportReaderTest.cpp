@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The tolerant reader: what it accepts, and the error (line, column, what was expected) for
 // each class of broken input. A bad file never yields numbers.
 #include <gtest/gtest.h>

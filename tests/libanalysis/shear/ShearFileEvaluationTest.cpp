@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A long export evaluated part by part while it is read gives the loci of the whole series; one
 // read at once is untouched.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // From a virtual shear test through every export dialect, the reader, segmentation and
 // evaluation back to the construction.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Segmentation on series that look like real recordings rather than the clean protocol:
 // a resting lid before loading, overshoot at each pre-shear, negative shear stress while the
 // drive reverses, a finer sampling rate and phase labels from the twin.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Series as a DEM twin of the ring shear cell writes them (SyntheticShearTest's twin options):
 // sampled at 1 to 100 Hz, τ scattering by a few per cent with correlated noise, σ overshooting
 // as each shear starts, τ creeping back while the load is lowered, a pre-shear peak. Every

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Several drum-twin conditions side by side: the same results as one after the other, in the
 // order of the jobs, and a cancellation stops them.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The drum twin end to end: a parameter set in, frames of the virtual camera out, read by the
 // same analysis as lab footage (in memory and through a video file).
 #include <gtest/gtest.h>

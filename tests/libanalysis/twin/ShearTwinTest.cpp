@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The ring shear cell twin end to end: a parameter set and the tester's protocol in, a series
 // out that the measurement's evaluation reads (in memory and through an RST-01 export).
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The small ring shear cell of the tests (10-20 mm, 8 + 8 bars 2 mm high, 1,200 spheres of 2 mm:
 // a bed about 9 mm high) on a short protocol: two shear points at 0.4 and 0.8 of 3 kPa.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # A project of its own that uses an installed PowderTwin through find_package.
 cmake_minimum_required(VERSION 3.25)
 project(powdertwin_consumer LANGUAGES C CXX)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Calls into both installed libraries and prints what the package test checks.
 #include <cstdio>
 

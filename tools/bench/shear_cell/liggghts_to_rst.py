@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: Apache-2.0
 """The record of shear_cell_liggghts.in as a ring-shear export the project's reader reads.
 
 Input: the deck's raw record (columns step time Fx Fy Fz Tx Ty Tz zlid phase cycle, one row

@@ -1,4 +1,5 @@
 #!/bin/bash
+# SPDX-License-Identifier: Apache-2.0
 # The ring shear cell in LIGGGHTS 3.8: meshes, the deck, and its record as a ring-shear export.
 #
 # usage: tools/bench/shear_cell/shear_cell_liggghts.sh [options] OUT_DIR

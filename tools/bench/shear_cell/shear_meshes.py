@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: Apache-2.0
 """Triangle meshes of the ring shear cell for LIGGGHTS (ASCII STL, SI units).
 
 shear_trough.stl: the annular floor at z = 0 between RI and RO (normal +z), the inner wall at RI

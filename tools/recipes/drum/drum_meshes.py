@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: Apache-2.0
 """Writes the wall meshes of the 27 mm drum for the LIGGGHTS deck beside this file.
 
 usage: drum_meshes.py LENGTH_M OUTDIR

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: Apache-2.0
 # Makes the bundled drum footage in data/drum/: runs LIGGGHTS on the 27 mm drum for the
 # "experiment" (plain model plus cohesion and air drag) and the plain model at 44, 98 and 132 rpm,
 # then renders each dump through the virtual camera (make_drum_videos) to H.264 mp4: the

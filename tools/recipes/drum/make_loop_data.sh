@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: Apache-2.0
 # Makes the closed-loop drum footage of data/drum/ (lab-a, lab-b, lab-c at 44, 98 and 132 rpm):
 # LIGGGHTS runs of the 27 mm drum, each set with its own physics (data/drum/README.md, the
 # section on how the sets were made), rendered like lab footage by render_lab_footage, a renderer
