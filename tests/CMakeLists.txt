@@ -50,6 +50,7 @@ powdertwin_test_suite(common libanalysis/common LIBS powdertwin_analysis)
 powdertwin_test_suite(shear libanalysis/shear LIBS powdertwin_analysis)
 powdertwin_test_suite(drum libanalysis/drum LIBS powdertwin_analysis)
 powdertwin_test_suite(params libanalysis/params LIBS powdertwin_analysis)
+powdertwin_test_suite(sizer libanalysis/sizer LIBS powdertwin_analysis)
 # Three shear-twin tests read one small cell's run.
 powdertwin_test_suite(twin libanalysis/twin LIBS powdertwin_analysis SHARED_RUN ShearTwin.SmallCellRun
   "ShearTwin.ServoHoldsTheLoadAndPreshearsReachSteadyFlow:ShearTwin.TheMeasurementsEvaluationFindsEveryShearPoint:ShearTwin.ExportReadsBackToTheSamePoints")

@@ -26,6 +26,28 @@ double meanParticleVolume(const ParticleParameters& p) {
   return total / inverse;
 }
 
+std::vector<double> numberFractions(const ParticleParameters& p) {
+  std::vector<double> n;
+  double total = 0.0;
+  for (const SizeClass& c : p.sizes) {
+    n.push_back(c.massFraction / (c.diameter * c.diameter * c.diameter));
+    total += n.back();
+  }
+  for (double& v : n) v /= total;
+  return n;
+}
+
+std::vector<double> massFractionsFromNumbers(const std::vector<double>& diameters, const std::vector<double>& numbers) {
+  std::vector<double> m;
+  double total = 0.0;
+  for (std::size_t k = 0; k < diameters.size() && k < numbers.size(); ++k) {
+    m.push_back(numbers[k] * diameters[k] * diameters[k] * diameters[k]);
+    total += m.back();
+  }
+  for (double& v : m) v /= total;
+  return m;
+}
+
 namespace {
 
 void need(bool ok, const std::string& key, const std::string& expected) {

@@ -30,6 +30,9 @@ struct SizeClass {
 
 struct ParticleParameters {
   std::vector<SizeClass> sizes{{0.002, 1.0}};
+  // The set was given by number fractions (a sizer's counts): its JSON keeps them so; the mass
+  // fractions above are derived from them (massFractionsFromNumbers).
+  bool fractionsByNumber = false;
   double coarseGrainingFactor = 200.0;  // d_sim / d_real (paper eq. 18): 10 µm -> 2 mm
   double density = 4700.0;              // kg/m^3
   double youngsModulus = 5e6;           // Pa
@@ -82,5 +85,10 @@ std::vector<std::string> validate(const ParameterSet& set);
 
 // Mean particle volume of the size distribution (m^3; mass fractions by volume at one density).
 double meanParticleVolume(const ParticleParameters& p);
+
+// Number and mass fractions of discrete classes at one density: n_k is proportional to m_k / d_k^3
+// and m_k to n_k d_k^3 (each normalised to add up to 1).
+std::vector<double> numberFractions(const ParticleParameters& p);
+std::vector<double> massFractionsFromNumbers(const std::vector<double>& diameters, const std::vector<double>& numbers);
 
 }  // namespace powdertwin::params

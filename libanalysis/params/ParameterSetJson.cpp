@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "libanalysis/params/ParameterSetJson.h"
 
+#include <cmath>
+#include <optional>
+
 #include "libanalysis/common/InputError.h"
 #include "libanalysis/common/JsonFields.h"
 #include "libdem/core/Errors.h"
@@ -42,14 +45,42 @@ void readParticles(JsonFields f, ParticleParameters& p) {
     if (!sizes->is_array() || sizes->empty())
       f.fail("size_distribution", "expected a list of {\"diameter\": \"2 mm\", \"mass_fraction\": 1}");
     p.sizes.clear();
+    // Each class gives its mass_fraction or its number_fraction, every class the same kind; the
+    // other kind is derived (a sizer counts particles, a sieve weighs them).
+    std::optional<bool> byNumber;
+    std::vector<double> numbers;
+    const double even = 1.0 / static_cast<double>(sizes->size());
     for (std::size_t k = 0; k < sizes->size(); ++k) {
       JsonFields c((*sizes)[k], f.source(), f.keyPath("size_distribution") + "[" + std::to_string(k) + "]");
       SizeClass s;
       s.diameter = c.quantity("diameter", Dimension::Length, NAN);
       if (!std::isfinite(s.diameter)) c.fail("diameter", "every size class needs its diameter, such as \"2 mm\"");
-      s.massFraction = c.number("mass_fraction", sizes->size() == 1 ? 1.0 : 1.0 / static_cast<double>(sizes->size()));
+      const bool mass = c.has("mass_fraction"), number = c.has("number_fraction");
+      if (mass && number)
+        c.fail("number_fraction", "give mass_fraction or number_fraction, not both (the other is derived)");
+      if ((mass || number) && byNumber && *byNumber != number)
+        c.fail(number ? "number_fraction" : "mass_fraction",
+               std::string("the classes before give ") + (*byNumber ? "number_fraction" : "mass_fraction") +
+                   "; every class gives the same kind");
+      if (mass || number) byNumber = number;
+      const char* key = number ? "number_fraction" : "mass_fraction";
+      const double v = c.number(key, sizes->size() == 1 ? 1.0 : even);
+      if (number && !(v > 0.0)) c.fail(key, "the number fraction must be positive");
       c.finish();
+      s.massFraction = v;
+      numbers.push_back(v);
       p.sizes.push_back(s);
+    }
+    p.fractionsByNumber = byNumber.value_or(false);
+    if (p.fractionsByNumber) {
+      double total = 0.0;
+      for (double n : numbers) total += n;
+      if (std::fabs(total - 1.0) > 1e-6)
+        f.fail("size_distribution", "the number fractions must add up to 1 (they add up to " + std::to_string(total) + ")");
+      std::vector<double> d;
+      for (const SizeClass& s : p.sizes) d.push_back(s.diameter);
+      const std::vector<double> m = massFractionsFromNumbers(d, numbers);
+      for (std::size_t k = 0; k < p.sizes.size(); ++k) p.sizes[k].massFraction = m[k];
     }
   }
   p.coarseGrainingFactor = f.number("coarse_graining_factor", p.coarseGrainingFactor);
@@ -126,8 +157,15 @@ json toJson(const ContactParameters& c) {
 
 json toJson(const ParameterSet& s) {
   json sizes = json::array();
-  for (const SizeClass& c : s.particles.sizes)
-    sizes.push_back({{"diameter", formatQuantity(c.diameter, Dimension::Length)}, {"mass_fraction", c.massFraction}});
+  const std::vector<double> numbers = numberFractions(s.particles);
+  for (std::size_t k = 0; k < s.particles.sizes.size(); ++k) {
+    const SizeClass& c = s.particles.sizes[k];
+    sizes.push_back({{"diameter", formatQuantity(c.diameter, Dimension::Length)}});
+    if (s.particles.fractionsByNumber)
+      sizes.back()["number_fraction"] = numbers[k];
+    else
+      sizes.back()["mass_fraction"] = c.massFraction;
+  }
   json j;
   j["format"] = kFormatName;
   j["version"] = kFormatVersion;

@@ -6,6 +6,7 @@
 // refused. The layout (docs/parameters.md):
 //   {"format": "powdertwin-parameter-set", "version": 1, "name": "...",
 //    "particles": {"size_distribution": [{"diameter": "2 mm", "mass_fraction": 1}],
+//                  (or "number_fraction" in every class: the mass fractions follow at one density)
 //                  "coarse_graining_factor": 200, "density": "4700 kg/m^3",
 //                  "youngs_modulus": "5 MPa", "poisson_ratio": 0.3},
 //    "contacts": {"particle_particle": {...}, "particle_wall": {...}, "particle_end_walls": {...}},

@@ -48,6 +48,7 @@ params::ParameterSet resolveParameters(const ParameterFlags& f) {
   };
   if (given("--diameters")) {
     s.particles.sizes.clear();
+    s.particles.fractionsByNumber = false;
     for (double d : f.diameters) s.particles.sizes.push_back({d, 1.0 / static_cast<double>(f.diameters.size())});
   }
   if (given("--density")) s.particles.density = f.density;
