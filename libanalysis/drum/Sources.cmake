@@ -15,4 +15,7 @@ list(APPEND POWDERTWIN_ANALYSIS_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/DrumOverlay.cpp
   ${CMAKE_CURRENT_LIST_DIR}/RecordingName.cpp
   ${CMAKE_CURRENT_LIST_DIR}/DrumCamera.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/ResidencePicture.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/ImageDifference.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/BedDrift.cpp
   ${CMAKE_CURRENT_LIST_DIR}/VideoFileWriter.cpp)

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "libanalysis/export/Backend.h"
 
+#include "libanalysis/drum/ResidencePicture.h"
+
 #include <unistd.h>
 
 #include <atomic>
@@ -139,9 +141,15 @@ twin::DrumTwinResult runDrumOn(const Backend& b, const params::ParameterSet& set
   if (!finished) return result.cancelled = true, result;
   DumpRunHooks dh;
   dh.onFrame = hooks.onFrame;
-  dh.onState = hooks.onState;
+  drum::ResidencePicture residence(camera);
+  dh.onState = [&](const dem::Snapshot& s) {
+    residence.add(twin::cameraParticles(s));
+    if (hooks.onState) hooks.onState(s);
+  };
   const ImportedDrumRun run = analyzeDrumDumps({folder / dump}, c, camera, dt, dh);
   result.analysis = run.analysis;
+  result.residence = residence.picture();
+  result.drift = drum::bedDrift(result.analysis);
   result.runFolder = folder.string();
   result.particles = run.particles;
   result.frames = run.frames;

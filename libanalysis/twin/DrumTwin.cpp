@@ -3,10 +3,12 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <numeric>
 
 #include "libanalysis/common/Units.h"
+#include "libanalysis/drum/ResidencePicture.h"
 #include "libdem/core/Errors.h"
 #include "libdem/sim/FrameRecording.h"
 
@@ -15,11 +17,38 @@ namespace powdertwin::twin {
 using nlohmann::json;
 using units::Dimension;
 
+DrumConditions withInstrument(DrumConditions c, const Instrument& i) {
+  c.instrument = i.name;
+  c.radius = i.radius;
+  c.length = i.length;
+  c.endWallsTurn = i.endWallsTurn;
+  c.clockwise = i.clockwise;
+  return c;
+}
+
+drum::DrumCamera conditionsCamera(const DrumConditions& c) {
+  const Instrument* i = findInstrument(c.instrument);
+  drum::DrumCamera cam = i ? i->camera : defaultInstrument().camera;
+  cam.drumRadiusM = c.radius;
+  return cam;
+}
+
 DrumConditions drumConditionsFromJson(JsonFields f, DrumConditions c) {
+  if (f.has("instrument")) {
+    const std::string name = f.string("instrument", c.instrument);
+    const Instrument* i = findInstrument(name);
+    if (!i) f.fail("instrument", "unknown instrument '" + name + "' (known: " + instrumentNames() + ")");
+    c = withInstrument(c, *i);
+  }
   c.radius = f.quantity("radius", Dimension::Length, c.radius);
   c.length = f.quantity("length", Dimension::Length, c.length);
+  c.endWallsTurn = f.boolean("end_walls_turn", c.endWallsTurn);
+  c.clockwise = f.boolean("clockwise", c.clockwise);
   c.fill = f.number("fill", c.fill);
   c.packingFraction = f.number("packing_fraction", c.packingFraction);
+  const std::uint64_t particles = f.unsignedInteger("particles", static_cast<std::uint64_t>(c.particles));
+  if (particles > 50'000'000) f.fail("particles", "expected at most 50 million particles (0: from the fill)");
+  c.particles = static_cast<std::int64_t>(particles);
   c.rpm = f.number("rpm", c.rpm);
   c.spinUp = f.quantity("spin_up", Dimension::Time, c.spinUp);
   c.record = f.quantity("record", Dimension::Time, c.record);
@@ -41,10 +70,14 @@ DrumConditions drumConditions(const params::ParameterSet& set, DrumConditions ba
 
 json toJson(const DrumConditions& c) {
   using units::formatQuantity;
-  return {{"radius", formatQuantity(c.radius, Dimension::Length)},
+  return {{"instrument", c.instrument},
+          {"radius", formatQuantity(c.radius, Dimension::Length)},
           {"length", formatQuantity(c.length, Dimension::Length)},
+          {"end_walls_turn", c.endWallsTurn},
+          {"clockwise", c.clockwise},
           {"fill", c.fill},
           {"packing_fraction", c.packingFraction},
+          {"particles", c.particles},
           {"rpm", c.rpm},
           {"spin_up", formatQuantity(c.spinUp, Dimension::Time)},
           {"record", formatQuantity(c.record, Dimension::Time)},
@@ -78,6 +111,8 @@ dem::DrumParameters drumParameters(const params::ParameterSet& set, const DrumCo
   p.airTurnsWithDrum = set.drag.frame == params::AirFrame::Drum;
   p.fill = c.fill;
   p.packingFraction = c.packingFraction;
+  p.particleCount = c.particles;
+  p.endWallsTurn = c.endWallsTurn;
   p.timeStep = c.timeStep;
   p.forceTimeStep = c.forceTimeStep;
   p.threads = c.threads;
@@ -111,13 +146,6 @@ drum::DrumCamera matchedCamera(const drum::DrumAnalysis& lab, double drumRadiusM
 
 namespace {
 
-std::vector<drum::DrumParticle> cameraParticles(const dem::Snapshot& s) {
-  std::vector<drum::DrumParticle> out(s.position.size());
-  for (std::size_t i = 0; i < out.size(); ++i)
-    out[i] = {s.position[i].x(), s.position[i].y(), s.position[i].z(), s.radius[i]};
-  return out;
-}
-
 void checkConditions(const DrumConditions& c) {
   const auto need = [](bool ok, const std::string& what) {
     if (!ok) throw dem::ParameterError("drum twin: " + what);
@@ -130,6 +158,13 @@ void checkConditions(const DrumConditions& c) {
 
 }  // namespace
 
+std::vector<drum::DrumParticle> cameraParticles(const dem::Snapshot& s) {
+  std::vector<drum::DrumParticle> out(s.position.size());
+  for (std::size_t i = 0; i < out.size(); ++i)
+    out[i] = {s.position[i].x(), s.position[i].y(), s.position[i].z(), s.radius[i]};
+  return out;
+}
+
 cv::Mat renderTwinFrame(const dem::Snapshot& state, const drum::DrumCamera& camera, long index) {
   return drum::renderDrumFrame(cameraParticles(state), camera, index);
 }
@@ -141,6 +176,17 @@ drum::DrumAnalysis analyzeTwinFrames(const std::vector<cv::Mat>& gray, const Dru
   options.rpm = c.rpm;
   options.radiusM = c.radius;
   return drum::analyzeFrames(gray, c.fps, options, source);
+}
+
+std::string spinUpWarning(const DrumConditions& c) {
+  const double turned = std::fabs(c.rpm) * 6.0 * c.spinUp;  // degrees
+  if (turned >= 90.0 || c.rpm == 0.0) return "";
+  char buf[256];
+  std::snprintf(buf, sizeof buf,
+                "the spin-up is short for %g rpm: the drum turns %.0f deg in %.3g s; a bed from rest needs about a "
+                "quarter turn (--spin-up %.2f s or more)",
+                c.rpm, turned, c.spinUp, 90.0 / (std::fabs(c.rpm) * 6.0));
+  return buf;
 }
 
 DrumTwinResult runDrumTwin(const params::ParameterSet& set, const DrumConditions& c, const drum::DrumCamera& camera,
@@ -174,7 +220,7 @@ DrumTwinResult runDrumTwin(const params::ParameterSet& set, const DrumConditions
     at.phase = "recording";
   } else if (hooks.resume) {
     at = hooks.resume(scene);
-    if (at.phase != "settling" && scene.params.airTurnsWithDrum) dem::turnAirWithDrum(scene, c.rpm);
+    if (at.phase != "settling" && scene.params.airTurnsWithDrum) dem::turnAirWithDrum(scene, c.clockwise ? c.rpm : -c.rpm);
   }
   const auto stopBeforeRecording = [&](const char* name, std::int64_t steps) {
     if (hooks.checkpoint) hooks.checkpoint(scene.sim, DrumRunPoint{name, steps}, true);
@@ -191,7 +237,7 @@ DrumTwinResult runDrumTwin(const params::ParameterSet& set, const DrumConditions
       if (cancelled()) return stopBeforeRecording("settling", at.steps + n), result;
     }
     if (cancelled()) return result.cancelled = true, result;
-    dem::startRotation(scene, c.rpm);
+    dem::startRotation(scene, c.clockwise ? c.rpm : -c.rpm);
     at = {"spin-up", 0};
   }
   if (at.phase == "spin-up") {
@@ -213,6 +259,7 @@ DrumTwinResult runDrumTwin(const params::ParameterSet& set, const DrumConditions
   const auto total = static_cast<std::int64_t>(std::llround(c.record / dt));
   const std::int64_t start = scene.sim.stepCount();
   std::vector<cv::Mat> gray;
+  drum::ResidencePicture residence(camera);
   long index = 0;
   const dem::RunResult r = dem::runFrames(scene.sim, total, every, phase("recording"), [&](const dem::Snapshot& s) {
     const std::int64_t done = s.step - start;
@@ -220,6 +267,7 @@ DrumTwinResult runDrumTwin(const params::ParameterSet& set, const DrumConditions
       cv::Mat frame = renderTwinFrame(s, camera, index);
       if (hooks.onFrame) hooks.onFrame(frame, index);
       gray.push_back(drum::toGray8(frame));
+      residence.add(cameraParticles(s));
       ++index;
     }
     if (stateSteps > 0 && done % stateSteps == 0) hooks.onState(s);
@@ -232,6 +280,8 @@ DrumTwinResult runDrumTwin(const params::ParameterSet& set, const DrumConditions
   if (hooks.finished) hooks.finished(scene);
 
   result.analysis = analyzeTwinFrames(gray, c, camera);
+  result.residence = residence.picture();
+  result.drift = drum::bedDrift(result.analysis);
   result.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;
 }

@@ -18,9 +18,11 @@
 #include <opencv2/core.hpp>
 
 #include "libanalysis/common/JsonFields.h"
+#include "libanalysis/drum/BedDrift.h"
 #include "libanalysis/drum/DrumAnalysis.h"
 #include "libanalysis/drum/DrumCamera.h"
 #include "libanalysis/params/ParameterSet.h"
+#include "libanalysis/twin/Instrument.h"
 #include "libdem/scenes/DrumScene.h"
 
 namespace powdertwin::twin {
@@ -28,10 +30,16 @@ namespace powdertwin::twin {
 // The drum and the run: the "drum" scene section of a parameter set (keys in docs/parameters.md),
 // and the condition a measurement was made at.
 struct DrumConditions {
+  // The instrument (Instrument.h) whose drum this is: its preset gave radius, length, the end
+  // walls' motion and the direction, which keys or flags given after it override.
+  std::string instrument = "paper-drum";
   double radius = 0.027;          // m, inner radius
   double length = 0.012;          // m, axial length
+  bool endWallsTurn = true;       // the end walls turn with the mantle
+  bool clockwise = true;          // rpm > 0 turns the drum clockwise in the camera's picture
   double fill = 0.5;              // bulk fill fraction of the drum volume
   double packingFraction = 0.60;  // bulk packing assumed for the particle count
+  std::int64_t particles = 0;     // an exact particle count instead of the fill's (0: from the fill)
   double rpm = 44.0;
   double spinUp = 1.5;            // s of rotation before recording
   double record = 2.0;            // s recorded
@@ -49,8 +57,14 @@ struct DrumConditions {
   int threads = 1;
 };
 
-// Reads the keys of a "drum" section over `base` (unknown keys refused).
+// Reads the keys of a "drum" section over `base` (unknown keys refused); an "instrument" key
+// applies that instrument's preset first, the section's other keys then override it.
 DrumConditions drumConditionsFromJson(JsonFields fields, DrumConditions base = {});
+// The conditions with an instrument's drum: its name, radius, length, end walls and direction.
+DrumConditions withInstrument(DrumConditions c, const Instrument& instrument);
+// The camera that films these conditions by default: the instrument's, its metres per pixel
+// following the conditions' radius when that was changed.
+drum::DrumCamera conditionsCamera(const DrumConditions& c);
 // The conditions of a parameter set's "drum" section (the defaults where it has none).
 DrumConditions drumConditions(const params::ParameterSet& set, DrumConditions base = {});
 nlohmann::json toJson(const DrumConditions& c);
@@ -107,6 +121,10 @@ struct DrumTwinHooks {
 
 struct DrumTwinResult {
   drum::DrumAnalysis analysis;    // of the recorded frames, drum circle as the camera placed it
+  // The recorded frames' particles as discs in the camera's picture, counted and scaled to 0-255
+  // (drum/ResidencePicture.h): what the image difference compares with a photograph.
+  cv::Mat residence;
+  drum::BedDrift drift;           // of the recorded frames: is the bed steady?
   std::size_t particles = 0;
   std::int64_t steps = 0;         // settling + spin-up + recording
   long frames = 0;
@@ -117,12 +135,19 @@ struct DrumTwinResult {
   bool cancelled = false;
 };
 
+// Particle states as the camera takes them (positions and radii).
+std::vector<drum::DrumParticle> cameraParticles(const dem::Snapshot& state);
 // The frame the twin's camera records of particle states (gray or BGR, as the camera says).
 cv::Mat renderTwinFrame(const dem::Snapshot& state, const drum::DrumCamera& camera, long index);
 // The drum analysis runDrumTwin makes of recorded gray frames: the camera's drum circle, the
 // conditions' rpm and radius. Frames of another engine's states go through it unchanged.
 drum::DrumAnalysis analyzeTwinFrames(const std::vector<cv::Mat>& gray, const DrumConditions& conditions,
                                      const drum::DrumCamera& camera, const std::string& source = "drum twin");
+
+// Why the spin-up is too short for the speed ("" when it is not): a bed from rest needs the drum
+// to turn about a quarter turn before its surface reaches its steady angle and its flowing layer
+// forms; the recording's drift (DrumTwinResult::drift) says whether it did.
+std::string spinUpWarning(const DrumConditions& conditions);
 
 // Throws dem::ParameterError (bad parameters, a time step beyond the stability limit) and
 // dem::DivergenceError (a run that blows up).

@@ -22,6 +22,7 @@ double drumMeanParticleVolume(const DrumParameters& p) {
 }
 
 std::int64_t drumParticleCount(const DrumParameters& p) {
+  if (p.particleCount > 0) return p.particleCount;
   const double pi = std::numbers::pi;
   return std::llround(p.fill * pi * p.radius * p.radius * p.length * p.packingFraction / drumMeanParticleVolume(p));
 }
@@ -65,6 +66,7 @@ void validate(const DrumParameters& p) {
   need(std::isfinite(p.fill) && p.fill > 0.0 && p.fill <= 0.9, "fill must lie in (0, 0.9]");
   need(std::isfinite(p.packingFraction) && p.packingFraction > 0.0 && p.packingFraction <= 0.74,
        "packing fraction must lie in (0, 0.74]");
+  need(p.particleCount >= 0, "the particle count must be >= 0 (0: from the fill)");
   need(positive(p.timeStep), "time step must be positive (s)");
   need(positive(p.skin), "skin must be positive (m)");
   need(p.threads >= 1 && p.threads <= 256, "threads must lie in 1..256");
@@ -72,7 +74,8 @@ void validate(const DrumParameters& p) {
   validate(p.drag);
   const std::int64_t n = drumParticleCount(p);
   need(n >= 1, "the fill gives no particle");
-  need(n <= 50'000'000, "the fill gives " + std::to_string(n) + " particles, more than 50 million");
+  need(n <= 50'000'000, (p.particleCount > 0 ? "the particle count is " : "the fill gives ") + std::to_string(n) +
+                            " particles, more than 50 million");
 }
 
 DrumScene buildDrum(const DrumParameters& p) {
@@ -137,7 +140,7 @@ DrumScene buildDrum(const DrumParameters& p) {
   const std::int64_t n = drumParticleCount(p);
   if (static_cast<std::int64_t>(sites.size()) < n)
     throw ParameterError("drum: " + std::to_string(n) + " particles do not fit in the drum (room for " +
-                         std::to_string(sites.size()) + "); lower the fill");
+                         std::to_string(sites.size()) + "); lower the " + (p.particleCount > 0 ? "particle count" : "fill"));
   std::stable_sort(sites.begin(), sites.end(), [](const Site& a, const Site& b) { return a.z < b.z; });
   std::mt19937_64 rng(p.seed);
   // Draws from the engine's raw output so the stream is the same on every standard library.
@@ -167,6 +170,7 @@ void startRotation(DrumScene& scene, double rpm) {
   m.angularVelocity = Vec3(0.0, rpm * 2.0 * std::numbers::pi / 60.0, 0.0);
   m.origin = Vec3::Zero();
   for (int w : {scene.cylinder, scene.frontWall, scene.backWall}) {
+    if (w != scene.cylinder && !scene.params.endWallsTurn) continue;
     scene.sim.setWallMotion(w, m);
     scene.sim.resetWallHistory(w);
   }

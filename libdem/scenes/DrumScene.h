@@ -35,6 +35,8 @@ struct DrumParameters {
   bool airTurnsWithDrum = false;
   double fill = 0.5;                // bulk fill fraction of the drum volume
   double packingFraction = 0.60;    // assumed bulk packing for the particle count
+  std::int64_t particleCount = 0;   // an exact count instead of the fill's (0: from the fill)
+  bool endWallsTurn = true;         // the end walls turn with the cylinder (else they stand still)
   double timeStep = 2e-5;
   bool forceTimeStep = false;
   double skin = 1e-3;
@@ -45,7 +47,7 @@ struct DrumParameters {
 };
 
 // N = round(fill pi R^2 L phi / v_mean), v_mean the mean particle volume (pi d^3 / 6 for one
-// size); 19,683 for L = 0.12 m, 1,968 for 0.012 m.
+// size); 19,683 for L = 0.12 m, 1,968 for 0.012 m. particleCount when it is given.
 std::int64_t drumParticleCount(const DrumParameters& p);
 // Checks every parameter; throws ParameterError naming the first bad one.
 void validate(const DrumParameters& p);
@@ -66,8 +68,8 @@ DrumScene buildDrum(const DrumParameters& p);
 std::int64_t settleDrum(DrumScene& scene, const RunControl& control = {}, std::int64_t alreadyDone = 0);
 // Mean particle volume of the size distribution (m^3).
 double drumMeanParticleVolume(const DrumParameters& p);
-// Sets all three walls turning at rpm about +y and starts their contact springs at zero; with
-// airTurnsWithDrum the air turns with them.
+// Sets the cylinder (and the end walls when they turn with it) turning at rpm about +y and
+// starts their contact springs at zero; with airTurnsWithDrum the air turns with them.
 void startRotation(DrumScene& scene, double rpm);
 // Sets the air turning at rpm about the drum axis (startRotation does it with airTurnsWithDrum;
 // a run resumed from a checkpoint calls it again, since the air is not part of the state).

@@ -20,7 +20,10 @@
 #include "libanalysis/drum/DrumComparison.h"
 #include "libanalysis/drum/DrumOverlay.h"
 #include "libanalysis/drum/FroudeNumber.h"
+#include "libanalysis/drum/ImageDifference.h"
 #include "libanalysis/drum/RecordingName.h"
+#include "libanalysis/twin/Instrument.h"
+#include "libanalysis/twin/TrajectoryFilm.h"
 #include "libdem/io/AtomicFile.h"
 #include "powdertwin/Version.h"
 #include "tools/powdertwin/Commands.h"
@@ -34,6 +37,7 @@ using namespace powdertwin::drum;
 using nlohmann::json;
 
 struct DrumFlags {
+  std::string instrument;   // Instrument.h: the drum's radius, and how pictures are compared
   std::optional<double> rpm;
   std::optional<double> radiusMm;
   std::string drum;         // "cx,cy,r"
@@ -45,7 +49,24 @@ struct DrumFlags {
   double avalancheDeg = 0;
 };
 
+const twin::Instrument& instrumentOf(const DrumFlags& f) {
+  return f.instrument.empty() ? twin::defaultInstrument() : twin::instrument(f.instrument);
+}
+
+// The drum's inner radius in m: --radius-mm, else the instrument's when one was named.
+std::optional<double> radiusOf(const DrumFlags& f) {
+  if (f.radiusMm) return *f.radiusMm * 1e-3;
+  if (!f.instrument.empty()) return instrumentOf(f).radius;
+  return std::nullopt;
+}
+
 void addDrumFlags(CLI::App* cmd, DrumFlags& f) {
+  std::vector<std::string> names;
+  for (const auto& i : twin::instruments()) names.push_back(i.name);
+  cmd->add_option("--instrument", f.instrument,
+                  "The drum instrument (" + twin::instrumentNames() +
+                      "): its inner radius gives the mm scale, its mask the image difference; --radius-mm overrides")
+      ->check(CLI::IsMember(names));
   cmd->add_option("--rpm", f.rpm, "Drum speed in rev/min (default: a '<N>rpm' token in the file name)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--radius-mm", f.radiusMm, "Inner drum radius in mm (for the Froude number and mm output)")
@@ -96,7 +117,7 @@ DrumAnalysisOptions analysisOptions(const DrumFlags& f, const std::string& input
   o.maxFrames = f.maxFrames;
   o.avalancheThresholdDeg = f.avalancheDeg;
   o.rpm = f.rpm ? f.rpm : drum::rpmFromFileName(input);
-  if (f.radiusMm) o.radiusM = *f.radiusMm * 1e-3;
+  o.radiusM = radiusOf(f);
   if (isatty(STDERR_FILENO)) {
     o.progress = [name = fs::path(input).filename().string()](long done, long total) {
       if (total > 0)
@@ -112,6 +133,7 @@ DrumAnalysisOptions analysisOptions(const DrumFlags& f, const std::string& input
 
 json parametersJson(const DrumFlags& f) {
   json p = {{"polarity", f.polarity}, {"angle_window", f.window}, {"flowing_chord", f.chord}};
+  if (!f.instrument.empty()) p["instrument"] = f.instrument;
   if (!f.drum.empty()) p["drum"] = f.drum;
   if (!f.calibration.empty()) p["calibration"] = f.calibration;
   if (f.maxFrames > 0) p["max_frames"] = f.maxFrames;
@@ -284,15 +306,32 @@ void addDrumCommands(CLI::App& app) {
     static DrumFlags flags;
     static bool asJson = false;
     cmd->add_option("EXPERIMENT", exp, "Experiment video or image")->required();
-    cmd->add_option("SIMULATION", sim, "Simulation video or image")->required();
+    cmd->add_option("SIMULATION", sim, "Simulation video or image, or a trajectory RUN.h5 of sim drum")->required();
     cmd->add_flag("--json", asJson, "Print the result as JSON");
     addDrumFlags(cmd, flags);
     cmd->callback([] {
       const DrumAnalysis e = analyse(exp, flags);
-      const DrumAnalysis s = analyse(sim, flags);
+      const twin::Instrument& inst = instrumentOf(flags);
+      const double radiusM = radiusOf(flags).value_or(inst.radius);
+      // The simulation: a trajectory filmed at the experiment's geometry (its residence picture
+      // of the particles' discs), or a video or image analysed as the experiment is.
+      DrumAnalysis s;
+      cv::Mat residence;
+      if (twin::isTrajectoryFile(sim)) {
+        twin::TrajectoryFilm film = twin::filmTrajectory(sim, twin::matchedCamera(e, radiusM));
+        s = std::move(film.analysis);
+        residence = film.residence;
+      } else {
+        s = analyse(sim, flags);
+        residence = residenceOnExperiment(powderBrightPicture(s), s.drum, e.imageSize, e.drum);
+      }
       const DrumComparison c = compareDrums(e, s);
+      const ImageDifference d = imageDifference(powderBrightPicture(e), residence, e.drum, radiusM, inst.comparison);
       if (asJson) {
         json j = toJson(c);
+        j["image_difference_mm2"] = d.areaMm2;
+        j["image_difference"] = toJson(d, inst.comparison);
+        j["instrument"] = inst.name;
         j["experiment"] = toJson(e);
         j["simulation"] = toJson(s);
         j["parameters"] = parametersJson(flags);
@@ -312,6 +351,8 @@ void addDrumCommands(CLI::App& app) {
                   c.expansionDifference * 100);
       std::printf("centroid shift (sim - exp): (%+.4f, %+.4f) R, y down\n", c.shiftR.x, c.shiftR.y);
       std::printf("mismatched bed pixels: %.0f px (%.2f %% of the drum)\n", c.mismatchAreaPx, c.mismatchFraction * 100);
+      std::printf("image difference: %.1f mm2 inside r2 < %.2g R2 (%.0f px at %.4f mm/px; the mask holds %.0f mm2)\n",
+                  d.areaMm2, inst.comparison.radiusSquaredFraction, d.areaPx, d.mmPerPx, d.maskAreaMm2);
     });
   }
 }

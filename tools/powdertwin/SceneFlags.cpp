@@ -5,6 +5,14 @@
 
 namespace powdertwin::cli {
 
+namespace {
+std::vector<std::string> instrumentList() {
+  std::vector<std::string> names;
+  for (const auto& i : twin::instruments()) names.push_back(i.name);
+  return names;
+}
+}  // namespace
+
 std::shared_ptr<SceneFlags> addSceneFlags(CLI::App& cmd, SceneFlagSet which) {
   auto f = std::make_shared<SceneFlags>();
   f->app = &cmd;
@@ -12,6 +20,11 @@ std::shared_ptr<SceneFlags> addSceneFlags(CLI::App& cmd, SceneFlagSet which) {
   if (drum) {
     f->drumOnly = optionsAddedBy(cmd, [&] {
       auto& c = f->drum;
+      cmd.add_option("--instrument", f->instrument,
+                     "the drum instrument whose preset (radius, length, end walls, direction, camera) applies: " +
+                         twin::instrumentNames() + " (default: " + twin::defaultInstrument().name +
+                         "); the flags below override it")
+          ->check(CLI::IsMember(instrumentList()));
       cmd.add_option("--rpm", c.rpm, "drum speed in rev/min")->capture_default_str();
       cmd.add_option("--spin-up", c.spinUp, "seconds of rotation before recording")->default_val(0.0);
       cmd.add_option("--seconds", c.record, "seconds recorded (after the spin-up)")->default_val(1.0);
@@ -19,6 +32,8 @@ std::shared_ptr<SceneFlags> addSceneFlags(CLI::App& cmd, SceneFlagSet which) {
       cmd.add_option("--length", c.length, "axial drum length in m")->capture_default_str();
       cmd.add_option("--radius", c.radius, "inner drum radius in m")->capture_default_str();
       cmd.add_option("--fill", c.fill, "bulk fill fraction")->capture_default_str();
+      // The shear cell has its own --particles; with both scenes' flags it serves the drum too.
+      if (!shear) cmd.add_option("--particles", c.particles, "an exact number of particles (instead of --fill)")->check(CLI::PositiveNumber);
       cmd.add_option("--settle-seconds", c.settleTime, "longest settling time in s")->capture_default_str();
     });
   }
@@ -60,8 +75,10 @@ std::shared_ptr<SceneFlags> addSceneFlags(CLI::App& cmd, SceneFlagSet which) {
 twin::DrumConditions resolveDrumConditions(const params::ParameterSet& set, const SceneFlags& f,
                                            const twin::DrumConditions& base) {
   twin::DrumConditions c = twin::drumConditions(set, base);
-  const auto given = [&](const char* flag) { return f.app->count(flag) > 0; };
+  const auto given = [&](const char* flag) { return f.app->get_option_no_throw(flag) && f.app->count(flag) > 0; };
   const twin::DrumConditions& o = f.drum;
+  if (!f.instrument.empty()) c = twin::withInstrument(c, twin::instrument(f.instrument));
+  if (given("--particles")) c.particles = o.particles > 0 ? o.particles : f.shear.particles;
   if (given("--radius")) c.radius = o.radius;
   if (given("--length")) c.length = o.length;
   if (given("--fill")) c.fill = o.fill;

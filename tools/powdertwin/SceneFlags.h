@@ -21,6 +21,7 @@ struct SceneFlags {
   double timeStep = 0.0;
   bool forceTimeStep = false;
   std::uint64_t seed = 0;
+  std::string instrument;  // --instrument NAME (drum)
   const CLI::App* app = nullptr;
   std::vector<std::string> drumOnly, shearOnly;  // the names of each scene's own flags
 };
@@ -29,7 +30,8 @@ enum class SceneFlagSet { Drum, Shear, Both };
 
 std::shared_ptr<SceneFlags> addSceneFlags(CLI::App& cmd, SceneFlagSet which);
 
-// The drum conditions: `base` under the set's drum section, then the flags given.
+// The drum conditions: `base` under the set's drum section, then the --instrument preset, then
+// the flags given (which override the preset).
 twin::DrumConditions resolveDrumConditions(const params::ParameterSet& set, const SceneFlags& f,
                                            const twin::DrumConditions& base);
 // The shear cell set-up: the set's shear_cell section, then the flags given.

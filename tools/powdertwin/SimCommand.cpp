@@ -15,6 +15,7 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
 #include <optional>
 #include <string>
 
@@ -47,11 +48,18 @@ struct SimDrumOptions {
   int threads = 1;
   double frameInterval = 0.01;  // s between trajectory frames
   double checkpointEvery = 60.0;  // wall s between progress checkpoints
-  std::string out, video, match, checkpoint, resume, dump;
+  std::string out, video, match, checkpoint, resume, dump, residence;
   bool json = false, quiet = false;
 };
 
 std::atomic<bool> gInterrupted{false};
+
+void writeImageFile(const std::string& file, const cv::Mat& img) {
+  std::vector<uchar> buf;
+  if (img.empty() || !cv::imencode(fs::path(file).extension().string(), img, buf))
+    throw InputError(file, "cannot write the picture (give a .png, .bmp or .tiff name)");
+  writeTextAtomically(file, std::string_view(reinterpret_cast<const char*>(buf.data()), buf.size()));
+}
 extern "C" void onInterrupt(int) { gInterrupted.store(true); }
 
 // Where the run keeps its progress: --checkpoint, else beside its first output (removed when
@@ -135,7 +143,7 @@ void runSimDrum(const SimDrumOptions& o, const ParameterFlags& flags, const Scen
     c.threads = o.threads;
   }
 
-  drum::DrumCamera camera = twin::defaultTwinCamera(c.radius);
+  drum::DrumCamera camera = twin::conditionsCamera(c);
   if (!o.match.empty()) {
     drum::DrumAnalysisOptions a;
     a.maxFrames = 10;
@@ -252,6 +260,11 @@ void runSimDrum(const SimDrumOptions& o, const ParameterFlags& flags, const Scen
   }
   bar.done();
   if (video) video->finish();
+  if (!o.residence.empty()) writeImageFile(o.residence, result.residence);
+  // Is the recorded bed steady? A spin-up too short for the speed shows as drift.
+  std::vector<std::string> warnings = result.drift.warnings;
+  if (o.resume.empty())
+    if (const std::string w = twin::spinUpWarning(c); !w.empty()) warnings.insert(warnings.begin(), w);
   // A progress checkpoint the user did not ask for has served once the outputs are whole.
   if (!progress.empty() && o.checkpoint.empty()) fs::remove(progress);
   if (!o.dump.empty()) {
@@ -288,6 +301,10 @@ void runSimDrum(const SimDrumOptions& o, const ParameterFlags& flags, const Scen
                     {"run_folder", exchange::isEmbeddedLocal(backend) ? json(nullptr) : json(result.runFolder)}};
     if (!o.dump.empty()) r["dump"] = o.dump;
     r["analysis"] = drum::toJson(result.analysis);
+    r["instrument"] = c.instrument;
+    r["drift"] = drum::toJson(result.drift);
+    r["warnings"] = warnings;
+    if (!o.residence.empty()) r["residence"] = o.residence;
     if (!o.checkpoint.empty()) r["checkpoint"] = o.checkpoint;
     std::cout << r.dump(2) << "\n";
   } else {
@@ -296,6 +313,11 @@ void runSimDrum(const SimDrumOptions& o, const ParameterFlags& flags, const Scen
     const auto& a = result.analysis;
     std::printf("  centroid %.2f, %.2f px (%.4f, %.4f R), dynamic angle %.2f deg, fill %.3f\n", a.centroidPx.x,
                 a.centroidPx.y, a.centroidR.x, a.centroidR.y, a.angleDeg, a.fillFraction);
+    const auto& d = result.drift;
+    std::printf("  drift over the %.3g s recorded: centroid (%+.4f, %+.4f) R, angle %+.2f deg (%s)\n", d.seconds,
+                d.centroidXR, d.centroidYR, d.angleDeg, d.steady ? "steady" : "not steady");
+    if (!o.residence.empty()) std::printf("  residence picture %s\n", o.residence.c_str());
+    for (const auto& w : warnings) std::fprintf(stderr, "powdertwin: warning: %s\n", w.c_str());
     if (!o.video.empty()) std::printf("  video %s\n", o.video.c_str());
     if (!o.out.empty()) std::printf("  trajectory %s (%zu frames)\n", o.out.c_str(), frameTimes.size());
     if (!o.checkpoint.empty()) std::printf("  checkpoint %s\n", o.checkpoint.c_str());
@@ -326,6 +348,8 @@ void addSimCommands(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   drum->add_option("--resume", o->resume, "continue from a checkpoint (its parameters are used)");
+  drum->add_option("--residence", o->residence,
+                   "write the recorded frames' residence picture (particles' discs counted per pixel, 0-255) as PNG");
   drum->add_option("--dump", o->dump, "the recorded states as a LIGGGHTS/LAMMPS text dump (every --frame-interval)");
   auto backend = addBackendFlags(*drum);
   drum->add_flag("--json", o->json, "print a JSON summary");
