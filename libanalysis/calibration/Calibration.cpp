@@ -29,7 +29,7 @@ params::ParameterSet candidateSet(const CalibrationProblem& p, const std::vector
                                 std::to_string(p.free.size()) + " free parameters");
   std::vector<std::pair<std::string, double>> values = p.fixed;
   for (std::size_t k = 0; k < p.free.size(); ++k) values.emplace_back(p.free[k].name, x[k]);
-  return params::withParameters(p.start, values);
+  return withTies(params::withParameters(p.start, values), p.ties);
 }
 
 double objectiveOf(const CalibrationProblem& p, const std::vector<std::vector<double>>& values,
@@ -435,9 +435,11 @@ json headerOf(const CalibrationProblem& p) {
   for (const auto& c : p.conditions) conditions.push_back({{"label", c->label()}, {"setup", c->simulationSetup()}});
   json free = json::array();
   for (const auto& f : p.free) free.push_back({f.name, f.lower, f.upper});
-  return {{"history", "powdertwin-calibration"}, {"version", 2}, {"start", params::toJson(p.start)},
-          {"fixed", p.fixed}, {"free", free}, {"conditions", conditions}, {"weights", p.weights},
-          {"budget", p.budget}};
+  json header = {{"history", "powdertwin-calibration"}, {"version", 2}, {"start", params::toJson(p.start)},
+                 {"fixed", p.fixed}, {"free", free}, {"conditions", conditions}, {"weights", p.weights},
+                 {"budget", p.budget}};
+  for (const auto& t : p.ties) header["ties"][t.target] = t.source;
+  return header;
 }
 
 }  // namespace
@@ -764,7 +766,8 @@ json toJson(const CalibrationResult& r, const CalibrationProblem& p) {
 
 std::vector<std::shared_ptr<const Condition>> conditionsOf(const CalibrationConfig& config) {
   std::vector<std::shared_ptr<const Condition>> out;
-  for (const auto& v : config.videos) out.push_back(std::make_shared<DrumCondition>(v.file, v.rpm, config.drum, config.backend));
+  for (const auto& v : config.videos)
+    out.push_back(std::make_shared<DrumCondition>(v.file, v.rpm, config.drum, config.backend, config.reuseBedSeconds));
   for (const auto& e : config.exports) out.push_back(std::make_shared<ShearCondition>(e, config.shearCell, config.backend));
   return out;
 }
@@ -775,6 +778,7 @@ CalibrationProblem problemOf(const CalibrationConfig& config) {
   p.conditions = conditionsOf(config);
   p.free = config.free;
   p.fixed = config.fixed;
+  p.ties = config.ties;
   p.weights = config.weights;
   p.budget = config.budget;
   return p;

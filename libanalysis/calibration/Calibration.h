@@ -64,6 +64,7 @@ struct CalibrationProblem {
   std::vector<std::shared_ptr<const Condition>> conditions;
   std::vector<FreeParameter> free;
   std::vector<std::pair<std::string, double>> fixed;
+  std::vector<ParameterTie> ties;  // applied after the free values
   std::map<std::string, double> weights = defaultObjectiveWeights();
   int budget = 40;  // simulations (a candidate costs one per condition)
 };
@@ -116,7 +117,7 @@ double objectiveOf(const CalibrationProblem& p, const std::vector<std::vector<do
 
 CalibrationResult calibrate(const CalibrationProblem& problem, const CalibrationOptions& options = {});
 
-// The parameter set of a candidate: the start, the fixed values, then the free ones.
+// The parameter set of a candidate: the start, the fixed values, then the free ones, then the ties.
 params::ParameterSet candidateSet(const CalibrationProblem& p, const std::vector<double>& x);
 
 // The cache's key of a parameter set under a condition.

@@ -5,6 +5,7 @@
 #include "libanalysis/common/JsonFields.h"
 #include "libanalysis/params/ParameterNames.h"
 #include "libanalysis/params/ParameterSetJson.h"
+#include "libanalysis/twin/Instrument.h"
 
 namespace powdertwin::calibration {
 
@@ -19,6 +20,12 @@ std::string freeParameterProblem(const FreeParameter& fp) {
     return "bounds must lie within " + std::to_string(info->lower) + " .. " + std::to_string(info->upper) + " (" +
            info->meaning + ")";
   return {};
+}
+
+params::ParameterSet withTies(params::ParameterSet set, const std::vector<ParameterTie>& ties) {
+  std::vector<std::pair<std::string, double>> values;
+  for (const auto& t : ties) values.emplace_back(t.target, params::getParameter(set, t.source));
+  return values.empty() ? set : params::withParameters(std::move(set), values);
 }
 
 CalibrationConfig readCalibrationConfig(const fs::path& file, bool requireFree) {
@@ -45,27 +52,43 @@ CalibrationConfig calibrationConfigFromJson(const json& j, const fs::path& file,
     c.start = params::plainModel();
   }
   c.drum = twin::drumConditions(c.start);
+  if (top.has("instrument")) {
+    const std::string name = top.string("instrument", "");
+    const twin::Instrument* instrument = twin::findInstrument(name);
+    if (!instrument) top.fail("instrument", "unknown instrument '" + name + "' (known: " + twin::instrumentNames() + ")");
+    c.drum = twin::withInstrument(c.drum, *instrument);
+  }
   if (auto d = top.object("drum")) {
     if (auto scene = d->object("scene")) c.drum = twin::drumConditionsFromJson(std::move(*scene), c.drum);
     c.drum.spinUp = d->number("spin_up_s", c.drum.spinUp);
     c.drum.record = d->number("record_s", c.drum.record);
     if (!(c.drum.spinUp >= 0.0)) d->fail("spin_up_s", "expected seconds >= 0");
     if (!(c.drum.record > 0.0)) d->fail("record_s", "expected seconds > 0");
-    const json* videos = d->raw("videos");
-    if (!videos || !videos->is_array() || videos->empty())
-      d->fail("videos", "expected a list of {\"file\": \"exp_44rpm.mp4\", \"rpm\": 44}");
-    for (std::size_t k = 0; k < videos->size(); ++k) {
-      JsonFields v((*videos)[k], file.string(), d->keyPath("videos") + "[" + std::to_string(k) + "]");
-      DrumVideo dv;
-      const std::string f = v.string("file", "");
-      if (f.empty()) v.fail("file", "every video needs its file");
-      dv.file = resolve(f);
-      if (!exists(dv.file)) v.fail("file", "no such file: " + dv.file.string());
-      dv.rpm = v.number("rpm", NAN);
-      if (!(std::isfinite(dv.rpm) && dv.rpm > 0.0)) v.fail("rpm", "every video needs the drum speed in rpm (> 0)");
-      v.finish();
-      c.videos.push_back(dv);
-    }
+    c.reuseBedSeconds = d->number("reuse_bed_s", 0.0);
+    if (!(c.reuseBedSeconds >= 0.0)) d->fail("reuse_bed_s", "expected seconds >= 0 (0: every candidate from a settled bed)");
+    // Videos and photographs are listed alike; held-out ones the same way.
+    const auto list = [&](const char* key, std::vector<DrumVideo>& into) {
+      const json* videos = d->raw(key);
+      if (!videos) return;
+      if (!videos->is_array()) d->fail(key, "expected a list of {\"file\": \"exp_44rpm.mp4\", \"rpm\": 44}");
+      for (std::size_t k = 0; k < videos->size(); ++k) {
+        JsonFields v((*videos)[k], file.string(), d->keyPath(key) + "[" + std::to_string(k) + "]");
+        DrumVideo dv;
+        const std::string f = v.string("file", "");
+        if (f.empty()) v.fail("file", "every measurement needs its file");
+        dv.file = resolve(f);
+        if (!exists(dv.file)) v.fail("file", "no such file: " + dv.file.string());
+        dv.rpm = v.number("rpm", NAN);
+        if (!(std::isfinite(dv.rpm) && dv.rpm > 0.0)) v.fail("rpm", "every measurement needs the drum speed in rpm (> 0)");
+        v.finish();
+        into.push_back(dv);
+      }
+    };
+    list("videos", c.videos);
+    list("photographs", c.videos);
+    list("held_out", c.heldOut);
+    if (c.videos.empty())
+      d->fail("videos", "expected a list of {\"file\": \"exp_44rpm.mp4\", \"rpm\": 44} (or \"photographs\")");
     d->finish();
   }
   c.shearCell = twin::shearCellSetup(c.start);
@@ -107,6 +130,24 @@ CalibrationConfig calibrationConfigFromJson(const json& j, const fs::path& file,
                                             std::to_string(info->lower) + " .. " + std::to_string(info->upper) + " (" +
                                             info->meaning + ")");
       c.fixed.emplace_back(it.key(), v);
+    }
+  }
+  if (const json* tie = top.raw("tie")) {
+    if (!tie->is_object()) top.fail("tie", "expected {\"wall_friction\": \"static_friction\", ...}");
+    for (auto it = tie->begin(); it != tie->end(); ++it) {
+      const std::string key = "tie." + it.key();
+      const auto problem = [&](const std::string& what) { throw InputError(file.string(), "'" + key + "': " + what); };
+      if (!params::findParameter(it.key())) problem("unknown parameter (known: " + params::parameterNameList() + ")");
+      if (!it->is_string() || !params::findParameter(it->get<std::string>()))
+        problem("expected the name of the parameter it takes its value from (known: " + params::parameterNameList() + ")");
+      const std::string source = it->get<std::string>();
+      if (source == it.key()) problem("a parameter cannot be tied to itself");
+      if (tie->contains(source)) problem("'" + source + "' is itself tied: tie to the parameter it follows");
+      for (const auto& f : c.free)
+        if (f.name == it.key()) problem("a free parameter cannot be tied (leave it out of \"free\")");
+      for (const auto& f : c.fixed)
+        if (f.first == it.key()) problem("a fixed parameter cannot be tied (leave it out of \"fixed\")");
+      c.ties.push_back({it.key(), source});
     }
   }
   if (auto w = top.object("weights")) {

@@ -11,6 +11,15 @@
 //    "budget": 40, "seed": 1, "parallel": 2}
 // `start` is optional (the plain model); `drum` and `shear` each optional, at least one given;
 // `free` names are those of the parameter set (docs/parameters.md), with [low, high] bounds.
+// Further keys:
+//   "instrument": "granudrum"        the drum's preset (twin/Instrument.h) under "drum"."scene"
+//   "drum": {"photographs": [...]}   time-averaged photographs, listed as videos are
+//           {"held_out": [...]}      measurements simulated with the calibrated set only, to see
+//                                    how it predicts what it was not fitted to
+//           {"reuse_bed_s": 0.4}     candidates start from the steady bed the first simulation
+//                                    at their speed left, turning this long before recording
+//   "tie": {"wall_friction": "static_friction"}  a parameter that takes another's value in every
+//                                    candidate (particle-wall values tied to particle-particle)
 #include <cstdint>
 #include <filesystem>
 #include <map>
@@ -31,8 +40,9 @@ namespace powdertwin::calibration {
 
 // The objective's parts and their default weights: drum centroid, dynamic angle and bed
 // mismatch; shear points (tau_pre, peaks) and whole shear curves (1 − R²).
+// "image": the published image difference of a photograph (drum conditions of single images).
 inline std::map<std::string, double> defaultObjectiveWeights() {
-  return {{"centroid", 1.0}, {"angle", 1.0}, {"mismatch", 1.0}, {"shear", 1.0}, {"shear_curve", 1.0}};
+  return {{"centroid", 1.0}, {"angle", 1.0}, {"mismatch", 1.0}, {"image", 1.0}, {"shear", 1.0}, {"shear_curve", 1.0}};
 }
 
 struct FreeParameter {
@@ -45,16 +55,27 @@ struct DrumVideo {
   double rpm = 0.0;
 };
 
+// A parameter that takes another's value: `target` = `source` in every candidate.
+struct ParameterTie {
+  std::string target, source;
+};
+
+// The set with the ties applied (each target set to its source's value).
+params::ParameterSet withTies(params::ParameterSet set, const std::vector<ParameterTie>& ties);
+
 struct CalibrationConfig {
   std::filesystem::path file;
   params::ParameterSet start;
   std::optional<std::filesystem::path> startFile;
-  std::vector<DrumVideo> videos;
+  std::vector<DrumVideo> videos;             // videos and photographs calibrated on
+  std::vector<DrumVideo> heldOut;            // simulated with the calibrated set only
   twin::DrumConditions drum;                 // spin-up, record and scene of every drum condition
+  double reuseBedSeconds = 0.0;              // > 0: candidates start from a steady bed, turning this long
   std::vector<std::filesystem::path> exports;
   twin::ShearCellSetup shearCell;           // the cell and protocol of every shear condition ("shear"."cell")
   std::vector<FreeParameter> free;
   std::vector<std::pair<std::string, double>> fixed;
+  std::vector<ParameterTie> ties;
   std::map<std::string, double> weights = defaultObjectiveWeights();
   int budget = 40;                           // simulations of candidates (each candidate runs every condition)
   std::uint64_t seed = 1;

@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "libanalysis/calibration/CalibrationRun.h"
 
+#include "libanalysis/calibration/CalibrationReport.h"
+
+#include <cmath>
 #include <ctime>
 #include <sstream>
 #include <stdexcept>
@@ -77,6 +80,37 @@ CalibrationRun runCalibrationConfig(const fs::path& configFile, const Calibratio
                   "calibrate " + configFile.filename().string() + ": noise-normalised drum centroid, angle and bed mismatch");
   run.json = toJson(r, run.problem);
   run.json["parameters"] = params::toJson(r.parameters);
+  // Per condition, the image difference of the simulated candidate nearest the estimate.
+  for (std::size_t c = 0; c < run.problem.conditions.size() && c < run.json["conditions"].size(); ++c) {
+    const auto& obs = run.problem.conditions[c]->observations();
+    for (std::size_t o = 0; o < obs.size(); ++o)
+      if (obs[o].name == "image_difference_mm2" && r.bestTrial >= 0 && r.bestTrial < static_cast<int>(r.trials.size())) {
+        const auto& v = r.trials[static_cast<std::size_t>(r.bestTrial)].values;
+        if (c < v.size() && o < v[c].size() && std::isfinite(v[c][o])) run.json["conditions"][c]["image_difference_mm2"] = v[c][o];
+      }
+  }
+  if (!config.heldOut.empty() && !r.cancelled) {
+    // Every drum speed with the calibrated set: the fitted ones (their steady beds kept) and the
+    // held-out ones.
+    std::vector<std::shared_ptr<const DrumCondition>> drums;
+    std::vector<bool> fitted;
+    for (const auto& c : run.problem.conditions)
+      if (auto d = std::dynamic_pointer_cast<const DrumCondition>(c)) drums.push_back(d), fitted.push_back(true);
+    for (const auto& v : config.heldOut) {
+      try {
+        drums.push_back(std::make_shared<DrumCondition>(v.file, v.rpm, config.drum, config.backend, config.reuseBedSeconds));
+      } catch (const std::invalid_argument& e) {
+        throw InputError(configFile.string(), e.what());
+      }
+      fitted.push_back(false);
+    }
+    if (o.log) o.log("simulating " + std::to_string(drums.size()) + " speeds with the calibrated set...");
+    run.speeds = checkConditions(drums, fitted, r.parameters, config.parallel, o.cancel);
+    nlohmann::json speeds = nlohmann::json::array();
+    for (const auto& s : run.speeds) speeds.push_back(toJson(s));
+    run.json["speeds"] = speeds;
+    run.json["report"] = writeCalibrationReport(run.out, "Calibration: " + configFile.filename().string(), r, run.speeds).string();
+  }
   run.json["config"] = configFile.string();
   run.json["out"] = run.out.string();
   params::writeParameterSet(run.out / "calibrated.json", r.parameters);

@@ -4,7 +4,8 @@
 // command line, the desktop application): the config read, its measurements analysed, the
 // calibration run with its history in DIR/history.jsonl (so a run stopped and started again
 // continues), and the result written atomically: DIR/calibrated.json (the calibrated set with its
-// provenance), DIR/calibration.json (the result's JSON, as `--json` prints it) and DIR/trials.csv.
+// provenance), DIR/calibration.json (the result's JSON, as `--json` prints it) and DIR/trials.csv;
+// with held-out measurements also DIR/report.html (every speed simulated with the calibrated set).
 // Also the provenance stamp a calibrated or diagnosed set gets from its config.
 #include <atomic>
 #include <filesystem>
@@ -15,6 +16,7 @@
 
 #include "libanalysis/calibration/Calibration.h"
 #include "libanalysis/calibration/CalibrationConfig.h"
+#include "libanalysis/calibration/Validation.h"
 
 namespace powdertwin::calibration {
 
@@ -31,6 +33,9 @@ struct CalibrationRunOptions {
 struct CalibrationRun {
   CalibrationProblem problem;
   CalibrationResult result;
+  // With held-out measurements in the config: every drum speed (fitted and held out) simulated
+  // with the calibrated set, and DIR/report.html with their overlays.
+  std::vector<ConditionCheck> speeds;
   nlohmann::json json;                // what calibration.json holds
   std::filesystem::path out;
 };

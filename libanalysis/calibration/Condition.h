@@ -15,6 +15,7 @@
 
 #include "libanalysis/calibration/DrumFeatures.h"
 #include "libanalysis/drum/DrumAnalysis.h"
+#include "libanalysis/drum/ImageDifference.h"
 #include "libanalysis/export/Backend.h"
 #include "libanalysis/params/ParameterSet.h"
 #include "libanalysis/shear/ShearSeries.h"
@@ -39,6 +40,7 @@ struct Simulated {
   double wallSeconds = 0.0;
   nlohmann::json detail;       // what a report shows (the twin's analysis, points)
   std::optional<drum::DrumAnalysis> drum;  // kept for overlays
+  cv::Mat residence;           // a drum twin's residence picture at the measurement's geometry
 };
 
 class Condition {
@@ -55,12 +57,22 @@ class Condition {
   virtual Simulated simulate(const params::ParameterSet& set, int threads, const std::atomic<bool>* cancel) const = 0;
 };
 
-// A drum video at a speed. The twin's camera takes the video's geometry (matchedCamera).
+// A drum video (or a time-averaged photograph) at a speed. The twin's camera takes the
+// measurement's geometry (matchedCamera). Observations: the centroid per axis, the dynamic angle,
+// the bed mismatch, and for a photograph the published image difference (group "image", mm^2
+// inside the instrument's mask, ImageDifference.h), which every simulation's detail carries too
+// ("image_difference_mm2").
+//
+// reuseBedSeconds > 0 (embedded engine): the first simulation runs the whole protocol (settling,
+// spin-up, recording) and keeps its bed as it stood at the end; every later simulation of a set
+// with the same particles starts from that steady bed under its own contact parameters and turns
+// reuseBedSeconds before it records, instead of settling and spinning up afresh. A simulation
+// that needs the bed while the first is making it waits for it.
 class DrumCondition : public Condition {
  public:
   // `backend`: where simulate() runs the twin (the embedded engine by default).
   DrumCondition(std::filesystem::path video, double rpm, twin::DrumConditions conditions,
-                exchange::Backend backend = {});
+                exchange::Backend backend = {}, double reuseBedSeconds = 0.0);
   std::string label() const override;
   std::string kind() const override { return "drum"; }
   double speed() const override { return conditions_.rpm; }
@@ -72,16 +84,29 @@ class DrumCondition : public Condition {
   const DrumFeatures& features() const { return features_; }
   const twin::DrumConditions& conditions() const { return conditions_; }
   const std::filesystem::path& video() const { return video_; }
+  bool photograph() const { return measured_.frames == 1; }
+  // The image difference of a residence picture made by this condition's camera.
+  drum::ImageDifference imageDifference(const cv::Mat& residence) const;
+  const drum::ImageDifferenceSettings& comparison() const { return comparison_; }
 
  private:
+  struct SteadyBed;
   std::filesystem::path video_;
   twin::DrumConditions conditions_;
   drum::DrumAnalysis measured_;
   DrumFeatures features_;
   drum::DrumCamera camera_;
+  drum::ImageDifferenceSettings comparison_;
+  cv::Mat measuredBright_;  // the measurement with powder bright (powderBrightPicture)
   std::vector<Observation> observations_;
   exchange::Backend backend_;
+  double reuseBedSeconds_ = 0.0;
+  std::shared_ptr<SteadyBed> bed_;
 };
+
+// The image difference's scale: a band of 1 mm along the mask's diameter counts as one noise
+// unit (the photographs blur the surface over 2-3 mm).
+double imageDifferenceScaleMm2(const DrumCondition& condition);
 
 // A ring shear test (the first locus of an export): its consolidation tau_pre and the peak of
 // every shear to failure (group "shear"), and the whole curve (group "shear_curve": 1 − R² of

@@ -1,14 +1,61 @@
 // SPDX-License-Identifier: Apache-2.0
+#include <stdlib.h>
+
 #include <cmath>
+#include <condition_variable>
+#include <mutex>
 
 #include "libanalysis/calibration/Condition.h"
 #include "libanalysis/drum/DrumComparison.h"
+#include "libanalysis/params/ParameterNames.h"
+#include "libanalysis/params/ParameterSetJson.h"
 
 namespace powdertwin::calibration {
 
+// The steady bed the first simulation left (a checkpoint in a folder of its own, removed with
+// the condition), and what it fits: the particles and the conditions.
+struct DrumCondition::SteadyBed {
+  enum class State { None, Making, Ready };
+  std::mutex mutex;
+  std::condition_variable changed;
+  State state = State::None;
+  std::string key;
+  std::filesystem::path folder;
+  ~SteadyBed() {
+    std::error_code ec;
+    if (!folder.empty()) std::filesystem::remove_all(folder, ec);
+  }
+  std::filesystem::path file() {
+    if (folder.empty()) {
+      std::string pattern = (std::filesystem::temp_directory_path() / "powdertwin-steady-bed-XXXXXX").string();
+      if (!mkdtemp(pattern.data())) throw std::runtime_error("cannot make a folder for the steady bed");
+      folder = pattern;
+    }
+    return folder / "bed.checkpoint";
+  }
+};
+
+namespace {
+
+// A steady bed serves a set with the same particles (sizes, density, stiffness) at the same
+// conditions; the contact parameters may differ.
+std::string bedKey(const params::ParameterSet& set, const twin::DrumConditions& c) {
+  return params::toJson(set)["particles"].dump() + twin::toJson(c).dump();
+}
+
+}  // namespace
+
+double imageDifferenceScaleMm2(const DrumCondition& condition) {
+  return 2.0 * std::sqrt(condition.comparison().radiusSquaredFraction) * condition.conditions().radius * 1e3 * 1.0;
+}
+
 DrumCondition::DrumCondition(std::filesystem::path video, double rpm, twin::DrumConditions conditions,
-                             exchange::Backend backend)
-    : video_(std::move(video)), conditions_(conditions), backend_(std::move(backend)) {
+                             exchange::Backend backend, double reuseBedSeconds)
+    : video_(std::move(video)),
+      conditions_(conditions),
+      backend_(std::move(backend)),
+      reuseBedSeconds_(reuseBedSeconds),
+      bed_(std::make_shared<SteadyBed>()) {
   conditions_.rpm = rpm;
   drum::DrumAnalysisOptions options;
   options.rpm = rpm;
@@ -16,15 +63,24 @@ DrumCondition::DrumCondition(std::filesystem::path video, double rpm, twin::Drum
   measured_ = drum::analyzeDrum(video_.string(), options);
   features_ = drumFeatures(measured_);
   camera_ = twin::matchedCamera(measured_, conditions_.radius);
+  const twin::Instrument* instrument = twin::findInstrument(conditions_.instrument);
+  comparison_ = (instrument ? *instrument : twin::defaultInstrument()).comparison;
+  measuredBright_ = drum::powderBrightPicture(measured_);
   if (measured_.fps > 0) conditions_.fps = measured_.fps;
   observations_ = {{"centroid_x_r", "centroid", features_.centroidX.value, features_.centroidX.noise, false},
                    {"centroid_y_r", "centroid", features_.centroidY.value, features_.centroidY.noise, false},
                    {"angle_deg", "angle", features_.angleDeg.value, features_.angleDeg.noise, false},
                    {"mismatch", "mismatch", 0.0, kMismatchScale, true}};
+  // A photograph is compared as its publishers compare it, besides.
+  if (photograph())
+    observations_.push_back({"image_difference_mm2", "image", 0.0, imageDifferenceScaleMm2(*this), true});
 }
 
 nlohmann::json DrumCondition::simulationSetup() const {
-  return {{"video", video_.string()}, {"conditions", twin::toJson(conditions_)}, {"backend", exchange::backendName(backend_.kind)}};
+  nlohmann::json j = {{"video", video_.string()}, {"conditions", twin::toJson(conditions_)},
+                      {"backend", exchange::backendName(backend_.kind)}};
+  if (reuseBedSeconds_ > 0) j["reuse_bed_s"] = reuseBedSeconds_;
+  return j;
 }
 
 std::string DrumCondition::label() const {
@@ -33,21 +89,76 @@ std::string DrumCondition::label() const {
   return video_.filename().string() + " (" + rpm + " rpm)";
 }
 
+drum::ImageDifference DrumCondition::imageDifference(const cv::Mat& residence) const {
+  return drum::imageDifference(measuredBright_, residence, measured_.drum, conditions_.radius, comparison_);
+}
+
 Simulated DrumCondition::simulate(const params::ParameterSet& set, int threads, const std::atomic<bool>* cancel) const {
   twin::DrumConditions c = conditions_;
   c.threads = threads;
+  // A free particle count rides in the set's drum section.
+  if (const double n = params::getParameter(set, params::kParticleCount); n > 0) c.particles = std::llround(n);
   twin::DrumTwinHooks hooks;
   hooks.cancel = cancel;
+
+  // The steady bed: take it, wait for it, or make it.
+  bool making = false;
+  if (reuseBedSeconds_ > 0 && exchange::isEmbeddedLocal(backend_)) {
+    const std::string key = bedKey(set, c);
+    std::unique_lock lock(bed_->mutex);
+    bed_->changed.wait(lock, [&] { return bed_->state != SteadyBed::State::Making; });
+    const std::filesystem::path file = bed_->file();
+    if (bed_->state == SteadyBed::State::Ready && bed_->key == key) {
+      const auto spin = std::llround(c.spinUp / c.timeStep);
+      const auto from = std::max<std::int64_t>(0, spin - std::llround(reuseBedSeconds_ / c.timeStep));
+      hooks.resume = [file, from](dem::DrumScene& scene) {
+        scene.sim.loadCheckpoint(file);
+        return twin::DrumRunPoint{"spin-up", from};
+      };
+    } else if (bed_->state == SteadyBed::State::None) {
+      bed_->state = SteadyBed::State::Making;
+      bed_->key = key;
+      making = true;
+      hooks.finished = [file](const dem::DrumScene& scene) { scene.sim.saveCheckpoint(file, "steady bed"); };
+    }
+  }
+  // Whatever happens to the run, a bed being made is made or given up, and the waiting told.
+  struct Release {
+    SteadyBed* bed;
+    bool making;
+    bool done = false;
+    ~Release() {
+      if (!making) return;
+      {
+        const std::lock_guard lock(bed->mutex);
+        bed->state = done ? SteadyBed::State::Ready : SteadyBed::State::None;
+      }
+      bed->changed.notify_all();
+    }
+  } release{bed_.get(), making};
+
   const twin::DrumTwinResult r = exchange::runDrumOn(backend_, set, c, camera_, hooks);
   Simulated s;
   s.wallSeconds = r.wallSeconds;
   if (r.cancelled) return s;
+  release.done = true;
   const DrumFeatures f = drumFeatures(r.analysis);
   const drum::DrumComparison cmp = drum::compareDrums(measured_, r.analysis);
+  const drum::ImageDifference image = imageDifference(r.residence);
   s.values = {f.centroidX.value, f.centroidY.value, f.angleDeg.value, cmp.mismatchFraction};
   s.noise = {f.centroidX.noise, f.centroidY.noise, f.angleDeg.noise, 0.0};
-  s.detail = {{"features", toJson(f)}, {"comparison", drum::toJson(cmp)}};
+  if (photograph()) {
+    s.values.push_back(image.areaMm2);
+    s.noise.push_back(0.0);
+  }
+  s.detail = {{"features", toJson(f)},
+              {"comparison", drum::toJson(cmp)},
+              {"image_difference_mm2", image.areaMm2},
+              {"drift", drum::toJson(r.drift)},
+              {"particles", r.particles},
+              {"steady_bed", hooks.resume ? "reused" : making ? "made" : "none"}};
   s.drum = r.analysis;
+  s.residence = r.residence;
   return s;
 }
 

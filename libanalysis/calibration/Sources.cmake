@@ -6,4 +6,6 @@ list(APPEND POWDERTWIN_ANALYSIS_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/QuadraticModel.cpp
   ${CMAKE_CURRENT_LIST_DIR}/ShearCondition.cpp
   ${CMAKE_CURRENT_LIST_DIR}/Calibration.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/CalibrationRun.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/CalibrationRun.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/Validation.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/CalibrationReport.cpp)

@@ -221,6 +221,14 @@ DiagnosisResult diagnose(const CalibrationProblem& base, const DiagnosisOptions&
     e.deviationXAfter = a.deviationPercent.x, e.deviationYAfter = a.deviationPercent.y;
     e.angleBefore = b.angleDifferenceDeg, e.angleAfter = a.angleDifferenceDeg;
     e.mismatchBefore = b.mismatchFraction, e.mismatchAfter = a.mismatchFraction;
+    // The image difference each simulation's detail carries.
+    const auto image = [&](const params::ParameterSet& set) {
+      calibration::Simulated sim;
+      return cache.find(calibration::simulationKey(set, *dc), sim) && sim.detail.contains("image_difference_mm2")
+                 ? sim.detail["image_difference_mm2"].get<double>()
+                 : NAN;
+    };
+    e.imageBefore = image(start), e.imageAfter = image(final);
     r.perCondition.push_back(e);
     before.push_back(e.dxBefore), before.push_back(e.dyBefore);
     after.push_back(e.dxAfter), after.push_back(e.dyAfter);
@@ -263,7 +271,9 @@ json toJson(const DiagnosisResult& r) {
                    {"centroid_deviation_percent", {{"before", {e.deviationXBefore, e.deviationYBefore}},
                                                    {"after", {e.deviationXAfter, e.deviationYAfter}}}},
                    {"angle_difference_deg", {{"before", e.angleBefore}, {"after", e.angleAfter}}},
-                   {"mismatch_fraction", {{"before", e.mismatchBefore}, {"after", e.mismatchAfter}}}});
+                   {"mismatch_fraction", {{"before", e.mismatchBefore}, {"after", e.mismatchAfter}}},
+                   {"image_difference_mm2", {{"before", std::isfinite(e.imageBefore) ? json(e.imageBefore) : json(nullptr)},
+                                             {"after", std::isfinite(e.imageAfter) ? json(e.imageAfter) : json(nullptr)}}}});
   j["per_condition"] = per;
   json res = json::array();
   for (const auto& f : r.residual)

@@ -57,6 +57,7 @@ struct ConditionError {
   double deviationXBefore = 0, deviationYBefore = 0, deviationXAfter = 0, deviationYAfter = 0;  // Tables 5-7 style, %
   double angleBefore = 0, angleAfter = 0;                                  // sim - exp, deg
   double mismatchBefore = 0, mismatchAfter = 0;                            // fraction of the disc
+  double imageBefore = NAN, imageAfter = NAN;                              // image difference, mm^2
 };
 
 struct DiagnosisOptions {

@@ -2,6 +2,7 @@
 #include "libanalysis/params/ParameterNames.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "libdem/core/Errors.h"
 
@@ -64,6 +65,7 @@ const std::vector<ParameterInfo>& parameterCatalogue() {
       {"youngs_modulus", "particle Young's modulus", "Pa", 1e3, 1e12},
       {"poisson_ratio", "particle Poisson ratio", "", 0.0, 0.49},
       {"density", "particle density", "kg/m^3", 1.0, 1e5},
+      {"particles", "drum: the exact number of particles (scenes.drum.particles; 0: from the fill)", "", 0.0, 5e7},
   };
   return catalogue;
 }
@@ -81,6 +83,11 @@ std::string parameterNameList() {
 }
 
 double getParameter(const ParameterSet& set, std::string_view name) {
+  // The drum's particle count is a scene setting, kept in the set's drum section.
+  if (name == kParticleCount) {
+    const auto& d = set.scenes.contains("drum") ? set.scenes["drum"] : nlohmann::json();
+    return d.is_object() && d.contains("particles") && d["particles"].is_number() ? d["particles"].get<double>() : 0.0;
+  }
   double* v = slot(const_cast<ParameterSet&>(set), name);
   if (!v) throw dem::ParameterError("unknown parameter '" + std::string(name) + "' (known: " + parameterNameList() + ")");
   return *v;
@@ -102,6 +109,10 @@ ParameterSet withParameters(ParameterSet s, const std::vector<std::pair<std::str
   for (const Friction& f : pairs)
     ratio.push_back(f.pair->staticFriction > 0.0 ? f.pair->dynamicFriction / f.pair->staticFriction : 1.0);
   for (const auto& [name, value] : values) {
+    if (name == kParticleCount) {
+      s.scenes["drum"]["particles"] = static_cast<std::int64_t>(std::llround(std::max(0.0, value)));
+      continue;
+    }
     double* v = slot(s, name);
     if (!v) throw dem::ParameterError("unknown parameter '" + name + "' (known: " + parameterNameList() + ")");
     *v = value;

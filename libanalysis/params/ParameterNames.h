@@ -29,6 +29,10 @@ const ParameterInfo* findParameter(std::string_view name);
 // "static_friction, dynamic_friction, ..." for messages.
 std::string parameterNameList();
 
+// The drum's particle count ("particles"): a scene setting rather than a material value, kept in
+// the set's drum section (scenes.drum.particles), so that a calibration can leave it free.
+inline constexpr std::string_view kParticleCount = "particles";
+
 double getParameter(const ParameterSet& set, std::string_view name);
 // Sets the values together (so a static and a dynamic coefficient given at once are both
 // taken as given). Throws dem::ParameterError for an unknown name.
