@@ -13,6 +13,7 @@ struct Effect {
   std::string parameter;  // "drag_alpha" (a name of params/ParameterNames.h)
   double lower = 0.0, upper = 0.0;
   std::string signature;  // how it changes the drum across speeds and the shear locus
+                          // (calibration/ParameterSignatures, the one table of signatures)
 };
 
 // air_drag, rolling_resistance, wall_friction, cohesion.

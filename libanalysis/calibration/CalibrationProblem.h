@@ -1,0 +1,32 @@
+// SPDX-License-Identifier: Apache-2.0
+#pragma once
+// What a calibration is asked: the start set, the measured conditions, the free parameters with
+// their bounds, the values fixed before it starts, the objective's weights and the budget.
+#include <map>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "libanalysis/calibration/CalibrationConfig.h"
+#include "libanalysis/calibration/Condition.h"
+
+namespace powdertwin::calibration {
+
+struct CalibrationProblem {
+  params::ParameterSet start;
+  std::vector<std::shared_ptr<const Condition>> conditions;
+  std::vector<FreeParameter> free;
+  std::vector<std::pair<std::string, double>> fixed;
+  std::map<std::string, double> weights = defaultObjectiveWeights();
+  int budget = 40;  // simulations (a candidate costs one per condition)
+};
+
+// The parameter set of a candidate: the start, the fixed values, then the free ones.
+params::ParameterSet candidateSet(const CalibrationProblem& p, const std::vector<double>& x);
+
+// The conditions of a config: its drum videos (analysed now) and shear exports.
+std::vector<std::shared_ptr<const Condition>> conditionsOf(const CalibrationConfig& config);
+CalibrationProblem problemOf(const CalibrationConfig& config);
+
+}  // namespace powdertwin::calibration
