@@ -204,11 +204,17 @@ TEST(CrashSafety, CtrlCKeepsTheStateSaysWhereAndTheSameCommandContinues) {
   const fs::path dir = scratch("sigint");
   const fs::path ck = dir / "run.ck";
   const std::string args = kDrum + " --checkpoint " + ck.string() + " --json";
-  const Child full = start(kDrum + " --checkpoint " + (dir / "full.ck").string() + " --json", dir, 100);
-  ASSERT_EQ(waitFor(full, 600), 0);
+  int fullCode = -1;
+  const double typical = timed([&] {
+    const Child full = start(kDrum + " --checkpoint " + (dir / "full.ck").string() + " --json", dir, 100);
+    fullCode = waitFor(full, 600);
+  });
+  ASSERT_EQ(fullCode, 0);
 
+  // Interrupted a third of the way through a run: on a loaded machine a fixed delay can fall
+  // before the program has even loaded its libraries and taken over SIGINT.
   const Child r = start(args, dir, 0);
-  std::this_thread::sleep_for(std::chrono::milliseconds(600));
+  std::this_thread::sleep_for(std::chrono::duration<double>(std::max(0.6, typical / 3.0)));
   const int code = signalAndWait(r, SIGINT);
   ASSERT_EQ(code, 130) << readFile(r.err);
   const std::string said = readFile(r.err);
