@@ -10,15 +10,12 @@ void ParticleSet::add(std::int64_t pid, int mat, double r, double density, const
   const double m = density * 4.0 / 3.0 * std::numbers::pi * r * r * r;
   id.push_back(pid);
   material.push_back(static_cast<std::uint16_t>(mat));
-  radius.push_back(r);
-  mass.push_back(m);
+  positionRadius.push_back(makeQuad(x, r));
+  velocityMass.push_back(makeQuad(v, m));
+  spinInverseInertia.push_back(makeQuad(w, 1.0 / (0.4 * m * r * r)));
+  forceQuad.emplace_back();
+  torqueQuad.emplace_back();
   invMass.push_back(1.0 / m);
-  invInertia.push_back(1.0 / (0.4 * m * r * r));
-  position.push_back(x);
-  velocity.push_back(v);
-  angularVelocity.push_back(w);
-  force.push_back(Vec3::Zero());
-  torque.push_back(Vec3::Zero());
 }
 
 void ParticleSet::permute(const std::vector<std::uint32_t>& newToOld) {
@@ -31,23 +28,20 @@ void ParticleSet::permute(const std::vector<std::uint32_t>& newToOld) {
     permuteArray(material, newToOld, s);
   }
   std::vector<double> sd;
-  permuteArray(radius, newToOld, sd);
-  permuteArray(mass, newToOld, sd);
   permuteArray(invMass, newToOld, sd);
-  permuteArray(invInertia, newToOld, sd);
-  std::vector<Vec3> sv;
-  permuteArray(position, newToOld, sv);
-  permuteArray(velocity, newToOld, sv);
-  permuteArray(angularVelocity, newToOld, sv);
-  permuteArray(force, newToOld, sv);
-  permuteArray(torque, newToOld, sv);
+  std::vector<Quad> sq;
+  permuteArray(positionRadius, newToOld, sq);
+  permuteArray(velocityMass, newToOld, sq);
+  permuteArray(spinInverseInertia, newToOld, sq);
+  permuteArray(forceQuad, newToOld, sq);
+  permuteArray(torqueQuad, newToOld, sq);
 }
 
 std::size_t ParticleSet::memoryBytes() const {
   return id.capacity() * sizeof(std::int64_t) + material.capacity() * sizeof(std::uint16_t) +
-         (radius.capacity() + mass.capacity() + invMass.capacity() + invInertia.capacity()) * sizeof(double) +
-         (position.capacity() + velocity.capacity() + angularVelocity.capacity() + force.capacity() +
-          torque.capacity()) * sizeof(Vec3);
+         invMass.capacity() * sizeof(double) +
+         (positionRadius.capacity() + velocityMass.capacity() + spinInverseInertia.capacity() + forceQuad.capacity() +
+          torqueQuad.capacity()) * sizeof(Quad);
 }
 
 }  // namespace powdertwin::dem

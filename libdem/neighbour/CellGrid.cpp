@@ -6,13 +6,13 @@
 
 namespace powdertwin::dem {
 
-CellGrid makeCellGrid(const std::vector<Vec3>& x, double minCell, std::vector<std::uint32_t>& newToOld) {
+CellGrid makeCellGrid(const std::vector<Quad>& x, double minCell, std::vector<std::uint32_t>& newToOld) {
   CellGrid g;
   const std::size_t n = x.size();
   Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
   for (const auto& p : x) {
-    lo = lo.cwiseMin(p);
-    hi = hi.cwiseMax(p);
+    lo = lo.cwiseMin(p.xyz());
+    hi = hi.cwiseMax(p.xyz());
   }
   if (n == 0) lo = hi = Vec3::Zero();
   const Vec3 ext = hi - lo;
@@ -35,7 +35,7 @@ CellGrid makeCellGrid(const std::vector<Vec3>& x, double minCell, std::vector<st
   }
   const std::size_t nc = g.cells();
   std::vector<std::uint32_t> cellOf(n);
-  for (std::size_t i = 0; i < n; ++i) cellOf[i] = static_cast<std::uint32_t>(g.index(g.cellOf(x[i])));
+  for (std::size_t i = 0; i < n; ++i) cellOf[i] = static_cast<std::uint32_t>(g.index(g.cellOf(x[i].xyz())));
   // Counting sort: stable, so the order is a pure function of the positions and the old order.
   g.cellStart.assign(nc + 1, 0);
   for (std::size_t i = 0; i < n; ++i) ++g.cellStart[cellOf[i] + 1];

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "libdem/core/Quad.h"
 #include "libdem/core/Vec3.h"
 
 namespace powdertwin::dem {
@@ -38,9 +39,9 @@ struct CellGrid {
   }
 };
 
-// Builds the grid around the positions (cells at least minCell wide; widened when the cloud is
+// Builds the grid around the positions (the first three entries of each Quad; cells at least minCell wide; widened when the cloud is
 // sparse so the grid never has more than a few cells per particle) and returns in newToOld the
 // stable order sorting the particles by cell.
-CellGrid makeCellGrid(const std::vector<Vec3>& positions, double minCell, std::vector<std::uint32_t>& newToOld);
+CellGrid makeCellGrid(const std::vector<Quad>& positions, double minCell, std::vector<std::uint32_t>& newToOld);
 
 }  // namespace powdertwin::dem

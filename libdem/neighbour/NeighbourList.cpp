@@ -40,22 +40,21 @@ void forEachForwardCandidate(const CellGrid& g, const Vec3& xi, std::uint32_t i,
 
 }  // namespace
 
-NeighbourList buildNeighbourList(const CellGrid& g, const std::vector<Vec3>& x, const std::vector<double>& rad,
-                                 double skin, int threads, const NeighbourList& old,
+NeighbourList buildNeighbourList(const CellGrid& g, const std::vector<Quad>& x, double skin, int threads, const NeighbourList& old,
                                  const std::vector<std::uint32_t>& newToOld, bool withRolling) {
   const auto n = static_cast<std::uint32_t>(x.size());
   NeighbourList list;
   list.start.assign(n + 1, 0);
   const auto near = [&](std::uint32_t i, std::uint32_t j) {
-    const double cut = rad[i] + rad[j] + skin;
-    return (x[i] - x[j]).squaredNorm() < cut * cut;
+    const double cut = x[i].w() + x[j].w() + skin;
+    return (x[i].xyz() - x[j].xyz()).squaredNorm() < cut * cut;
   };
   // Pass 1 counts, pass 2 fills: both parallel over rows and independent of the thread count.
 #pragma omp parallel for num_threads(threads) schedule(static)
   for (std::int64_t ii = 0; ii < static_cast<std::int64_t>(n); ++ii) {
     const auto i = static_cast<std::uint32_t>(ii);
     std::uint32_t count = 0;
-    forEachForwardCandidate(g, x[i], i, [&](std::uint32_t j) { count += near(i, j) ? 1u : 0u; });
+    forEachForwardCandidate(g, x[i].xyz(), i, [&](std::uint32_t j) { count += near(i, j) ? 1u : 0u; });
     list.start[i + 1] = count;
   }
   for (std::uint32_t i = 0; i < n; ++i) list.start[i + 1] += list.start[i];
@@ -72,7 +71,7 @@ NeighbourList buildNeighbourList(const CellGrid& g, const std::vector<Vec3>& x, 
   for (std::int64_t ii = 0; ii < static_cast<std::int64_t>(n); ++ii) {
     const auto i = static_cast<std::uint32_t>(ii);
     std::uint32_t k = list.start[i];
-    forEachForwardCandidate(g, x[i], i, [&](std::uint32_t j) {
+    forEachForwardCandidate(g, x[i].xyz(), i, [&](std::uint32_t j) {
       if (!near(i, j)) return;
       list.neighbour[k] = j;
       if (carry) {

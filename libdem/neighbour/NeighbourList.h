@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "libdem/core/Quad.h"
 #include "libdem/core/Vec3.h"
 #include "libdem/neighbour/CellGrid.h"
 
@@ -24,11 +25,11 @@ struct NeighbourList {
   std::size_t memoryBytes() const;
 };
 
-// Builds the list for particles already sorted by grid (positions/radii in sorted order).
+// Builds the list for particles already sorted by grid (positions and radii, x y z r, in sorted
+// order).
 // old is the previous list in the previous order, newToOld maps the order change (empty on
 // the first build: no history).
-NeighbourList buildNeighbourList(const CellGrid& grid, const std::vector<Vec3>& positions,
-                                 const std::vector<double>& radii, double skin, int threads,
+NeighbourList buildNeighbourList(const CellGrid& grid, const std::vector<Quad>& positionRadius, double skin, int threads,
                                  const NeighbourList& old, const std::vector<std::uint32_t>& newToOld,
                                  bool withRolling);
 

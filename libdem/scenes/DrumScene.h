@@ -8,7 +8,7 @@
 #include <utility>
 #include <vector>
 
-#include "libdem/sim/Simulation.h"
+#include "libdem/sim/Settling.h"
 
 namespace powdertwin::dem {
 

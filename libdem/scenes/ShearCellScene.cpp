@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "libdem/scenes/ShearCellScene.h"
+#include "libdem/sim/Settling.h"
 
 #include <algorithm>
 #include <cmath>
@@ -179,7 +180,7 @@ std::int64_t settleShearCell(ShearCellScene& scene, const RunControl& control) {
 void placeLid(ShearCellScene& scene, double sigma) {
   const ParticleSet& ps = scene.sim.particles();
   double top = scene.params.barHeight;
-  for (std::size_t i = 0; i < ps.size(); ++i) top = std::max(top, ps.position[i].z() + ps.radius[i]);
+  for (std::size_t i = 0; i < ps.size(); ++i) top = std::max(top, ps.position(i).z() + ps.radius(i));
   // Bars' tips a tenth of a bar height above the highest particle.
   const double plate = top + 1.1 * scene.params.barHeight;
   const Wall& lid = scene.sim.wall(scene.lid);

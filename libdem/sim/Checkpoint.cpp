@@ -39,6 +39,15 @@ struct Out {
     put(static_cast<std::uint64_t>(v.size()));
     for (const auto& x : v) put3(x);
   }
+  // The first three entries of each Quad as a 3-vector array, the fourth as a scalar array.
+  void vecs(const std::vector<Quad>& v) {
+    put(static_cast<std::uint64_t>(v.size()));
+    for (const auto& q : v) put3(q.xyz());
+  }
+  void scalars(const std::vector<Quad>& v) {
+    put(static_cast<std::uint64_t>(v.size()));
+    for (const auto& q : v) put(q.w());
+  }
   void put3(const Vec3& x) {
     put(x.x());
     put(x.y());
@@ -94,6 +103,17 @@ struct In {
     v.resize(n);
     for (auto& x : v) x = get3(what);
   }
+  // Into the first three entries of Quads already sized n, or the fourth.
+  void vecs(std::vector<Quad>& v, const char* what, std::uint64_t n) {
+    count(what, n);
+    need(n * 24, what);
+    for (auto& q : v) q.xyz() = get3(what);
+  }
+  void scalars(std::vector<Quad>& v, const char* what, std::uint64_t n) {
+    count(what, n);
+    need(n * 8, what);
+    for (auto& q : v) q.w() = get<double>(what);
+  }
   std::string text(const char* what) {
     const auto n = get<std::uint64_t>(what);
     need(n, what);
@@ -130,15 +150,16 @@ void Simulation::saveCheckpoint(const fs::path& path, const std::string& metadat
   const ParticleSet& P = particles_;
   o.array(P.id);
   o.array(P.material);
-  o.array(P.radius);
-  o.array(P.mass);
+  // One array per quantity, as the format has always held them.
+  o.scalars(P.positionRadius);
+  o.scalars(P.velocityMass);
   o.array(P.invMass);
-  o.array(P.invInertia);
-  o.vecs(P.position);
-  o.vecs(P.velocity);
-  o.vecs(P.angularVelocity);
-  o.vecs(P.force);
-  o.vecs(P.torque);
+  o.scalars(P.spinInverseInertia);
+  o.vecs(P.positionRadius);
+  o.vecs(P.velocityMass);
+  o.vecs(P.spinInverseInertia);
+  o.vecs(P.forceQuad);
+  o.vecs(P.torqueQuad);
   o.put(static_cast<std::uint64_t>(walls_.size()));
   for (std::size_t w = 0; w < walls_.size(); ++w) {
     const Wall& wall = walls_[w];
@@ -195,15 +216,20 @@ void Simulation::loadCheckpoint(const fs::path& path) {
   ParticleSet P;
   in.array(P.id, "particle ids", n);
   in.array(P.material, "materials", n);
-  in.array(P.radius, "radii", n);
-  in.array(P.mass, "masses", n);
+  P.positionRadius.resize(n);
+  P.velocityMass.resize(n);
+  P.spinInverseInertia.resize(n);
+  P.forceQuad.resize(n);
+  P.torqueQuad.resize(n);
+  in.scalars(P.positionRadius, "radii", n);
+  in.scalars(P.velocityMass, "masses", n);
   in.array(P.invMass, "inverse masses", n);
-  in.array(P.invInertia, "inverse inertias", n);
-  in.vecs(P.position, "positions", n);
-  in.vecs(P.velocity, "velocities", n);
-  in.vecs(P.angularVelocity, "angular velocities", n);
-  in.vecs(P.force, "forces", n);
-  in.vecs(P.torque, "torques", n);
+  in.scalars(P.spinInverseInertia, "inverse inertias", n);
+  in.vecs(P.positionRadius, "positions", n);
+  in.vecs(P.velocityMass, "velocities", n);
+  in.vecs(P.spinInverseInertia, "angular velocities", n);
+  in.vecs(P.forceQuad, "forces", n);
+  in.vecs(P.torqueQuad, "torques", n);
   std::vector<std::uint8_t> seen(n, 0);
   for (auto id : P.id) {
     if (id < 0 || static_cast<std::uint64_t>(id) >= n || seen[static_cast<std::size_t>(id)])
@@ -219,13 +245,13 @@ void Simulation::loadCheckpoint(const fs::path& path) {
   }
   for (std::size_t k = 0; k < n; ++k) {
     const std::size_t j = setupIndex[static_cast<std::size_t>(P.id[k])];
-    if (P.material[k] != particles_.material[j] || P.radius[k] != particles_.radius[j])
+    if (P.material[k] != particles_.material[j] || P.radius(k) != particles_.radius(j))
       in.fail("particle " + std::to_string(P.id[k]) +
               ": material or radius differs from this simulation's (a checkpoint of another set-up?)");
     const auto finite = [](const Vec3& v) { return v.allFinite(); };
-    if (!finite(P.position[k]) || !finite(P.velocity[k]) || !finite(P.angularVelocity[k]) || !finite(P.force[k]) ||
-        !finite(P.torque[k]) || !(P.mass[k] > 0.0) || !std::isfinite(P.mass[k]) || !(P.invMass[k] >= 0.0) ||
-        !std::isfinite(P.invMass[k]) || !(P.invInertia[k] >= 0.0) || !std::isfinite(P.invInertia[k]))
+    if (!finite(P.position(k)) || !finite(P.velocity(k)) || !finite(P.angularVelocity(k)) || !finite(P.force(k)) ||
+        !finite(P.torque(k)) || !(P.mass(k) > 0.0) || !std::isfinite(P.mass(k)) || !(P.invMass[k] >= 0.0) ||
+        !std::isfinite(P.invMass[k]) || !(P.invInertia(k) >= 0.0) || !std::isfinite(P.invInertia(k)))
       in.fail("particle " + std::to_string(P.id[k]) + ": a position, velocity, force or mass is not finite");
   }
   const std::uint64_t nw = in.count("walls", walls_.size());

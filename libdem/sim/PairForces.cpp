@@ -2,7 +2,9 @@
 #include "libdem/sim/PairForces.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstring>
 #include <type_traits>
 
 #include "libdem/contact/ContactLaw.h"
@@ -42,6 +44,43 @@ auto flatCoordinates(V& v) -> decltype(v.data()->data()) {
 
 inline RollingModel rollingModel(const LanePair& c) { return static_cast<RollingModel>(static_cast<int>(c.rollingCode)); }
 
+// x where mask is all ones, +0 where it is zero.
+inline double masked(double x, std::uint64_t mask) { return std::bit_cast<double>(std::bit_cast<std::uint64_t>(x) & mask); }
+
+// Four doubles as one value (the GCC and Clang vector extension): one 256-bit register where the
+// target has AVX, two SSE2 registers or four scalars elsewhere. Only loads, stores, shuffles and
+// lane-wise + and - are used, so every target computes the same numbers.
+using D4 = double __attribute__((vector_size(32)));
+
+[[gnu::always_inline]] inline D4 load(const double* p) {
+  D4 r;
+  std::memcpy(&r, p, sizeof r);
+  return r;
+}
+[[gnu::always_inline]] inline void store(double* p, const D4& r) { std::memcpy(p, &r, sizeof r); }
+
+// Rows to columns: a, b, c, d hold four Quads; afterwards a holds their first entries, b their
+// second, c their third, d their fourth.
+[[gnu::always_inline]] inline void transpose(D4& a, D4& b, D4& c, D4& d) {
+  const D4 ab0 = __builtin_shufflevector(a, b, 0, 4, 2, 6);  // a0 b0 a2 b2
+  const D4 ab1 = __builtin_shufflevector(a, b, 1, 5, 3, 7);  // a1 b1 a3 b3
+  const D4 cd0 = __builtin_shufflevector(c, d, 0, 4, 2, 6);
+  const D4 cd1 = __builtin_shufflevector(c, d, 1, 5, 3, 7);
+  a = __builtin_shufflevector(ab0, cd0, 0, 1, 4, 5);
+  b = __builtin_shufflevector(ab1, cd1, 0, 1, 4, 5);
+  c = __builtin_shufflevector(ab0, cd0, 2, 3, 6, 7);
+  d = __builtin_shufflevector(ab1, cd1, 2, 3, 6, 7);
+}
+
+// The Quads q[idx[0..3]] transposed: out[0] their x, out[1] y, out[2] z, out[3] w.
+[[gnu::always_inline]] inline void gather4(const Quad* q, const std::uint32_t* idx, D4 out[4]) {
+  out[0] = load(q[idx[0]].v);
+  out[1] = load(q[idx[1]].v);
+  out[2] = load(q[idx[2]].v);
+  out[3] = load(q[idx[3]].v);
+  transpose(out[0], out[1], out[2], out[3]);
+}
+
 }  // namespace
 
 void PairScratch::reserve() {
@@ -52,12 +91,10 @@ void PairScratch::reserve() {
 
 template <bool Rolling, bool Cohesion, bool Update>
 void addPairForces(const ParticleSet& P, NeighbourList& list, const PairModel& model, std::uint32_t rowBegin,
-                   std::uint32_t rowEnd, Vec3* F, Vec3* M, PairScratch& scratch) {
-  const double* X = flatCoordinates(P.position);
-  const double* V = flatCoordinates(P.velocity);
-  const double* W = flatCoordinates(P.angularVelocity);
-  const double* rad = P.radius.data();
-  const double* mass = P.mass.data();
+                   std::uint32_t rowEnd, Quad* F, Quad* M, PairScratch& scratch) {
+  const Quad* XR = P.positionRadius.data();
+  const Quad* VM = P.velocityMass.data();
+  const Quad* WI = P.spinInverseInertia.data();
   const std::uint16_t* mat = P.material.data();
   const std::uint32_t* start = list.start.data();
   const std::uint32_t* nb = list.neighbour.data();
@@ -90,12 +127,13 @@ void addPairForces(const ParticleSet& P, NeighbourList& list, const PairModel& m
     int nc = 0;
     while (k < kBlockEnd) {
       while (start[i + 1] <= k) ++i;
-      const double xi = X[3 * i], yi = X[3 * i + 1], zi = X[3 * i + 2], ri = rad[i];
+      const double xi = XR[i].v[0], yi = XR[i].v[1], zi = XR[i].v[2], ri = XR[i].v[3];
       const std::uint32_t kEnd = std::min(start[i + 1], kBlockEnd);
       for (; k < kEnd; ++k) {
         const std::uint32_t j = nb[k];
-        const double dx = xi - X[3 * j], dy = yi - X[3 * j + 1], dz = zi - X[3 * j + 2];
-        const double rs = ri + rad[j];
+        const Quad& xj = XR[j];
+        const double dx = xi - xj.v[0], dy = yi - xj.v[1], dz = zi - xj.v[2];
+        const double rs = ri + xj.v[3];
         const int touch = dx * dx + dy * dy + dz * dz < rs * rs;
         cK[nc] = k;
         cI[nc] = i;
@@ -109,34 +147,67 @@ void addPairForces(const ParticleSet& P, NeighbourList& list, const PairModel& m
       }
     }
 
-    // 2a. gather
+    // 2a. gather: the particles' quantities, four contacts at a time
+    int c4 = 0;
+    for (; c4 + 4 <= nc; c4 += 4) {
+      D4 a[4], b[4];
+      gather4(XR, cI + c4, a);
+      gather4(XR, cJ + c4, b);
+      store(lane(kDx) + c4, a[0] - b[0]);
+      store(lane(kDy) + c4, a[1] - b[1]);
+      store(lane(kDz) + c4, a[2] - b[2]);
+      store(lane(kRi) + c4, a[3]);
+      store(lane(kRj) + c4, b[3]);
+      gather4(VM, cI + c4, a);
+      gather4(VM, cJ + c4, b);
+      store(lane(kVx) + c4, a[0] - b[0]);
+      store(lane(kVy) + c4, a[1] - b[1]);
+      store(lane(kVz) + c4, a[2] - b[2]);
+      store(lane(kMi) + c4, a[3]);
+      store(lane(kMj) + c4, b[3]);
+      gather4(WI, cI + c4, a);
+      gather4(WI, cJ + c4, b);
+      store(lane(kWix) + c4, a[0]);
+      store(lane(kWiy) + c4, a[1]);
+      store(lane(kWiz) + c4, a[2]);
+      store(lane(kWjx) + c4, b[0]);
+      store(lane(kWjy) + c4, b[1]);
+      store(lane(kWjz) + c4, b[2]);
+    }
+    for (int c = c4; c < nc; ++c) {
+      const std::uint32_t a = cI[c], b = cJ[c];
+      lane(kDx)[c] = XR[a].v[0] - XR[b].v[0];
+      lane(kDy)[c] = XR[a].v[1] - XR[b].v[1];
+      lane(kDz)[c] = XR[a].v[2] - XR[b].v[2];
+      lane(kRi)[c] = XR[a].v[3];
+      lane(kRj)[c] = XR[b].v[3];
+      lane(kVx)[c] = VM[a].v[0] - VM[b].v[0];
+      lane(kVy)[c] = VM[a].v[1] - VM[b].v[1];
+      lane(kVz)[c] = VM[a].v[2] - VM[b].v[2];
+      lane(kMi)[c] = VM[a].v[3];
+      lane(kMj)[c] = VM[b].v[3];
+      lane(kWix)[c] = WI[a].v[0];
+      lane(kWiy)[c] = WI[a].v[1];
+      lane(kWiz)[c] = WI[a].v[2];
+      lane(kWjx)[c] = WI[b].v[0];
+      lane(kWjy)[c] = WI[b].v[1];
+      lane(kWjz)[c] = WI[b].v[2];
+    }
+    // ... and each contact's history and coefficients
     for (int c = 0; c < nc; ++c) {
       const std::uint32_t q = cK[c], a = cI[c], b = cJ[c];
-      const bool live = state[q] != 0;
-      lane(kDx)[c] = X[3 * a] - X[3 * b];
-      lane(kDy)[c] = X[3 * a + 1] - X[3 * b + 1];
-      lane(kDz)[c] = X[3 * a + 2] - X[3 * b + 2];
-      lane(kRi)[c] = rad[a];
-      lane(kRj)[c] = rad[b];
-      lane(kMi)[c] = mass[a];
-      lane(kMj)[c] = mass[b];
-      lane(kVx)[c] = V[3 * a] - V[3 * b];
-      lane(kVy)[c] = V[3 * a + 1] - V[3 * b + 1];
-      lane(kVz)[c] = V[3 * a + 2] - V[3 * b + 2];
-      lane(kWix)[c] = W[3 * a];
-      lane(kWiy)[c] = W[3 * a + 1];
-      lane(kWiz)[c] = W[3 * a + 2];
-      lane(kWjx)[c] = W[3 * b];
-      lane(kWjy)[c] = W[3 * b + 1];
-      lane(kWjz)[c] = W[3 * b + 2];
-      lane(kTx)[c] = live ? T[3 * q] : 0.0;
-      lane(kTy)[c] = live ? T[3 * q + 1] : 0.0;
-      lane(kTz)[c] = live ? T[3 * q + 2] : 0.0;
-      lane(kSliding)[c] = (state[q] & kContactSliding) != 0 ? 1.0 : 0.0;
+      // Without jumps: whether a contact is new and whether it slides are close to coin
+      // tosses. A new contact's springs (stale values) are masked to +0.
+      const std::uint64_t live = std::uint64_t{0} - static_cast<std::uint64_t>(state[q] != 0);
+      lane(kTx)[c] = masked(T[3 * q], live);
+      lane(kTy)[c] = masked(T[3 * q + 1], live);
+      lane(kTz)[c] = masked(T[3 * q + 2], live);
+      static_assert(kContactSliding == 2);
+      lane(kSliding)[c] = static_cast<double>((state[q] & kContactSliding) >> 1);
       if constexpr (Rolling) {
-        lane(kRx)[c] = live && R ? R[3 * q] : 0.0;
-        lane(kRy)[c] = live && R ? R[3 * q + 1] : 0.0;
-        lane(kRz)[c] = live && R ? R[3 * q + 2] : 0.0;
+        lane(kRx)[c] = R ? masked(R[3 * q], live) : 0.0;
+        lane(kRy)[c] = R ? masked(R[3 * q + 1], live) : 0.0;
+        lane(kRz)[c] = R ? masked(R[3 * q + 2], live) : 0.0;
       }
       if (uniform) continue;  // the coefficients are constants of the vector loop
       const PairCoefficients& cf = coeff[mat[a] * nm + mat[b]];
@@ -205,19 +276,47 @@ void addPairForces(const ParticleSet& P, NeighbourList& list, const PairModel& m
     if (uniform) evaluate(std::true_type{});
     else evaluate(std::false_type{});
 
-    // 3. scatter, in contact order
+    // 3. scatter, in contact order: four contacts' lanes back into Quads (fourth entry 0)
+    const D4 zero = {0.0, 0.0, 0.0, 0.0};
+    for (int c = 0; c + 4 <= nc; c += 4) {
+      D4 f[4] = {load(lane(kFx) + c), load(lane(kFy) + c), load(lane(kFz) + c), zero};
+      D4 mi[4] = {load(lane(kMix) + c), load(lane(kMiy) + c), load(lane(kMiz) + c), zero};
+      D4 mj[4] = {load(lane(kMjx) + c), load(lane(kMjy) + c), load(lane(kMjz) + c), zero};
+      transpose(f[0], f[1], f[2], f[3]);
+      transpose(mi[0], mi[1], mi[2], mi[3]);
+      transpose(mj[0], mj[1], mj[2], mj[3]);
+      for (int u = 0; u < 4; ++u) {
+        double* fa = F[cI[c + u]].v;
+        double* fb = F[cJ[c + u]].v;
+        store(fa, load(fa) + f[u]);
+        store(fb, load(fb) - f[u]);
+        double* ma = M[cI[c + u]].v;
+        double* mb = M[cJ[c + u]].v;
+        store(ma, load(ma) + mi[u]);
+        store(mb, load(mb) + mj[u]);
+      }
+    }
+    for (int c = nc - nc % 4; c < nc; ++c) {
+      double* fa = F[cI[c]].v;
+      double* fb = F[cJ[c]].v;
+      double* ma = M[cI[c]].v;
+      double* mb = M[cJ[c]].v;
+      for (int d = 0; d < 3; ++d) {
+        const double fd = lane(static_cast<Lane>(kFx + d))[c];
+        fa[d] += fd;
+        fb[d] -= fd;
+        ma[d] += lane(static_cast<Lane>(kMix + d))[c];
+        mb[d] += lane(static_cast<Lane>(kMjx + d))[c];
+      }
+    }
     for (int c = 0; c < nc; ++c) {
-      const std::uint32_t q = cK[c], a = cI[c], b = cJ[c];
-      const Vec3 f(lane(kFx)[c], lane(kFy)[c], lane(kFz)[c]);
-      F[a] += f;
-      F[b] -= f;
-      M[a] += Vec3(lane(kMix)[c], lane(kMiy)[c], lane(kMiz)[c]);
-      M[b] += Vec3(lane(kMjx)[c], lane(kMjy)[c], lane(kMjz)[c]);
+      const std::uint32_t q = cK[c];
       if constexpr (Update) {
         T[3 * q] = lane(kNx)[c];
         T[3 * q + 1] = lane(kNy)[c];
         T[3 * q + 2] = lane(kNz)[c];
-        state[q] = lane(kNewSliding)[c] != 0.0 ? (kContactActive | kContactSliding) : kContactActive;
+        // kNewSliding is exactly 0 or 1: the state byte without a jump.
+        state[q] = static_cast<std::uint8_t>(kContactActive + kContactSliding * static_cast<int>(lane(kNewSliding)[c]));
         if constexpr (Rolling) {
           if (R) {
             R[3 * q] = lane(kNrx)[c];
@@ -232,7 +331,7 @@ void addPairForces(const ParticleSet& P, NeighbourList& list, const PairModel& m
 
 #define POWDERTWIN_PAIR_FORCES(R, C, U)                                                                            \
   template void addPairForces<R, C, U>(const ParticleSet&, NeighbourList&, const PairModel&, std::uint32_t,    \
-                                       std::uint32_t, Vec3*, Vec3*, PairScratch&);
+                                       std::uint32_t, Quad*, Quad*, PairScratch&);
 POWDERTWIN_PAIR_FORCES(false, false, false)
 POWDERTWIN_PAIR_FORCES(false, false, true)
 POWDERTWIN_PAIR_FORCES(false, true, false)

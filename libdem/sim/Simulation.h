@@ -23,6 +23,7 @@
 #include "libdem/core/Vec3.h"
 #include "libdem/neighbour/NeighbourList.h"
 #include "libdem/sim/PairForces.h"
+#include "libdem/sim/WallContacts.h"
 #include "libdem/walls/Wall.h"
 
 namespace powdertwin::dem {
@@ -59,21 +60,6 @@ struct RunControl {
 struct RunResult {
   std::int64_t steps = 0;
   bool cancelled = false;
-};
-
-// The contact springs between the particles and one wall: perParticle slots per particle (1 for
-// a plane or a cylinder, kMaxMeshContacts for a mesh, whose slots also name the face, edge or
-// vertex they belong to), at particle * perParticle + slot in engine order.
-struct WallContacts {
-  int perParticle = 1;
-  std::vector<Vec3> tangential;
-  std::vector<std::uint8_t> state;  // kContactActive / kContactSliding; 0 = free slot
-  std::vector<Vec3> rolling;
-  std::vector<MeshFeatureKey> feature;  // meshes only
-
-  void resize(std::size_t particles);
-  void forget(std::size_t particle);  // clears the particle's slots
-  std::size_t memoryBytes() const;
 };
 
 class Simulation {
@@ -181,7 +167,7 @@ class Simulation {
   };
   std::vector<PairsDone> pairsDone_;
   std::uint64_t forcePass_ = 0;
-  std::vector<std::vector<Vec3>> bufForce_, bufTorque_;
+  std::vector<std::vector<Quad>> bufForce_, bufTorque_;
   std::vector<std::vector<WallLoad>> bufLoads_;
   std::vector<PairScratch> pairScratch_;  // per thread
   int uniformPair_ = -1;  // index into coeff_ when all particles share one material
@@ -207,13 +193,5 @@ class Simulation {
   void moveWalls(double& travel);
   [[noreturn]] void reportDivergence(std::size_t index) const;
 };
-
-// Runs a bed until it is at rest: in chunks of 500 steps, at most maxTime (s), stopping once at
-// least 0.05 s have passed (a bed may start at rest, too) and the kinetic energy, translational
-// and rotational, is below energyPerParticle per particle. Returns the steps run. `alreadyDone`:
-// steps of this settling run before (a run continued from a checkpoint); the rest is tested at
-// the same steps of the phase as in one run, so the continued run decides the same way.
-std::int64_t settleUntilAtRest(Simulation& sim, double maxTime, double energyPerParticle, const RunControl& control = {},
-                               std::int64_t alreadyDone = 0);
 
 }  // namespace powdertwin::dem

@@ -73,10 +73,10 @@ TEST(HertzMindlin, ForceOverlapMatchesHertz) {
     const auto& p = sim.particles();
     for (std::size_t i = 0; i < p.size(); ++i) {
       if (p.id[i] == 1) {
-        EXPECT_NEAR(p.force[i].x() / expectedPair, 1.0, 2e-3) << "delta " << delta;
+        EXPECT_NEAR(p.force(i).x() / expectedPair, 1.0, 2e-3) << "delta " << delta;
       } else {
-        EXPECT_NEAR(p.force[i].z() / expectedWall, 1.0, 2e-3) << "delta " << delta;
-        EXPECT_NEAR(-p.force[i].x() / expectedPair, 1.0, 2e-3) << "delta " << delta;
+        EXPECT_NEAR(p.force(i).z() / expectedWall, 1.0, 2e-3) << "delta " << delta;
+        EXPECT_NEAR(-p.force(i).x() / expectedPair, 1.0, 2e-3) << "delta " << delta;
       }
     }
     // Both spheres rest on the floor with the same overlap.

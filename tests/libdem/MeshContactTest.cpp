@@ -182,13 +182,13 @@ TEST(MeshContacts, SphereRollsOverAConvexEdgeWithoutAJolt) {
   const double v0 = 0.03;
   sim.addParticle(Vec3(-0.004, 0, r - delta), r, m.id, Vec3(v0, 0, 0), Vec3(0, v0 / r, 0));
   sim.prepare();
-  Vec3 lastForce = sim.particles().force[0];
+  Vec3 lastForce = sim.particles().force(0);
   double worstJump = 0.0;
   int mostContacts = 0;
   bool crossed = false;
   for (int k = 0; k < 200000 && sim.snapshot().position[0].x() < 0.004; ++k) {
     sim.step();
-    const Vec3 force = sim.particles().force[0];
+    const Vec3 force = sim.particles().force(0);
     if (k > 2000) worstJump = std::max(worstJump, (force - lastForce).norm());
     lastForce = force;
     mostContacts = std::max(mostContacts, sim.wallContactCount(0, 0));

@@ -112,7 +112,7 @@ TEST(MovingMesh, FastBarDoesNotTunnelThroughARestingParticle) {
   for (int k = 0; k < 700; ++k) {
     sim.step();
     MeshContact c[kMaxMeshContacts];
-    const int n = meshContacts(std::get<TriangleMesh>(sim.wall(0).geometry), sim.particles().position[0], 1e-3, c);
+    const int n = meshContacts(std::get<TriangleMesh>(sim.wall(0).geometry), sim.particles().position(0), 1e-3, c);
     for (int q = 0; q < n; ++q) deepest = std::max(deepest, 1e-3 - c[q].distance);
   }
   const Vec3 x = sim.snapshot().position[0];

@@ -77,10 +77,10 @@ TEST(ShearCellScene, ServoHoldsTheLidAtItsLoadAndTheTroughShearsTheBed) {
   // No sphere left the annulus or passed the lid.
   const ParticleSet& ps = cell.sim.particles();
   for (std::size_t i = 0; i < ps.size(); ++i) {
-    const double rho = std::hypot(ps.position[i].x(), ps.position[i].y());
+    const double rho = std::hypot(ps.position(i).x(), ps.position(i).y());
     ASSERT_GT(rho, 0.010 - 1e-4) << "particle " << ps.id[i];
     ASSERT_LT(rho, 0.020 + 1e-4) << "particle " << ps.id[i];
-    ASSERT_LT(ps.position[i].z(), lidHeight(cell)) << "particle " << ps.id[i];
-    ASSERT_GT(ps.position[i].z(), 0.0) << "particle " << ps.id[i];
+    ASSERT_LT(ps.position(i).z(), lidHeight(cell)) << "particle " << ps.id[i];
+    ASSERT_GT(ps.position(i).z(), 0.0) << "particle " << ps.id[i];
   }
 }

@@ -71,7 +71,7 @@ double restingForce(const WallGeometry& floor) {
   w.geometry = floor;
   sim.addWall(w);
   sim.prepare();
-  return sim.particles().force[0].z();
+  return sim.particles().force(0).z();
 }
 
 }  // namespace

@@ -53,7 +53,7 @@ TEST(DrumTwin, ParameterSetReachesTheEnginePerPair) {
   // Equal mass fractions: more small spheres than large ones, in the ratio of their volumes.
   dem::DrumScene scene = dem::buildDrum(p);
   std::size_t small = 0;
-  for (double r : scene.sim.particles().radius) small += r < 0.001 ? 1 : 0;
+  for (const auto& q : scene.sim.particles().positionRadius) small += q.w() < 0.001 ? 1 : 0;
   const double ratio = static_cast<double>(small) / static_cast<double>(scene.sim.particleCount() - small);
   EXPECT_NEAR(ratio, std::pow(2.2 / 1.8, 3), 0.05);
 }
