@@ -15,6 +15,16 @@ using stats::median;
 
 namespace {
 
+// A relief of τ between two sheared phases brings it below this fraction of what it had reached
+// (the tester reverses or unloads to about zero; a DEM cell's reversal stops at 1-5 %).
+constexpr double kReliefDepth = 0.25;
+// A rise of τ counts when it exceeds this fraction of τ's high level (and the noise; see
+// significantChange): a shear at 0.2 σpre of a cohesionless bed still rises by about 20 % of τpre.
+constexpr double kRiseSignificance = 0.04;
+// Plateaus with no relief of τ between them are one phase when their levels are within this many
+// level tolerances (an overshoot or sag of the servo; 10 % with the default 4 %).
+constexpr double kJoinLevels = 2.5;
+
 struct Plateau {
   std::size_t begin = 0, end = 0;  // [begin, end): the samples at the level
   double level = 0.0;              // mean normal stress
@@ -105,11 +115,55 @@ std::vector<Plateau> plateausFromLabels(const ShearSeries& s) {
   return out;
 }
 
-std::vector<Plateau> plateausFromLevels(const ShearSeries& s, const std::vector<double>& sig, const SegmentationOptions& o) {
+// The span of a phase where the sample is being sheared: from the first to the last sample
+// with τ ≥ half the phase's maximum (excludes the unloaded start and the unloading at the end).
+std::pair<std::size_t, std::size_t> activeSpan(const std::vector<double>& tau, std::size_t b, std::size_t e) {
+  double top = tau[b];
+  for (std::size_t i = b; i < e; ++i) top = std::max(top, tau[i]);
+  std::size_t first = b, last = e - 1;
+  while (first < e && tau[first] < 0.5 * top) ++first;
+  while (last > first && tau[last] < 0.5 * top) --last;
+  return {first, last + 1};
+}
+
+// What segmentation needs of the whole series, computed once.
+struct SeriesView {
+  const ShearSeries& s;
+  std::vector<double> sigma;         // σ, running median over the smoothing window
+  std::vector<double> tau;           // τ, running mean over the peak window
+  double tauNoise = 0;               // Pa, per sample
+  double tauNoiseSmoothed = 0;       // Pa, of the running mean
+  std::vector<double> tauSpikeFree;  // τ, median of each sample and its two neighbours
+  double riseSignificance = 0;       // Pa, the least rise or fall of τ that is not scatter
+  std::vector<std::size_t> reliefs;  // samples where τ was relieved between two sheared phases
+};
+
+// The lowest τ before the largest rise of τ in [b, e): where the phase's shearing starts (τ
+// inherited from the phase before, still falling, is left out) and how far τ rises from there
+// (on the spike-free τ).
+struct Rise {
+  std::size_t base = 0;  // the lowest sample before the rise's top
+  double height = 0.0;   // Pa
+};
+
+Rise largestRise(const std::vector<double>& y, std::size_t b, std::size_t e) {
+  Rise best{b, 0.0};
+  std::size_t low = b;
+  for (std::size_t i = b; i < e; ++i) {
+    if (y[i] < y[low]) low = i;
+    if (y[i] - y[low] > best.height) best = {low, y[i] - y[low]};
+  }
+  return best;
+}
+
+std::vector<Plateau> plateausFromLevels(const SeriesView& v, const SegmentationOptions& o) {
+  const ShearSeries& s = v.s;
+  const std::vector<double>& sig = v.sigma;
   const double noise = whiteNoiseLevel(sig);
   double top = 0;
-  for (double v : sig) top = std::max(top, std::abs(v));
+  for (double x : sig) top = std::max(top, std::abs(x));
   auto tolerance = [&](double level) { return std::max({o.levelTolerance * std::abs(level), 5.0 * noise, 1e-3 * top}); };
+  auto same = [&](double a, double b) { return std::abs(a - b) <= tolerance(std::max(a, b)); };
 
   std::vector<Plateau> raw;
   Plateau cur{0, 1, sig[0]};
@@ -133,23 +187,97 @@ std::vector<Plateau> plateausFromLevels(const ShearSeries& s, const std::vector<
   cur.level = sum / static_cast<double>(cur.end - cur.begin);
   raw.push_back(cur);
 
+  // Neighbours at the same level become one; the load change between two plateaus is split
+  // where σ passes halfway between their levels.
+  auto join = [](Plateau& a, const Plateau& b) {
+    const double n1 = static_cast<double>(a.end - a.begin), n2 = static_cast<double>(b.end - b.begin);
+    a.level = (a.level * n1 + b.level * n2) / (n1 + n2);
+    a.end = b.end;
+    a.phaseEnd = b.phaseEnd;
+  };
+  auto splitLoadChanges = [&](std::vector<Plateau>& ps) {
+    for (std::size_t k = 0; k < ps.size(); ++k) {
+      ps[k].phaseBegin = k == 0 ? 0 : ps[k - 1].phaseEnd;
+      if (k + 1 == ps.size()) {
+        ps[k].phaseEnd = sig.size();
+        break;
+      }
+      const double half = 0.5 * (ps[k].level + ps[k + 1].level);
+      std::size_t j = ps[k].end;
+      while (j < ps[k + 1].begin && (sig[j] - half) * (ps[k].level - half) > 0) ++j;
+      ps[k].phaseEnd = j;
+    }
+  };
+
   // Drop the short pieces made by load ramps and overshoots, then join neighbours at the same level.
   const double shortest = o.minPlateauDuration * (1 - 1e-6);
   std::vector<Plateau> out;
   for (const auto& p : raw) {
     if (p.end - p.begin < 2 || s.time[p.end - 1] - s.time[p.begin] < shortest) continue;
-    if (!out.empty() && std::abs(out.back().level - p.level) <= tolerance(out.back().level)) {
-      const double n1 = static_cast<double>(out.back().end - out.back().begin);
-      const double n2 = static_cast<double>(p.end - p.begin);
-      out.back().level = (out.back().level * n1 + p.level * n2) / (n1 + n2);
-      out.back().end = p.end;
-    } else {
+    if (!out.empty() && same(out.back().level, p.level))
+      join(out.back(), p);
+    else
       out.push_back(p);
-    }
   }
+  splitLoadChanges(out);
+
+  // A plateau in which τ never rises is not a phase of its own: the drive reversing or stopped
+  // while the servo lets σ sag a few per cent (a DEM cell's reversal, 0.1 s at 3-9 % below the
+  // level). Its samples go to the phase before, whose unloading they are (the split below).
+  {
+    std::vector<Plateau> kept;
+    for (const auto& p : out) {
+      const bool sheared = largestRise(v.tauSpikeFree, p.phaseBegin, p.phaseEnd).height >= v.riseSignificance;
+      if (!sheared) continue;  // (at the start: the lid resting before the test)
+      if (!kept.empty() && same(kept.back().level, p.level))
+        join(kept.back(), p);
+      else
+        kept.push_back(p);
+    }
+    out = std::move(kept);
+  }
+  splitLoadChanges(out);
+
+  // One phase is one rise of τ. Two neighbouring plateaus with no relief of τ between their tops
+  // are one phase when `joinable` says so; the joined phase keeps the level of its part `first`
+  // picks (true: the earlier one).
+  const auto topOf = [&](const Plateau& q) {
+    std::size_t j = q.phaseBegin;
+    for (std::size_t i = q.phaseBegin; i < q.phaseEnd; ++i)
+      if (v.tauSpikeFree[i] > v.tauSpikeFree[j]) j = i;
+    return j;
+  };
+  const auto joinUnrelieved = [&](auto joinable, auto first) {
+    std::vector<Plateau> joined;
+    for (const auto& p : out) {
+      if (!joined.empty() && joinable(joined.back(), p)) {
+        Plateau& a = joined.back();
+        const std::size_t ta = topOf(a), tb = topOf(p);
+        const auto relief = std::upper_bound(v.reliefs.begin(), v.reliefs.end(), ta);
+        if (relief == v.reliefs.end() || *relief >= tb) {
+          const double level = first(a, ta, p, tb) ? a.level : p.level;
+          a.end = p.end;
+          a.phaseEnd = p.phaseEnd;
+          a.level = level;
+          continue;
+        }
+      }
+      joined.push_back(p);
+    }
+    out = std::move(joined);
+  };
+  const auto longer = [](const Plateau& a, std::size_t, const Plateau& b, std::size_t) {
+    return a.end - a.begin >= b.end - b.begin;
+  };
+  // First by level: plateaus a few per cent apart (an overshoot of σ as a phase starts, a sag or
+  // the scatter of the servo, cut off as a level of their own; protocol steps are 10 % or more).
+  joinUnrelieved([&](const Plateau& a, const Plateau& b) {
+    return std::abs(a.level - b.level) <= kJoinLevels * tolerance(std::max(a.level, b.level));
+  }, longer);
+  splitLoadChanges(out);
+
   // Pre-shears are local maxima of the level sequence, or a level that recurs two plateaus
   // later with a lower one between (the protocol pre-shear, shear, pre-shear, ...).
-  auto same = [&](double a, double b) { return std::abs(a - b) <= tolerance(std::max(a, b)); };
   for (std::size_t k = 0; k < out.size(); ++k) {
     const double L = out[k].level;
     const bool aboveLeft = k == 0 || L >= out[k - 1].level - tolerance(L);
@@ -160,40 +288,18 @@ std::vector<Plateau> plateausFromLevels(const ShearSeries& s, const std::vector<
     out[k].phase = (aboveLeft && aboveRight) || recursRight || recursLeft ? ShearPhase::PreShear
                                                                             : ShearPhase::ShearToFailure;
   }
-  // Each load change is split where σ passes halfway between the two levels.
-  for (std::size_t k = 0; k < out.size(); ++k) {
-    out[k].phaseBegin = k == 0 ? 0 : out[k - 1].phaseEnd;
-    if (k + 1 == out.size()) {
-      out[k].phaseEnd = sig.size();
-      break;
-    }
-    const double half = 0.5 * (out[k].level + out[k + 1].level);
-    std::size_t j = out[k].end;
-    while (j < out[k + 1].begin && (sig[j] - half) * (out[k].level - half) > 0) ++j;
-    out[k].phaseEnd = j;
-  }
+
+  // Then by kind: neighbouring phases of one kind (τ creeping while the load is lowered, then the
+  // shear at a level further off). A shear keeps the level of the part where τ is highest (its
+  // peak), a pre-shear that of its longer part (its steady flow).
+  joinUnrelieved([](const Plateau& a, const Plateau& b) { return a.phase == b.phase; },
+                 [&](const Plateau& a, std::size_t ta, const Plateau& b, std::size_t tb) {
+                   return a.phase == ShearPhase::ShearToFailure ? v.tauSpikeFree[ta] >= v.tauSpikeFree[tb]
+                                                                : longer(a, ta, b, tb);
+                 });
   return out;
 }
 
-// The span of a phase where the sample is being sheared: from the first to the last sample
-// with τ ≥ half the phase's maximum (excludes the unloaded start and the unloading at the end).
-std::pair<std::size_t, std::size_t> activeSpan(const std::vector<double>& tau, std::size_t b, std::size_t e) {
-  double top = tau[b];
-  for (std::size_t i = b; i < e; ++i) top = std::max(top, tau[i]);
-  std::size_t first = b, last = e - 1;
-  while (first < e && tau[first] < 0.5 * top) ++first;
-  while (last > first && tau[last] < 0.5 * top) --last;
-  return {first, last + 1};
-}
-
-// What segmentation needs of the whole series, computed once.
-struct SeriesView {
-  const ShearSeries& s;
-  std::vector<double> sigma;    // σ, running median over the smoothing window
-  std::vector<double> tau;      // τ, running mean over the peak window
-  double tauNoise = 0;          // Pa, per sample
-  double tauNoiseSmoothed = 0;  // Pa, of the running mean
-};
 
 // The steady part after `from`: ends at the last sample still near the late level (before
 // unloading; judged on the smoothed τ); the steady value is the mean over its final fraction.
@@ -240,6 +346,56 @@ double shearSigma(const SeriesView& v, std::size_t a, std::size_t e, double leve
   return count ? sum / static_cast<double>(count) : mean(v.s.normalStress, a, e);
 }
 
+// Each sample replaced by the median of itself and its two neighbours: a single spike (a dropped
+// or glitched sample) goes, every step and ramp stays.
+std::vector<double> spikeFree(const std::vector<double>& x) {
+  std::vector<double> y = x;
+  for (std::size_t i = 1; i + 1 < x.size(); ++i)
+    y[i] = std::max(std::min(x[i - 1], x[i]), std::min(std::max(x[i - 1], x[i]), x[i + 1]));
+  return y;
+}
+
+// The least rise or fall of τ that is a change of the test, not its scatter: 8 × the sensor
+// noise, and `fraction` of τ's high level (the 95th percentile, about the pre-shear's).
+double significantChange(const std::vector<double>& tau, const std::vector<double>& spikeFreeTau, double fraction) {
+  if (spikeFreeTau.empty()) return 0.0;
+  std::vector<double> v = spikeFreeTau;
+  const auto at = v.begin() + static_cast<std::ptrdiff_t>(0.95 * static_cast<double>(v.size() - 1));
+  std::nth_element(v.begin(), at, v.end());
+  return std::max(8.0 * whiteNoiseLevel(tau), fraction * std::abs(*at));
+}
+
+// The reliefs of τ: between two sheared phases the tester takes τ away (reversing the drive, or
+// unloading), down to below `depth` of what it had reached; the next phase's shearing starts
+// from the lowest sample there. Returned: that sample of every relief that a rise of at least
+// `significant` (and to `1/depth` of the low, when the low is positive) follows. Counted in
+// samples, so no time scale is needed: the series' own structure gives it
+// (segmentationTimeScale).
+std::vector<std::size_t> tauReliefs(const std::vector<double>& y, double depth, double significant) {
+  std::vector<std::size_t> out;
+  if (y.size() < 3) return out;
+  bool relieved = true;  // the series starts unsheared
+  std::size_t low = 0;
+  double high = y[0];
+  for (std::size_t i = 1; i < y.size(); ++i) {
+    if (relieved) {
+      if (y[i] < y[low]) {
+        low = i;
+      } else if (y[i] - y[low] >= significant && y[low] <= depth * y[i]) {
+        out.push_back(low);
+        relieved = false;
+        high = y[i];
+      }
+    } else if (y[i] > high) {
+      high = y[i];
+    } else if (y[i] <= depth * high && high - y[i] >= significant) {
+      relieved = true;
+      low = i;
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 double whiteNoiseLevel(const std::vector<double>& x) {
@@ -253,17 +409,25 @@ double whiteNoiseLevel(const std::vector<double>& x) {
 double segmentationTimeScale(const ShearSeries& s) {
   if (s.size() < 2) return 1.0;
   const double total = s.time.back() - s.time.front();
-  double typical = total / 10.0;  // an unlabelled test: about ten phases
+  std::vector<double> durations;
   if (s.phase.size() == s.size()) {
-    std::vector<double> durations;
     for (std::size_t i = 0; i < s.size();) {
       std::size_t j = i;
       while (j < s.size() && s.phase[j] == s.phase[i]) ++j;
       if (s.phase[i] != ShearPhase::Unknown) durations.push_back(s.time[j - 1] - s.time[i]);
       i = j;
     }
-    if (durations.size() >= 2) typical = median(durations);
   }
+  if (durations.size() < 2) {
+    // Unlabelled: from one relief of τ to the next, a sheared phase with the load changes around it.
+    const std::vector<double> tau = spikeFree(s.shearStress);
+    const std::vector<std::size_t> reliefs =
+        tauReliefs(tau, kReliefDepth, significantChange(s.shearStress, tau, kRiseSignificance));
+    durations.clear();
+    for (std::size_t k = 1; k < reliefs.size(); ++k) durations.push_back(s.time[reliefs[k]] - s.time[reliefs[k - 1]]);
+  }
+  // Without two phases to go by: a test of about ten phases.
+  const double typical = durations.size() >= 2 ? median(durations) : total / 10.0;
   // Phases of ten seconds or more are an instrument's: its durations hold as they are.
   if (typical >= 10.0) return 1.0;
   const double dt = total / static_cast<double>(s.size() - 1);
@@ -292,11 +456,14 @@ Prepared prepare(const ShearSeries& s, const SegmentationOptions& given) {
     throw std::invalid_argument("the series has only " + std::to_string(s.size()) + " samples over " +
                                 (s.size() ? std::to_string(s.time.back() - s.time.front()) : std::string("0")) +
                                 " s: too few for a pre-shear and a shear to failure");
-  Prepared p{o, SeriesView{s, runningMedian(s.time, s.normalStress, 0.5 * o.smoothingWindow), {}, 0, 0}};
+  Prepared p{o, SeriesView{s, runningMedian(s.time, s.normalStress, 0.5 * o.smoothingWindow), {}, 0, 0, {}, 0, {}}};
   double perWindow = 1;
   p.view.tau = runningMean(s.time, s.shearStress, 0.5 * o.peakWindow, perWindow);
   p.view.tauNoise = whiteNoiseLevel(s.shearStress);
   p.view.tauNoiseSmoothed = p.view.tauNoise / std::sqrt(std::max(1.0, perWindow));
+  p.view.tauSpikeFree = spikeFree(s.shearStress);
+  p.view.riseSignificance = significantChange(s.shearStress, p.view.tauSpikeFree, kRiseSignificance);
+  p.view.reliefs = tauReliefs(p.view.tauSpikeFree, kReliefDepth, p.view.riseSignificance);
   return p;
 }
 
@@ -305,11 +472,15 @@ std::vector<PhaseSpan> spansOf(const Prepared& p) {
   const ShearSeries& s = p.view.s;
   const bool labelled = s.phase.size() == s.size() &&
                         std::any_of(s.phase.begin(), s.phase.end(), [](ShearPhase ph) { return ph != ShearPhase::Unknown; });
-  const std::vector<Plateau> plateaus = labelled ? plateausFromLabels(s) : plateausFromLevels(s, p.view.sigma, p.o);
+  const std::vector<Plateau> plateaus = labelled ? plateausFromLabels(s) : plateausFromLevels(p.view, p.o);
   std::vector<PhaseSpan> out;
   for (const auto& pl : plateaus) {
     if (pl.phaseEnd - pl.phaseBegin < 3) continue;
-    const auto [a, e] = activeSpan(s.shearStress, pl.phaseBegin, pl.phaseEnd);
+    // The shearing starts at the lowest τ before its largest rise: τ still falling from the
+    // phase before (an unloading that overlaps the load change) is not this phase's.
+    const std::size_t base = largestRise(p.view.tauSpikeFree, pl.phaseBegin, pl.phaseEnd).base;
+    if (pl.phaseEnd - base < 3) continue;
+    const auto [a, e] = activeSpan(s.shearStress, base, pl.phaseEnd);
     if (e - a < 3) continue;  // never sheared (e.g. the lid resting before the test starts)
     PhaseSpan span{pl.phase, a, e, a, pl.level, pl.phaseBegin, pl.phaseEnd};
     if (pl.phase == ShearPhase::ShearToFailure)

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "libanalysis/shear/SyntheticShearTest.h"
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <random>
@@ -49,6 +50,13 @@ ShearSeries synthesizeShearTest(const std::vector<LocusTruth>& loci, const Synth
   if (loci.empty()) throw std::invalid_argument("synthesizeShearTest: no locus");
   std::vector<Piece> pieces;
   double t = 0;
+  // Every duration may scatter about its set value (its own stream of the seed, so the series
+  // without jitter stays the same).
+  std::mt19937_64 durationRng(seed ^ 0xD1B54A32D192ED03ull);
+  std::normal_distribution<double> durationScatter(0.0, 1.0);
+  auto jittered = [&](double d) {
+    return o.durationJitter > 0 ? d * std::clamp(1.0 + o.durationJitter * durationScatter(durationRng), 0.3, 3.0) : d;
+  };
   auto add = [&](double duration, ShearPhase phase, std::function<double(double)> sig, std::function<double(double)> tau) {
     pieces.push_back({t, t + duration, phase, std::move(sig), std::move(tau)});
     t += duration;
@@ -63,38 +71,57 @@ ShearSeries synthesizeShearTest(const std::vector<LocusTruth>& loci, const Synth
     const double a = o.normalOvershoot, scale = o.overshootTime;
     return [=](double x) { return level * (1 + a * bump(x / scale)); };
   };
-  // τ while the load is lowered after the drive reversed: creeping back towards unloadCreep.
-  const double creepAtEnd = o.unloadCreep > 0 ? o.unloadCreep * (1 - std::exp(-o.ramp / o.creepTime)) : 0.0;
-  auto lowering = [&]() -> std::function<double(double)> {
-    if (!(o.unloadCreep > 0)) return constant(0.0);
-    const double c = o.unloadCreep, scale = o.creepTime;
+  // τ creeping towards `c` while the load changes with the drive stopped, and what it has reached
+  // after `duration`.
+  auto creep = [&](double c) -> std::function<double(double)> {
+    if (!(c > 0)) return constant(0.0);
+    const double scale = o.creepTime;
     return [=](double x) { return c * (1 - std::exp(-x / scale)); };
+  };
+  auto creepAfter = [&](double c, double duration) { return c > 0 ? c * (1 - std::exp(-duration / o.creepTime)) : 0.0; };
+  // σ while τ is relieved: the set value, sagging by reliefSag as the drive reverses.
+  auto relieving = [&](double level, double duration) -> std::function<double(double)> {
+    if (!(o.reliefSag > 0)) return constant(level);
+    const double sag = o.reliefSag, scale = 0.3 * duration;
+    return [=](double x) { return level * (1 - sag * std::min(1.0, x / scale)); };
   };
   const double tauRise = o.preshearRise;
   double lastSigma = 0;
   for (std::size_t li = 0; li < loci.size(); ++li) {
     const LocusTruth& L = loci[li];
     const double sp = L.sigmaPre, tp = L.tauPre;
-    if (li > 0) add(o.ramp, ShearPhase::Unknown, ramp(lastSigma, sp, o.ramp), constant(0.0));
-    auto preshear = [&](double duration) {
-      std::function<double(double)> tau = [=](double x) { return tp * (1 - std::exp(-x / tauRise)); };
+    if (li > 0) add(jittered(o.ramp), ShearPhase::Unknown, ramp(lastSigma, sp, o.ramp), constant(0.0));
+    // A pre-shear from `from` (what the reload's creep left), then τ relieved; `overlap` seconds of
+    // the relief are left to the load change after it (returned: τ where the relief stops here).
+    auto preshear = [&](double duration, double from, double overlap) {
+      duration = jittered(duration);
+      std::function<double(double)> tau = [=](double x) { return from + (tp - from) * (1 - std::exp(-x / tauRise)); };
       if (o.preshearOvershoot > 0) {
         const double a = o.preshearOvershoot, scale = o.preshearPeakTime;
-        tau = [=](double x) { return tp * (1 - std::exp(-x / tauRise)) + a * tp * bump(x / scale); };
+        tau = [=](double x) { return from + (tp - from) * (1 - std::exp(-x / tauRise)) + a * tp * bump(x / scale); };
       }
-      const double end = tau(duration);
+      const double end = o.preshearOvershoot > 0 || from != 0.0 ? tau(duration) : tp;
       add(duration, ShearPhase::PreShear, sheared(sp), tau);
-      add(o.unload, ShearPhase::PreShear, constant(sp), ramp(o.preshearOvershoot > 0 ? end : tp, 0.0, o.unload));
+      const double unload = jittered(o.unload), here = std::max(0.0, unload - overlap);
+      const double left = unload > 0 ? end * (1 - here / unload) : 0.0;
+      if (here > 0) add(here, ShearPhase::PreShear, relieving(sp, here), ramp(end, left, here));
+      return left;
     };
-    preshear(li == 0 ? o.firstPreshear : o.preshear);
+    double left = preshear(li == 0 ? o.firstPreshear : o.preshear, 0.0, L.shearFractions.empty() ? 0.0 : o.unloadOverlap);
     for (std::size_t k = 0; k < L.shearFractions.size(); ++k) {
       const double ss = L.shearFractions[k] * sp;
       const double peak = L.tauPeakAt(ss), steady = L.steadyRatio * peak;
-      const double tpk = o.peakTime, width = 0.2 * (o.shear - o.peakTime);
-      // The shear starts from what the creep left (zero without it).
-      const double start = creepAtEnd;
-      add(o.ramp, ShearPhase::Unknown, ramp(sp, ss, o.ramp), lowering());
-      add(o.shear, ShearPhase::ShearToFailure, sheared(ss), [=](double x) {
+      const double shear = jittered(o.shear), tpk = o.peakTime * (shear / o.shear), width = 0.2 * (shear - tpk);
+      // The load is lowered (τ relieved the rest of the way first when the relief overlaps it);
+      // the shear starts from what the creep left (zero without it).
+      const double lowerFor = std::max(jittered(o.ramp), o.unloadOverlap);
+      const double overlap = o.unloadOverlap;
+      const std::function<double(double)> creeping = creep(o.unloadCreep);
+      add(lowerFor, ShearPhase::Unknown, ramp(sp, ss, o.ramp), [=](double x) {
+        return (overlap > 0 ? left * std::max(0.0, 1 - x / overlap) : 0.0) + creeping(x);
+      });
+      const double start = creepAfter(o.unloadCreep, lowerFor);
+      add(shear, ShearPhase::ShearToFailure, sheared(ss), [=](double x) {
         if (x <= tpk) {
           const double u = 1 - x / tpk;
           return start + (peak - start) * (1 - u * u);
@@ -102,11 +129,13 @@ ShearSeries synthesizeShearTest(const std::vector<LocusTruth>& loci, const Synth
         const double v = (x - tpk) / width;
         return steady + (peak - steady) * std::exp(-v * v);
       });
-      add(o.unload, ShearPhase::ShearToFailure, constant(ss), ramp(steady, 0.0, o.unload));
+      const double unload = jittered(o.unload);
+      add(unload, ShearPhase::ShearToFailure, relieving(ss, unload), ramp(steady, 0.0, unload));
       const bool last = k + 1 == L.shearFractions.size();
       if (!last || o.finalPreshear) {
-        add(o.ramp, ShearPhase::Unknown, ramp(ss, sp, o.ramp), constant(0.0));
-        preshear(o.preshear);
+        const double raiseFor = jittered(o.ramp);
+        add(raiseFor, ShearPhase::Unknown, ramp(ss, sp, o.ramp), creep(o.reloadCreep));
+        left = preshear(o.preshear, creepAfter(o.reloadCreep, raiseFor), last ? 0.0 : o.unloadOverlap);
       }
       lastSigma = last && !o.finalPreshear ? ss : sp;
     }

@@ -57,6 +57,12 @@ struct SynthesisOptions {
   double creepTime = 0.7;           // s, time constant of that creep
   double preshearOvershoot = 0.0;   // τ of each pre-shear peaks this fraction above τpre before steady flow
   double preshearPeakTime = 5.0;    // s, when that peak is reached; it decays on the same time scale
+
+  // The steps of a tester's protocol as a DEM cell runs them (all off by default).
+  double reliefSag = 0.0;           // σ sags by this fraction while τ is relieved (the drive reversing)
+  double reloadCreep = 0.0;         // Pa, τ creeps towards this while the load is raised again; the pre-shear starts there
+  double unloadOverlap = 0.0;       // s, the load starts falling this long before τ is relieved (a fast unload)
+  double durationJitter = 0.0;      // relative sd of every phase's and step's duration (drawn from the seed)
 };
 
 // One series holding the loci one after another (a flow-function run when several). The

@@ -103,3 +103,30 @@ TEST(ShearSegmentation, SaysWhatIsMissing) {
     EXPECT_NE(std::string(e.what()).find("only one shear to failure"), std::string::npos) << e.what();
   }
 }
+
+TEST(ShearSegmentation, TakesThePeakAfterAFastUnloadNotTheUnloadRamp) {
+  // An instrument-style export (1 Hz) whose unloading is fast and overlaps the load change: τ
+  // falls to zero within 3 s while σ drops. Halfway down the load τ is still above the peak of a
+  // shear at 0.2 σpre; a shear's peak must come from its own rise, after τ was relieved. (Before
+  // the shearing of a phase started at its lowest τ, the first point of seed 3 was taken at 91 s
+  // from the unload ramp: 1612 Pa instead of its peak of 810 Pa.)
+  const LocusTruth t = locusFromFlowability(4000, 33, 6.0, 0.9);
+  SynthesisOptions o;
+  o.tauNoise = 3;
+  o.sigmaNoise = 2;
+  o.unload = 3;
+  o.unloadOverlap = 3;
+  o.ramp = 2;
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    SCOPED_TRACE(testing::Message() << "seed " << seed);
+    const auto loci = segmentShearSeries(synthesizeShearTest({t}, o, seed));
+    ASSERT_EQ(loci.size(), 1u);
+    ASSERT_EQ(loci[0].points.size(), 4u);
+    for (std::size_t k = 0; k < 4; ++k) {
+      const ShearToFailure& p = loci[0].points[k];
+      const double sigma = t.shearFractions[k] * t.sigmaPre;
+      EXPECT_NEAR(p.sigma, sigma, 0.01 * sigma) << k;
+      EXPECT_NEAR(p.tauPeak, t.tauPeakAt(sigma), 10.0) << k;  // the largest 1 Hz sample: noise 3 Pa
+    }
+  }
+}
