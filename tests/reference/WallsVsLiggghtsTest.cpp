@@ -126,13 +126,13 @@ TEST_F(WallsVsLiggghts, ImpactOnAConvexEdgeOfAMeshBar) {
   EXPECT_LT(d.spin, 1e-6);
 }
 
-TEST_F(WallsVsLiggghts, BarOfATurningMeshPushesASphereRound) {
-  // A floor with one radial bar turning about +z once in 2 s; the sphere drops onto the floor
-  // ahead of the bar, is dragged along by the floor, and the bar reaches it and pushes it round.
-  // (It starts just above the floor: at set-up LIGGGHTS has not yet given the mesh nodes their
-  // velocity, so a contact at step 0 would feel a still floor for that half step.)
+// A floor with one radial bar turning about +z once in 2 s; the sphere drops onto the floor
+// ahead of the bar, is dragged along by the floor, and the bar reaches it and pushes it round.
+// (It starts just above the floor: at set-up LIGGGHTS has not yet given the mesh nodes their
+// velocity, so a contact at step 0 would feel a still floor for that half step.)
+SpheresWallCase turningMeshCase(const std::string& name) {
   SpheresWallCase c;
-  c.name = "turning-mesh";
+  c.name = name;
   c.mesh = true;
   dem::testing::addQuad(c.wallMesh, dem::Vec3(-0.03, -0.03, 0), dem::Vec3(0.03, -0.03, 0), dem::Vec3(0.03, 0.03, 0),
                         dem::Vec3(-0.03, 0.03, 0));
@@ -146,6 +146,12 @@ TEST_F(WallsVsLiggghts, BarOfATurningMeshPushesASphereRound) {
   c.timeStep = 1e-5;
   c.steps = 20000;  // 0.2 s: the bar turns by 0.63 rad
   c.every = 1000;
+  return c;
+}
+
+TEST_F(WallsVsLiggghts, BarOfATurningMeshPushesASphereRound) {
+  const SpheresWallCase c = turningMeshCase("turning-mesh");
+  const double a = std::atan2(c.spheres[0].x.y(), c.spheres[0].x.x());
   std::vector<DumpFrame> ours;
   const Deviation d = compare(c, &ours);
   const DumpAtom& end = ours.back().atoms[0];
@@ -154,6 +160,35 @@ TEST_F(WallsVsLiggghts, BarOfATurningMeshPushesASphereRound) {
   EXPECT_LT(d.position, 1e-12);  // of millimetres travelled
   EXPECT_LT(d.velocity, 1e-9);   // of 0.05 m/s
   EXPECT_LT(d.spin, 1e-6);       // of tens of rad/s
+}
+
+// The same with rolling resistance on the turning walls (the shear cell's trough and bars): at a
+// wall, rolling resistance acts on the sphere's own spin, whether or not the wall turns; the
+// EPSD2 spring carries over from the floor's facets and into the bar's.
+void expectSameOnATurningMesh(const SpheresWallCase& c, const Deviation& d, const std::vector<DumpFrame>& ours) {
+  const DumpAtom& end = ours.back().atoms[0];
+  EXPECT_GT(std::atan2(end.y, end.x), std::atan2(c.spheres[0].x.y(), c.spheres[0].x.x()) + 0.2);
+  EXPECT_LT(d.position, 1e-12);
+  EXPECT_LT(d.velocity, 1e-9);
+  EXPECT_LT(d.spin, 1e-6);
+}
+
+TEST_F(WallsVsLiggghts, TurningMeshWithEpsd2RollingResistance) {
+  SpheresWallCase c = turningMeshCase("turning-mesh-epsd2");
+  c.rolling = dem::RollingModel::EPSD2;
+  c.rollingFriction = 0.3;
+  std::vector<DumpFrame> ours;
+  const Deviation d = compare(c, &ours);
+  expectSameOnATurningMesh(c, d, ours);
+}
+
+TEST_F(WallsVsLiggghts, TurningMeshWithCdtRollingResistance) {
+  SpheresWallCase c = turningMeshCase("turning-mesh-cdt");
+  c.rolling = dem::RollingModel::CDT;
+  c.rollingFriction = 0.3;
+  std::vector<DumpFrame> ours;
+  const Deviation d = compare(c, &ours);
+  expectSameOnATurningMesh(c, d, ours);
 }
 
 TEST_F(WallsVsLiggghts, SphereRollsIntoTheCornerOfABarAndTheFloor) {
