@@ -149,22 +149,8 @@ SpheresWallCase turningMeshCase(const std::string& name) {
   return c;
 }
 
-TEST_F(WallsVsLiggghts, BarOfATurningMeshPushesASphereRound) {
-  const SpheresWallCase c = turningMeshCase("turning-mesh");
-  const double a = std::atan2(c.spheres[0].x.y(), c.spheres[0].x.x());
-  std::vector<DumpFrame> ours;
-  const Deviation d = compare(c, &ours);
-  const DumpAtom& end = ours.back().atoms[0];
-  EXPECT_GT(std::atan2(end.y, end.x), a + 0.2);  // carried round by the bar
-  // The same contacts with the same moving geometry and wall velocity: round-off agreement.
-  EXPECT_LT(d.position, 1e-12);  // of millimetres travelled
-  EXPECT_LT(d.velocity, 1e-9);   // of 0.05 m/s
-  EXPECT_LT(d.spin, 1e-6);       // of tens of rad/s
-}
-
-// The same with rolling resistance on the turning walls (the shear cell's trough and bars): at a
-// wall, rolling resistance acts on the sphere's own spin, whether or not the wall turns; the
-// EPSD2 spring carries over from the floor's facets and into the bar's.
+// Carried round by the bar; the same contacts with the same moving geometry and wall velocity:
+// round-off agreement (of millimetres travelled, 0.05 m/s, tens of rad/s).
 void expectSameOnATurningMesh(const SpheresWallCase& c, const Deviation& d, const std::vector<DumpFrame>& ours) {
   const DumpAtom& end = ours.back().atoms[0];
   EXPECT_GT(std::atan2(end.y, end.x), std::atan2(c.spheres[0].x.y(), c.spheres[0].x.x()) + 0.2);
@@ -173,19 +159,32 @@ void expectSameOnATurningMesh(const SpheresWallCase& c, const Deviation& d, cons
   EXPECT_LT(d.spin, 1e-6);
 }
 
-TEST_F(WallsVsLiggghts, TurningMeshWithEpsd2RollingResistance) {
-  SpheresWallCase c = turningMeshCase("turning-mesh-epsd2");
-  c.rolling = dem::RollingModel::EPSD2;
+TEST_F(WallsVsLiggghts, BarOfATurningMeshPushesASphereRound) {
+  const SpheresWallCase c = turningMeshCase("turning-mesh");
+  std::vector<DumpFrame> ours;
+  const Deviation d = compare(c, &ours);
+  expectSameOnATurningMesh(c, d, ours);
+}
+
+// The same with rolling resistance on the turning walls (the shear cell's trough and bars): at a
+// wall, rolling resistance acts on the sphere's own spin, whether or not the wall turns; the
+// EPSD2 spring carries over from the floor's facets and into the bar's.
+SpheresWallCase turningMeshWithRolling(const std::string& name, dem::RollingModel model) {
+  SpheresWallCase c = turningMeshCase(name);
+  c.rolling = model;
   c.rollingFriction = 0.3;
+  return c;
+}
+
+TEST_F(WallsVsLiggghts, TurningMeshWithEpsd2RollingResistance) {
+  const SpheresWallCase c = turningMeshWithRolling("turning-mesh-epsd2", dem::RollingModel::EPSD2);
   std::vector<DumpFrame> ours;
   const Deviation d = compare(c, &ours);
   expectSameOnATurningMesh(c, d, ours);
 }
 
 TEST_F(WallsVsLiggghts, TurningMeshWithCdtRollingResistance) {
-  SpheresWallCase c = turningMeshCase("turning-mesh-cdt");
-  c.rolling = dem::RollingModel::CDT;
-  c.rollingFriction = 0.3;
+  const SpheresWallCase c = turningMeshWithRolling("turning-mesh-cdt", dem::RollingModel::CDT);
   std::vector<DumpFrame> ours;
   const Deviation d = compare(c, &ours);
   expectSameOnATurningMesh(c, d, ours);
