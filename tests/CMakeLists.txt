@@ -113,8 +113,12 @@ foreach(_case SettledPackingAndCoordinationAgreeWithin2Percent At44Rpm At98Rpm A
                        LABELS reference FIXTURES_REQUIRED liggghts_bed TIMEOUT 1800 COST 10000)
 endforeach()
 # Every other test of the suite (none needs the bed), in one process.
-add_test(NAME reference.ShearCellVsLiggghts COMMAND test_reference --gtest_filter=ShearCellVsLiggghts.*)
+# The plain and the rolling-resistance case as two test processes, so that ctest -j2 runs them side by side.
+add_test(NAME reference.ShearCellVsLiggghts COMMAND test_reference --gtest_filter=ShearCellVsLiggghts.SteadyPreshearStressAgrees)
 set_tests_properties(reference.ShearCellVsLiggghts PROPERTIES LABELS reference TIMEOUT 1200 COST 15000)
+add_test(NAME reference.ShearCellVsLiggghts.Rolling
+         COMMAND test_reference --gtest_filter=ShearCellVsLiggghts.SteadyPreshearStressAgreesWithRollingResistance)
+set_tests_properties(reference.ShearCellVsLiggghts.Rolling PROPERTIES LABELS reference TIMEOUT 1200 COST 15000)
 add_test(NAME reference.ExportedDeck COMMAND test_reference --gtest_filter=ExportedDeck.*)
 set_tests_properties(reference.ExportedDeck PROPERTIES LABELS reference TIMEOUT 1200 COST 15000)
 add_test(NAME reference.SlurmBackend COMMAND test_reference --gtest_filter=SlurmBackend.*)

@@ -97,8 +97,8 @@ include relieve.lig
 )deck";
 
 // Lower the load to f sigma_pre and hold it, shear until the smoothed shear stress (mean of three
-// samples) has fallen peak_drop below its peak for at least npeak_after samples (at most
-// nshear_max), relieve, reload to sigma_pre.
+// samples) has fallen peak_drop below its peak for at least npeak_after samples (after at least
+// nshear_min samples, at most nshear_max), relieve, reload to sigma_pre.
 constexpr const char* kShear = R"deck(# shear to failure at f sigma_pre, then relieve and reload
 variable ph equal 0
 variable target equal ${f}*${sigma_pre}
@@ -113,7 +113,7 @@ run ${ns}
 variable sm equal ${T3}
 if "${sm} > ${peak}" then "variable peak equal ${sm}" "variable since equal 0" else "variable since equal $(v_since+1)"
 variable Tfail equal (1-${drop})*${peak}
-if "${peak} > 0 && ${sm} < ${Tfail} && ${since} >= ${npeak_after}" then "jump SELF failed"
+if "${s} >= ${nshear_min} && ${peak} > 0 && ${sm} < ${Tfail} && ${since} >= ${npeak_after}" then "jump SELF failed"
 next s
 jump SELF shear
 label failed
@@ -260,6 +260,7 @@ ExportedDeck exportShearCellDeck(Engine engine, const params::ParameterSet& set,
     << "variable npre_max     index " << std::max<std::int64_t>(2, roundSteps(s.preshearMax / (nwin * sample)))
     << "   # windows of pre-shear at most\n"
     << "variable tol          index " << num(s.steadyTolerance) << "   # steady: two windows differ by less\n"
+    << "variable nshear_min   index " << roundSteps(s.shearMin / sample) << "   # samples of shear to failure at least\n"
     << "variable nshear_max   index " << roundSteps(s.shearMax / sample) << "   # samples of shear to failure at most\n"
     << "variable drop         index " << num(s.peakDrop) << "   # peak passed: tau this fraction below it\n"
     << "variable npeak_after  index " << roundSteps(0.05 / sample) << "   # ... for this many samples\n"

@@ -43,6 +43,7 @@ ShearCellSetup shearCellSetupFromJson(JsonFields f, ShearCellSetup s) {
   s.preshearMax = f.quantity("preshear_max", Dimension::Time, s.preshearMax);
   s.steadyWindow = f.quantity("steady_window", Dimension::Time, s.steadyWindow);
   s.steadyTolerance = f.number("steady_tolerance", s.steadyTolerance);
+  s.shearMin = f.quantity("shear_min", Dimension::Time, s.shearMin);
   s.shearMax = f.quantity("shear_max", Dimension::Time, s.shearMax);
   s.peakDrop = f.number("peak_drop", s.peakDrop);
   s.relaxation = f.quantity("relaxation", Dimension::Time, s.relaxation);
@@ -79,6 +80,7 @@ json toJson(const ShearCellSetup& s) {
           {"preshear_max", formatQuantity(s.preshearMax, Dimension::Time)},
           {"steady_window", formatQuantity(s.steadyWindow, Dimension::Time)},
           {"steady_tolerance", s.steadyTolerance},
+          {"shear_min", formatQuantity(s.shearMin, Dimension::Time)},
           {"shear_max", formatQuantity(s.shearMax, Dimension::Time)},
           {"peak_drop", s.peakDrop},
           {"relaxation", formatQuantity(s.relaxation, Dimension::Time)},
@@ -149,6 +151,8 @@ void checkSetup(const ShearCellSetup& s) {
   need(positive(s.preshearMax) && s.preshearMax >= s.preshearMin, "preshear_max must be positive and >= preshear_min (s)");
   need(positive(s.steadyTolerance) && s.steadyTolerance < 1.0, "steady tolerance must lie in (0, 1)");
   need(positive(s.shearMax), "shear_max must be positive (s)");
+  need(std::isfinite(s.shearMin) && s.shearMin >= 0.0 && s.shearMin <= s.shearMax,
+       "shear_min must lie between 0 and shear_max (s)");
   need(positive(s.peakDrop) && s.peakDrop < 1.0, "peak drop must lie in (0, 1)");
   need(std::isfinite(s.relaxation) && s.relaxation >= 0.0, "relaxation must be >= 0 s");
 }
@@ -288,6 +292,7 @@ ShearTwinResult runShearTwin(const params::ParameterSet& set, const ShearCellSet
     }
     report.end = scene.sim.time() - t00;
     result.preshears.push_back(report);
+    result.overlaps = combined(result.overlaps, particleOverlaps(scene.sim.snapshot()));
     return relieve(report.tau);
   };
   const auto shearToFailure = [&](int number, double fraction) {
@@ -304,7 +309,11 @@ ShearTwinResult runShearTwin(const params::ParameterSet& set, const ShearCellSet
       const std::size_t k = std::min<std::size_t>(n, 3);
       const double smooth = mean(series.shearStress, series.size() - k, series.size());
       if (smooth > peak) peak = smooth, peakTime = series.time.back();
-      if (peak > 0.0 && smooth < (1.0 - s.peakDrop) * peak && series.time.back() - peakTime >= 0.05) break;
+      // Not before shear_min: with rolling resistance τ climbs through dips of a few per cent to a
+      // later peak, which a stop at the first dip would miss.
+      if (series.time.back() - series.time[first] >= s.shearMin - 0.5 * dt && peak > 0.0 &&
+          smooth < (1.0 - s.peakDrop) * peak && series.time.back() - peakTime >= 0.05)
+        break;
     }
     if (!relieve(peak)) return false;
     dem::setNormalStress(scene, s.sigmaPre);

@@ -23,6 +23,7 @@
 #include "libanalysis/params/ParameterSet.h"
 #include "libanalysis/shear/ShearPoints.h"
 #include "libanalysis/shear/ShearSeries.h"
+#include "libanalysis/twin/ParticleOverlaps.h"
 #include "libdem/scenes/ShearCellScene.h"
 
 namespace powdertwin::twin {
@@ -48,6 +49,7 @@ struct ShearCellSetup {
   double preshearMax = 3.0;      // s, longest; a pre-shear stopped there is reported unsteady
   double steadyWindow = 0.25;    // s
   double steadyTolerance = 0.03;
+  double shearMin = 0.0;         // s, shortest shear to failure: its peak is not judged passed before
   double shearMax = 1.5;         // s, longest shear to failure
   double peakDrop = 0.03;        // the peak is passed when tau has fallen this fraction below it
   double relaxation = 0.15;      // s at rest after each load change, at least (until sigma is within 3 %)
@@ -103,6 +105,9 @@ struct PreshearReport {
 struct ShearTwinResult {
   shear::ShearSeries series;
   std::vector<PreshearReport> preshears;
+  // The spheres' overlaps at the end of every pre-shear (the highest load): past
+  // kHertzOverlapLimit of d, Hertz contacts no longer describe them (soft sets at high stress).
+  OverlapStatistics overlaps;
   std::size_t particles = 0;
   std::int64_t steps = 0;
   double simulatedSeconds = 0;  // from the lid's placing

@@ -3,13 +3,15 @@
 // default cell with a bed of 2,600 spheres (the full one holds 4,148), consolidated at 4 kPa and
 // pre-shorn for 0.8 s (smaller and shorter so that the check fits CI; the full bed and 1.2 s agreed
 // within 2.4 %, docs/shear-twin.md); the pre-shear stress over the last 0.4 s (the steady part)
-// agrees within 10 %. (The yield locus slope needs several beds per code to beat a single
-// bed's scatter: tools/bench/shear_twin_vs_liggghts.sh, figures in docs/shear-twin.md.)
+// agrees within 10 %, without rolling resistance and with EPSD2 rolling resistance 0.3 on every
+// pair and wall. (The yield locus slope needs several beds per code to beat a single bed's
+// scatter: tools/bench/shear_twin_vs_liggghts.sh, figures in docs/shear-twin.md.)
 #include <gtest/gtest.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <string>
+#include <unistd.h>
 
 #include "libanalysis/shear/ShearExportReader.h"
 #include "libanalysis/twin/ShearTwin.h"
@@ -20,49 +22,79 @@ namespace fs = std::filesystem;
 
 namespace {
 constexpr int kParticles = 2600;  // spheres of 2 mm, on both sides
-}
+constexpr double kPreshear = 0.8, kWindow = 0.4;  // s
 
-TEST(ShearCellVsLiggghts, SteadyPreshearStressAgrees) {
-  if (reference::liggghtsExecutable().empty()) GTEST_SKIP() << "liggghts is not installed (Debian package liggghts)";
-  if (std::system("command -v python3 > /dev/null 2>&1") != 0) GTEST_SKIP() << "python3 is not installed";
-  const fs::path dir = fs::temp_directory_path() / "powdertwin-shear-vs-liggghts";
+// LIGGGHTS' steady pre-shear stress: the deck's record as an export, read by the measurement's
+// reader, the mean shear stress of the first pre-shear's last window. `vars`: more deck variables.
+double liggghtsPreshearStress(const std::string& name, const std::string& vars) {
+  const fs::path dir = fs::temp_directory_path() / ("powdertwin-shear-vs-liggghts-" + name + "-" + std::to_string(getpid()));
   fs::remove_all(dir);
   const std::string script = std::string(POWDERTWIN_SOURCE_DIR) + "/tools/bench/shear_cell/shear_cell_liggghts.sh";
-  const double preshear = 0.8, window = 0.4;  // s
-  const std::string cmd = script + " --particles " + std::to_string(kParticles) + " --fractions 0.5 --t-pre1 " + std::to_string(preshear) +
-                          " --t-shear 0.05 --var final_pre=0 " + dir.string() +
+  const std::string cmd = script + " --particles " + std::to_string(kParticles) + " --fractions 0.5 --t-pre1 " +
+                          std::to_string(kPreshear) + " --t-shear 0.05 --var final_pre=0 " + vars + " " + dir.string() +
                           " > " + (dir.string() + ".log") + " 2>&1";
-  ASSERT_EQ(std::system(cmd.c_str()), 0) << "the LIGGGHTS run failed; see " << dir.string() << ".log";
-  // The deck's record as an export, read by the measurement's reader: the mean shear stress of
-  // the first pre-shear's last window.
+  if (std::system(cmd.c_str()) != 0) {
+    ADD_FAILURE() << "the LIGGGHTS run failed; see " << dir.string() << ".log";
+    return NAN;
+  }
   const shear::ShearExport ex = shear::readShearExport(dir / "shear_export.txt");
   const auto& series = ex.series;
-  ASSERT_EQ(series.phase.size(), series.size()) << "the export has no phase column";
+  EXPECT_EQ(series.phase.size(), series.size()) << "the export has no phase column";
   double end = 0.0;
   for (std::size_t i = 0; i < series.size() && (end == 0.0 || series.phase[i] == shear::ShearPhase::PreShear); ++i)
     if (series.phase[i] == shear::ShearPhase::PreShear) end = series.time[i];
-  ASSERT_GT(end, preshear - 0.1);
+  EXPECT_GT(end, kPreshear - 0.1);
   double sum = 0.0;
   int n = 0;
   for (std::size_t i = 0; i < series.size() && series.time[i] <= end; ++i)
-    if (series.phase[i] == shear::ShearPhase::PreShear && series.time[i] > end - window) sum += series.shearStress[i], ++n;
-  ASSERT_GT(n, 30);
-  const double liggghts = sum / n;
+    if (series.phase[i] == shear::ShearPhase::PreShear && series.time[i] > end - kWindow) sum += series.shearStress[i], ++n;
+  EXPECT_GT(n, 30);
+  fs::remove_all(dir);
+  fs::remove(dir.string() + ".log");
+  return n > 0 ? sum / n : NAN;
+}
 
-  params::ParameterSet set = params::plainModel();
-  set.particleParticle.staticFriction = set.particleParticle.dynamicFriction = 0.6;
-  set.wall.staticFriction = set.wall.dynamicFriction = 0.5;
+// The twin on the same cell and protocol: the pre-shear's τ is the mean of its last window.
+double twinPreshearStress(const params::ParameterSet& set) {
   twin::ShearCellSetup s;  // the default cell, as the deck's
   s.particles = kParticles;
   s.fractions = {0.5};
-  s.preshearMin = s.preshearMax = preshear;
-  s.steadyWindow = window;  // the pre-shear's tau is the mean of its last window
+  s.preshearMin = s.preshearMax = kPreshear;
+  s.steadyWindow = kWindow;
+  s.shearMin = 0.0;
   s.shearMax = 0.05;
   s.threads = 1;
   const twin::ShearTwinResult r = twin::runShearTwin(set, s);
-  ASSERT_FALSE(r.preshears.empty());
-  const double ours = r.preshears[0].tau;
-  std::printf("steady pre-shear stress at 4 kPa: twin %.0f Pa, LIGGGHTS %.0f Pa (%+.1f %%)\n", ours, liggghts,
-              100.0 * (ours - liggghts) / liggghts);
+  EXPECT_FALSE(r.preshears.empty());
+  return r.preshears.empty() ? NAN : r.preshears[0].tau;
+}
+
+params::ParameterSet deckMaterials() {
+  params::ParameterSet set = params::plainModel();
+  set.particleParticle.staticFriction = set.particleParticle.dynamicFriction = 0.6;
+  set.wall.staticFriction = set.wall.dynamicFriction = 0.5;
+  return set;
+}
+
+void expectSameSteadyPreshear(const std::string& name, const params::ParameterSet& set, const std::string& deckVars) {
+  if (reference::liggghtsExecutable().empty()) GTEST_SKIP() << "liggghts is not installed (Debian package liggghts)";
+  if (std::system("command -v python3 > /dev/null 2>&1") != 0) GTEST_SKIP() << "python3 is not installed";
+  const double liggghts = liggghtsPreshearStress(name, deckVars);
+  const double ours = twinPreshearStress(set);
+  std::printf("steady pre-shear stress at 4 kPa, %s: twin %.0f Pa, LIGGGHTS %.0f Pa (%+.1f %%)\n", name.c_str(), ours,
+              liggghts, 100.0 * (ours - liggghts) / liggghts);
   EXPECT_NEAR(ours / liggghts, 1.0, 0.10);
+}
+
+}  // namespace
+
+TEST(ShearCellVsLiggghts, SteadyPreshearStressAgrees) { expectSameSteadyPreshear("plain", deckMaterials(), ""); }
+
+TEST(ShearCellVsLiggghts, SteadyPreshearStressAgreesWithRollingResistance) {
+  params::ParameterSet set = deckMaterials();
+  for (auto* c : {&set.particleParticle, &set.wall}) {
+    c->rolling = dem::RollingModel::EPSD2;
+    c->rollingFriction = 0.3;
+  }
+  expectSameSteadyPreshear("epsd2", set, "--var rf_pp=0.3 --var rf_pw=0.3");
 }

@@ -49,6 +49,13 @@ TEST(SimShearCli, ExportIsReadByShearAnalyzeAndJsonNamesTheRun) {
   EXPECT_TRUE(fs::exists(dir / "run.h5"));
   EXPECT_TRUE(fs::exists(dir / "run.xdmf"));
   EXPECT_GT(j["trajectory_frames"].get<int>(), 3);
+  // The spheres' overlaps at the pre-shears' ends, in fractions of d (a few per cent at 3 kPa).
+  const auto& ov = j["overlaps"];
+  EXPECT_GT(ov["contacts"].get<int>(), 1000);
+  EXPECT_GT(ov["mean_fraction_of_d"].get<double>(), 0.0);
+  EXPECT_LT(ov["mean_fraction_of_d"].get<double>(), ov["largest_fraction_of_d"].get<double>());
+  EXPECT_EQ(ov["hertz_limit_fraction_of_d"].get<double>(), 0.05);
+  EXPECT_EQ(ov["beyond_hertz"].get<bool>(), ov["largest_fraction_of_d"].get<double>() > 0.05);
 
   // The measurement's evaluation reads the twin's export to the same points.
   const Result b = run("shear analyze --json " + (dir / "twin.txt").string(), false);

@@ -10,7 +10,8 @@
 #
 # usage: tools/bench/shear_twin_vs_liggghts.sh [BUILD_DIR]
 # env:   SEEDS=3, WORK=folder for the runs (default a fresh temporary folder; runs found there
-#        are reused), THREADS=2 (the twin's)
+#        are reused), THREADS=2 (the twin's), PARTICLES=4148 (both codes' bed),
+#        ROLLING=0 (rolling friction on every pair and wall, e.g. 0.3), ROLLING_MODEL=epsd2 (or cdt)
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 build="$(cd "${1:-$here/../../build}" && pwd)"
@@ -26,16 +27,30 @@ echo "commit $(git -C "$here" rev-parse --short HEAD 2>/dev/null || echo unknown
 lseeds=(49979693 67867967 86028121 104395301 122949823)
 tseeds=(32452843 11 12 13 14)
 material=(--static-friction 0.6 --dynamic-friction 0.6 --wall-friction 0.5 --restitution 0.5)
+particles="${PARTICLES:-4148}" rolling="${ROLLING:-0}" model="${ROLLING_MODEL:-epsd2}"
+deckvars=(--particles "$particles")
+if [ "$rolling" != 0 ]; then
+  # The twin's flags set the particle-particle coefficient; the walls' comes from a parameter set.
+  cat > "$work/rolling.json" <<JSON
+{"format": "powdertwin-parameter-set", "version": 1, "name": "cross-check: rolling friction $rolling ($model) on every pair",
+ "contacts": {"particle_particle": {"restitution": 0.5, "static_friction": 0.6, "dynamic_friction": 0.6, "rolling_friction": $rolling, "rolling_model": "$model"},
+              "particle_wall": {"restitution": 0.5, "static_friction": 0.5, "dynamic_friction": 0.5, "rolling_friction": $rolling, "rolling_model": "$model"}}}
+JSON
+  material=(--params "$work/rolling.json")
+  deckvars+=(--var "rf_pp=$rolling" --var "rf_pw=$rolling")
+  [ "$model" = cdt ] && deckvars+=(--var rolling_cdt=1)
+fi
+if [ "$rolling" = 0 ]; then echo "bed of $particles spheres, no rolling resistance"; else echo "bed of $particles spheres, rolling friction $rolling ($model) on every pair and wall"; fi
 for ((k = 0; k < seeds; ++k)); do
   t="$work/twin_$k"
   if [ ! -s "$t.json" ]; then
-    "$bin" sim shear "${material[@]}" --sigma-pre 4000 --fractions 0.4,0.6,0.8 --threads "${THREADS:-2}" \
+    "$bin" sim shear "${material[@]}" --particles "$particles" --sigma-pre 4000 --fractions 0.4,0.6,0.8 --threads "${THREADS:-2}" \
       --seed "${tseeds[$k]}" --export "$t.txt" --json --quiet > "$t.json.part"
     mv "$t.json.part" "$t.json"
   fi
   l="$work/liggghts_$k"
   if [ ! -s "$l/shear_export.txt" ]; then
-    "$here/shear_cell/shear_cell_liggghts.sh" --var "seed=${lseeds[$k]}" "$l" > "$l.log" 2>&1
+    "$here/shear_cell/shear_cell_liggghts.sh" "${deckvars[@]}" --var "seed=${lseeds[$k]}" "$l" > "$l.log" 2>&1
   fi
   "$bin" shear analyze --json "$l/shear_export.txt" > "$l.analysis.json" 2> /dev/null || true
 done

@@ -39,6 +39,8 @@ std::shared_ptr<SceneFlags> addSceneFlags(CLI::App& cmd, SceneFlagSet which) {
       cmd.add_option("--shear-speed", s.shearSpeed, "trough speed in rad/s")->capture_default_str();
       cmd.add_option("--sample-interval", s.sampleInterval, "seconds between recorded samples")->capture_default_str();
       cmd.add_option("--preshear-max", s.preshearMax, "longest pre-shear in s")->capture_default_str();
+      cmd.add_option("--shear-min", s.shearMin, "shortest shear to failure in s (its peak is not judged passed before)")
+          ->capture_default_str();
       cmd.add_option("--shear-max", s.shearMax, "longest shear to failure in s")->capture_default_str();
       cmd.add_option("--preshear-min", s.preshearMin, "shortest pre-shear in s")->capture_default_str();
       cmd.add_option("--peak-drop", s.peakDrop, "a shear to failure stops when tau has fallen this fraction below its peak")
@@ -93,6 +95,7 @@ twin::ShearCellSetup resolveShearSetup(const params::ParameterSet& set, const Sc
   if (given("--shear-speed")) s.shearSpeed = o.shearSpeed;
   if (given("--sample-interval")) s.sampleInterval = o.sampleInterval;
   if (given("--preshear-max")) s.preshearMax = o.preshearMax;
+  if (given("--shear-min")) s.shearMin = o.shearMin;
   if (given("--shear-max")) s.shearMax = o.shearMax;
   if (given("--preshear-min")) s.preshearMin = o.preshearMin;
   if (given("--peak-drop")) s.peakDrop = o.peakDrop;

@@ -42,6 +42,13 @@ struct SimShearOptions {
   bool json = false, quiet = false;
 };
 
+// A fraction as per cent with the digits that mean something ("1.7 %", "12 %").
+std::string percent(double fraction) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, 100.0 * fraction < 10.0 ? "%.1f %%" : "%.0f %%", 100.0 * fraction);
+  return buf;
+}
+
 std::atomic<bool> gShearInterrupted{false};
 extern "C" void onShearInterrupt(int) { gShearInterrupted.store(true); }
 
@@ -146,6 +153,14 @@ void runSimShear(const SimShearOptions& o, const ParameterFlags& flags, const Sc
     comparison["measured"] = o.match;
   }
 
+  // Hertz contacts hold for small overlaps: a soft set at a high stress is pressed past them.
+  const twin::OverlapStatistics& ov = result.overlaps;
+  const bool tooDeep = ov.contacts > 0 && ov.largest > twin::kHertzOverlapLimit;
+  if (tooDeep)
+    std::cerr << "powdertwin: warning: the spheres overlap by up to " << percent(ov.largest) << " of their diameter (mean "
+              << percent(ov.mean) << ") at the pre-shears' ends: past " << percent(twin::kHertzOverlapLimit)
+              << " Hertz contacts no longer describe them; a stiffer set (Young's modulus) keeps them valid\n";
+
   if (o.json) {
     json pre = json::array();
     for (const auto& p : result.preshears)
@@ -162,6 +177,12 @@ void runSimShear(const SimShearOptions& o, const ParameterFlags& flags, const Sc
            {"wall_seconds", result.wallSeconds},
            {"shear_area", result.series.metadata.shearArea.value_or(0.0)},
            {"preshears", pre},
+           {"overlaps", ov.contacts == 0 ? json(nullptr)
+                                         : json{{"contacts", ov.contacts},
+                                                {"mean_fraction_of_d", ov.mean},
+                                                {"largest_fraction_of_d", ov.largest},
+                                                {"hertz_limit_fraction_of_d", twin::kHertzOverlapLimit},
+                                                {"beyond_hertz", tooDeep}}},
            {"loci", lj},
            {"evaluation_problem", problem.empty() ? json(nullptr) : json(problem)},
            {"comparison", comparison},
@@ -176,6 +197,9 @@ void runSimShear(const SimShearOptions& o, const ParameterFlags& flags, const Sc
       std::printf("  pre-shear %zu: tau %.0f Pa after %.2f s, %s (drift %.1f %%)\n", k + 1, p.tau, p.end - p.start,
                   p.steady ? "steady" : "NOT steady", 100.0 * p.drift);
     }
+    if (ov.contacts > 0)
+      std::printf("  overlaps at the pre-shears' ends: mean %s of d, largest %s (%zu contacts)%s\n", percent(ov.mean).c_str(),
+                  percent(ov.largest).c_str(), ov.contacts, tooDeep ? ", past the validity of Hertz contacts" : "");
     printLoci(loci, problem);
     if (!o.match.empty()) {
       if (comparison.contains("problem"))
