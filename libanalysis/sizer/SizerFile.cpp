@@ -37,7 +37,7 @@ struct HeaderText {
   std::string name, unit;
 };
 HeaderText splitHeader(const std::string& h) {
-  for (const auto [open, close] : {std::pair{'[', ']'}, std::pair{'(', ')'}}) {
+  for (const auto& [open, close] : {std::pair{'[', ']'}, std::pair{'(', ')'}}) {
     const auto a = h.rfind(open);
     const auto b = h.rfind(close);
     if (a != std::string::npos && b != std::string::npos && b > a)

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "libdem/core/Quad.h"
 #include "libdem/neighbour/CellGrid.h"
 
 namespace powdertwin::twin {
@@ -15,8 +16,10 @@ OverlapStatistics particleOverlaps(const dem::Snapshot& s) {
   const std::size_t n = s.position.size();
   if (n < 2 || s.radius.size() != n) return out;
   const double widest = 2.0 * *std::max_element(s.radius.begin(), s.radius.end());
+  std::vector<dem::Quad> positionRadius(n);
+  for (std::size_t i = 0; i < n; ++i) positionRadius[i] = dem::makeQuad(s.position[i], s.radius[i]);
   std::vector<std::uint32_t> order;
-  const dem::CellGrid grid = dem::makeCellGrid(s.position, widest, order);
+  const dem::CellGrid grid = dem::makeCellGrid(positionRadius, widest, order);
   // Each cell's particles against those of the cell and its 26 neighbours, every pair once.
   double sum = 0.0;
   for (std::size_t a = 0; a < n; ++a) {

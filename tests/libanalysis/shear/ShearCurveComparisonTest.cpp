@@ -99,8 +99,11 @@ TEST(ShearCurveComparison, APeakReachedLaterInItsPhaseIsStillComparedWithThePeak
   const ShearCurveComparison c = compareShearCurves(measured, synthesizeShearTest({locus()}, late, 2));
   ASSERT_EQ(c.phases.size(), c.measuredPhases);
   EXPECT_GT(c.r2, 0.95);
-  for (const auto& p : c.phases)
-    if (p.phase == ShearPhase::ShearToFailure) EXPECT_LT(p.rmsDifference, 0.1 * p.tauMeasured);
+  for (const auto& p : c.phases) {
+    if (p.phase == ShearPhase::ShearToFailure) {
+      EXPECT_LT(p.rmsDifference, 0.1 * p.tauMeasured);
+    }
+  }
 }
 
 TEST(ShearCurveComparison, PhasesOneSideLacksAreSaid) {
