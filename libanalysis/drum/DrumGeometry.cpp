@@ -65,9 +65,11 @@ double sampleBilinear(const cv::Mat& g, double x, double y) {
 // is empty). Along each ray from outer's centre, outer's edge is located (the strongest slope
 // within `gap` of it: the reference may be a Hough guess a pixel or two off), then the
 // strongest local peak of the slope, of either sign, between `gap` inward of that and `depth`
-// inward of outer. It counts when a third of the rays or more agree on its sign, their peaks lie
-// on a circle concentric with outer (to a few per cent of the radius) and each is at least a
-// fifth as strong as outer's edge (noise peaks are weaker).
+// inward of outer; of the opposite sign to outer's edge already from `oppositeGap` inward (a
+// thin rim darker or lighter than both its sides: two edges of opposite sign stay apart under
+// blur, where two of one sign merge). It counts when a third of the rays or more agree on its
+// sign, their peaks lie on a circle concentric with outer (to a few per cent of the radius) and
+// each is at least a fifth as strong as outer's edge (noise peaks are weaker).
 struct InnerEdge {
   DrumGeometry circle;
   int sign = 0;  // 0: falling outward, 1: rising outward
@@ -76,6 +78,9 @@ struct InnerEdge {
 
 // Least distance between the two edges of the ring: about three blur widths of the edge.
 double innerEdgeGap(double detail) { return 3.0 + 2.0 * detail; }
+// The same for edges of opposite sign (a thin rim): their slopes' peaks stay apart down to
+// about two blur widths.
+double oppositeEdgeGap(double detail) { return 2.0 * detail; }
 
 std::optional<InnerEdge> innerConcentricEdge(const cv::Mat& f, const DrumGeometry& outer, double outerStrength,
                                              double detail) {
@@ -113,10 +118,14 @@ std::optional<InnerEdge> innerConcentricEdge(const cv::Mat& f, const DrumGeometr
     for (int i = iOuterLo + 1; i <= iOuterHi; ++i)
       if (g(i) > g(iOuter)) iOuter = i;
     const int last = iOuter - static_cast<int>(gap / stepR);
+    const int lastOpposite = iOuter - static_cast<int>(std::ceil(oppositeEdgeGap(detail) / stepR));
+    const auto rising = [&](int i) { return prof[static_cast<std::size_t>(i + 1)] > prof[static_cast<std::size_t>(i - 1)]; };
+    const bool outerRises = rising(iOuter);
     int best = -1;
     double bestG = minStrength;
-    for (int i = 2; i <= last; ++i) {
+    for (int i = 2; i <= lastOpposite; ++i) {
       const double gi = g(i);
+      if (i > last && rising(i) == outerRises) continue;
       if (gi > bestG && gi >= g(i - 1) && gi >= g(i + 1)) {
         bestG = gi;
         best = i;
@@ -134,8 +143,15 @@ std::optional<InnerEdge> innerConcentricEdge(const cv::Mat& f, const DrumGeometr
   }
   const int s = pts[1].size() > pts[0].size() ? 1 : 0;
   if (pts[s].size() < 20 || 3 * pts[s].size() < static_cast<std::size_t>(upper)) return std::nullopt;
-  const DrumGeometry c = fitCircle(pts[s]);
-  if (!c.valid() || std::hypot(c.cx - outer.cx, c.cy - outer.cy) > 0.03 * outer.r || c.r > outer.r - 2.0 ||
+  DrumGeometry c = fitCircle(pts[s]);
+  if (!c.valid() || std::hypot(c.cx - outer.cx, c.cy - outer.cy) > 0.03 * outer.r) {
+    // The upper arc alone fixes a free circle poorly (a thin rim's weaker edge is noisy): the
+    // circle concentric with outer through the points' median radius.
+    std::vector<double> radii;
+    for (const auto& q : pts[s]) radii.push_back(std::hypot(q.x - outer.cx, q.y - outer.cy));
+    c = DrumGeometry{outer.cx, outer.cy, median(radii)};
+  }
+  if (c.r > outer.r - 2.0 ||
       c.r < outer.r - depth - 1.0)
     return std::nullopt;
   // most of the rays' peaks on that circle (not scattered noise or a bed surface)

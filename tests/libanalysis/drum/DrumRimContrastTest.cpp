@@ -17,20 +17,6 @@ using namespace powdertwin::drum;
 
 namespace {
 
-// A hexagonal layer of 2 mm spheres filling the drum below a surface tilted by angleDeg (rising
-// to the left in the image), the bed covering about `fill` of the disc.
-std::vector<DrumParticle> tiltedBed(double fill, double angleDeg, double R = 0.027, double d = 0.002) {
-  const double a = angleDeg * M_PI / 180, nx = std::sin(a), nz = std::cos(a);  // up, out of the bed
-  const double h = -drumtest::surfaceOffset(R, fill);  // bed: x nx + z nz <= h
-  std::vector<DrumParticle> p;
-  const double dz = d * std::sqrt(3.0) / 2;
-  int row = 0;
-  for (double z = -R + d / 2; z <= R; z += dz, ++row)
-    for (double x = -R + (row % 2 ? d : d / 2); x <= R; x += d)
-      if (std::hypot(x, z) <= R - d / 2 && x * nx + z * nz <= h - d / 2) p.push_back({x, 0.006, z, d / 2});
-  return p;
-}
-
 struct Levels {
   double empty, powder, wall, outside;
 };
@@ -59,7 +45,7 @@ TEST(DrumRimContrast, InnerCircleFoundWhenTheWallsOuterEdgeIsStronger) {
         cam.noiseSigma = 4;
         cam.blurSigmaPx = 0.8;
         cam.seed = 11;
-        const DrumGeometry d = findDrum(renderDrumFrame(tiltedBed(fill, angle), cam, frame));
+        const DrumGeometry d = findDrum(renderDrumFrame(drumtest::tiltedBed(fill, angle), cam, frame));
         const bool ok = std::abs(d.cx - cam.centrePx.x) < 1.0 && std::abs(d.cy - cam.centrePx.y) < 1.0 &&
                         std::abs(d.r - cam.drumRadiusPx) < 1.0;
         misses += ok ? 0 : 1;
@@ -85,4 +71,41 @@ TEST(DrumRimContrast, InnerCircleFoundInAMountRingWhenTheBedTouchesTheUpperArc) 
   EXPECT_NEAR(a.drum.cx, 231.0, 1.0);
   EXPECT_NEAR(a.drum.cy, 214.5, 1.0);
   EXPECT_NEAR(a.drum.r, 176.0, 1.0) << "the circle found is the rim's outer edge or the mount's";
+}
+
+// A thin rim (3 to 6 px) darker or lighter than both the drum and its surroundings: its two
+// edges are of opposite sign and a few pixels apart, and either may be the stronger. The inner
+// one is the drum's wall; the outer one would make every length in drum radii too short by the
+// rim's width (2 % for 4 px at 170 px) and add the rim to a light bed.
+TEST(DrumRimContrast, InnerCircleFoundInsideAThinRim) {
+  const Levels looks[] = {
+      {60, 200, 20, 60},    // light bed on a dark drum, a darker rim, surroundings like the drum
+      {200, 70, 25, 60},    // dark bed, dark rim, dim surroundings
+      {200, 70, 25, 150},   // dark bed, dark rim, a light mount around it
+      {60, 200, 130, 60},   // light bed, a light rim on a dark drum
+  };
+  int frame = 0, misses = 0;
+  for (const Levels& lv : looks)
+    for (double rim : {3.0, 4.0, 6.0}) {
+      DrumCamera cam;
+      cam.centrePx = {201.2 + frame % 3, 197.6 + frame % 2};
+      cam.drumRadiusPx = 168.0 + frame % 4;
+      cam.rimWidthPx = rim;
+      cam.emptyLevel = lv.empty;
+      cam.powderLevel = lv.powder;
+      cam.wallLevel = lv.wall;
+      cam.outsideLevel = lv.outside;
+      cam.noiseSigma = 4;
+      cam.blurSigmaPx = 1.2;
+      cam.seed = 5;
+      const DrumGeometry d = findDrum(renderDrumFrame(drumtest::tiltedBed(0.55, 38.0), cam, frame));
+      const bool ok = std::abs(d.cx - cam.centrePx.x) < 0.5 && std::abs(d.cy - cam.centrePx.y) < 0.5 &&
+                      std::abs(d.r - cam.drumRadiusPx) < 0.7;
+      misses += ok ? 0 : 1;
+      EXPECT_TRUE(ok) << "levels " << lv.empty << "/" << lv.powder << "/" << lv.wall << "/" << lv.outside << " rim "
+                      << rim << " px: found (" << d.cx << ", " << d.cy << ") r " << d.r << ", drawn ("
+                      << cam.centrePx.x << ", " << cam.centrePx.y << ") r " << cam.drumRadiusPx;
+      ++frame;
+    }
+  EXPECT_EQ(misses, 0) << "of " << frame << " frames";
 }

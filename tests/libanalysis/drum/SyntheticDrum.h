@@ -13,6 +13,8 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "libanalysis/drum/DrumCamera.h"
+
 namespace drumtest {
 
 struct Bed {
@@ -131,6 +133,22 @@ inline cv::Mat drawFrame(const Bed& b, const Look& look = {}) {
     img = cv::imdecode(buf, cv::IMREAD_GRAYSCALE);
   }
   return img;
+}
+
+// A hexagonal layer of spheres of diameter d filling a drum of radius R (m, the virtual camera's
+// frame: z up) below a surface tilted by angleDeg (rising to the left in the image), the bed
+// covering about `fill` of the disc.
+inline std::vector<powdertwin::drum::DrumParticle> tiltedBed(double fill, double angleDeg, double R = 0.027,
+                                                             double d = 0.002) {
+  const double a = angleDeg * M_PI / 180, nx = std::sin(a), nz = std::cos(a);  // up, out of the bed
+  const double h = -surfaceOffset(R, fill);  // bed: x nx + z nz <= h
+  std::vector<powdertwin::drum::DrumParticle> p;
+  const double dz = d * std::sqrt(3.0) / 2;
+  int row = 0;
+  for (double z = -R + d / 2; z <= R; z += dz, ++row)
+    for (double x = -R + (row % 2 ? d : d / 2); x <= R; x += d)
+      if (std::hypot(x, z) <= R - d / 2 && x * nx + z * nz <= h - d / 2) p.push_back({x, 0.006, z, d / 2});
+  return p;
 }
 
 // A colour frame (BGR): each channel drawn with its own powder and empty levels, the same
