@@ -4,35 +4,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include "libanalysis/common/BlockStandardError.h"
+
 namespace powdertwin::calibration {
 
 double blockStandardError(const std::vector<double>& series, int blocks) {
-  std::vector<double> v;
-  for (double x : series)
-    if (std::isfinite(x)) v.push_back(x);
-  if (blocks < 2 || v.size() < static_cast<std::size_t>(2 * blocks)) {
-    // Too short for blocks: the plain standard error, which underestimates correlated noise.
-    if (v.size() < 2) return 0.0;
-    double m = 0, s = 0;
-    for (double x : v) m += x;
-    m /= static_cast<double>(v.size());
-    for (double x : v) s += (x - m) * (x - m);
-    return std::sqrt(s / static_cast<double>(v.size() - 1) / static_cast<double>(v.size()));
-  }
-  std::vector<double> means;
-  const std::size_t n = v.size();
-  for (int b = 0; b < blocks; ++b) {
-    const std::size_t lo = n * static_cast<std::size_t>(b) / static_cast<std::size_t>(blocks);
-    const std::size_t hi = n * static_cast<std::size_t>(b + 1) / static_cast<std::size_t>(blocks);
-    double s = 0;
-    for (std::size_t i = lo; i < hi; ++i) s += v[i];
-    means.push_back(s / static_cast<double>(hi - lo));
-  }
-  double m = 0, s = 0;
-  for (double x : means) m += x;
-  m /= static_cast<double>(blocks);
-  for (double x : means) s += (x - m) * (x - m);
-  return std::sqrt(s / static_cast<double>(blocks - 1) / static_cast<double>(blocks));
+  return stats::blockStandardError(series, blocks);
 }
 
 DrumFeatures drumFeatures(const drum::DrumAnalysis& a) {

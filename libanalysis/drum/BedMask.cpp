@@ -135,6 +135,7 @@ BedModel calibrateBed(const cv::Mat& gray, const DrumGeometry& drum, const BedMa
   m.kernel = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * rad + 1, 2 * rad + 1));
   m.kernelParts = rectangleCover(m.kernel);
   packMask(m.inside, m.insideBits);
+  cv::integral(m.inside / 255, m.insideSum, CV_32S);
 
   m.threshold = cv::Mat(H, W, CV_8U, cv::Scalar(128));
   cv::Mat work = workingImage(gray, m);

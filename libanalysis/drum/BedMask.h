@@ -43,6 +43,9 @@ struct BedModel {
   // (empty when it is no such union) and the inside of the drum packed.
   std::vector<cv::Size> kernelParts;
   BitMask insideBits;
+  // The inside's summed-area table ((H + 1) x (W + 1), CV_32S): the drum's share of any window,
+  // for the free surface's density.
+  cv::Mat insideSum;
 
   // Working pixel centre -> full-image coordinates (origin at the top-left pixel's centre).
   cv::Point2d toImage(double u, double v) const {

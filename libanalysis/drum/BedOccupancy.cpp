@@ -64,4 +64,15 @@ void BedOccupancy::scaledCounts(float scale, cv::Mat& out) const {
   }
 }
 
+void BedOccupancy::atLeast(long minimum, BitMask& out) const {
+  if (frames_ == 0) {
+    out = BitMask{};
+    return;
+  }
+  const cv::Mat c = counts();
+  cv::Mat set;
+  cv::compare(c, static_cast<double>(minimum), set, cv::CMP_GE);
+  packMask(set, out);
+}
+
 }  // namespace powdertwin::drum

@@ -24,6 +24,8 @@ class BedOccupancy {
   // size and type (e.g. a view into a larger image), so no count image is made on the way.
   // Equal to counts() converted with that scale while count * scale stays below 2^24.
   void scaledCounts(float scale, cv::Mat& out) const;
+  // The pixels set in at least `minimum` frames, packed (the masks' size; empty before the first add).
+  void atLeast(long minimum, BitMask& out) const;
 
  private:
   int rows_ = 0, cols_ = 0, words_ = 0;

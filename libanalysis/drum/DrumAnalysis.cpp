@@ -12,6 +12,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "libanalysis/common/BlockStandardError.h"
 #include "libanalysis/common/InputError.h"
 #include "libanalysis/drum/BedOccupancy.h"
 #include "libanalysis/drum/FroudeNumber.h"
@@ -286,6 +287,20 @@ DrumAnalysis runAnalysis(const std::function<bool(cv::Mat&)>& pull, long declare
     for (const auto& f : a.perFrame)
       if (f.surface.valid) v += (f.surface.angleDeg - a.angleDeg) * (f.surface.angleDeg - a.angleDeg);
     a.angleStdDeg = ns > 1 ? std::sqrt(v / (ns - 1)) : 0.0;
+    std::vector<double> flowing;
+    for (const auto& f : a.perFrame)
+      flowing.push_back(!f.surface.valid                              ? std::numeric_limits<double>::quiet_NaN()
+                        : std::isfinite(f.surface.flowingAngleDeg) ? f.surface.flowingAngleDeg
+                                                                   : f.surface.angleDeg);
+    // The angles of the time-averaged surface (the means of the frames' where it has none), each
+    // with the standard error of the frames' angles (block means: neighbouring frames are alike).
+    const SurfaceShape mean = meanSurfaceShape(occupancy, model, opt.windows);
+    if (mean.valid) {
+      a.angleDeg = mean.angleDeg;
+      if (std::isfinite(mean.flowingAngleDeg)) a.flowingAngleDeg = mean.flowingAngleDeg;
+    }
+    a.angleUncertaintyDeg = stats::blockStandardError(angles);
+    a.flowingAngleUncertaintyDeg = stats::blockStandardError(flowing);
   }
   a.bedFrames = static_cast<int>(n);
   a.surfaceFrames = static_cast<int>(ns);
@@ -394,6 +409,8 @@ nlohmann::json toJson(const DrumAnalysis& a, bool perFrame) {
   j["angle_deg"] = surface ? num(a.angleDeg) : none;
   j["angle_std_deg"] = surface ? num(a.angleStdDeg) : none;
   j["flowing_angle_deg"] = surface ? num(a.flowingAngleDeg) : none;
+  j["dynamic_angle_uncertainty_deg"] = surface ? num(a.angleUncertaintyDeg) : none;
+  j["flowing_angle_uncertainty_deg"] = surface ? num(a.flowingAngleUncertaintyDeg) : none;
   j["surface"] = surface ? json{{"curvature", a.curvature}, {"s_shape", a.sShape}, {"max_deviation_r", a.maxDeviationR}}
                          : json{{"curvature", none}, {"s_shape", none}, {"max_deviation_r", none}};
   j["warnings"] = a.warnings;

@@ -60,6 +60,9 @@ struct DrumAnalysis {
   double fillFraction = 0.0;
   double angleDeg = 0.0, angleStdDeg = 0.0;
   double flowingAngleDeg = 0.0;
+  // Standard errors of the two time-averaged angles from their frame-to-frame scatter (block
+  // means of the per-frame angles, so correlated frames are not counted as independent).
+  double angleUncertaintyDeg = 0.0, flowingAngleUncertaintyDeg = 0.0;
   double curvature = 0.0, sShape = 0.0, maxDeviationR = 0.0;
   AvalancheStats avalanches;
   std::optional<double> froude;

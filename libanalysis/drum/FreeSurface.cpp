@@ -39,31 +39,20 @@ int nextClear(const std::uint64_t* row, const BitMask& m, int from) {
 
 }  // namespace
 
-SurfaceProfile freeSurfaceProfile(const cv::Mat& workMask, const BedModel& model) {
-  if (workMask.empty()) return {};
-  if (workMask.type() != CV_8UC1) {
-    cv::Mat m8;
-    cv::compare(workMask, 0, m8, cv::CMP_NE);
-    return freeSurfaceProfile(packMask(m8), model);
-  }
-  return freeSurfaceProfile(packMask(workMask), model);
-}
+namespace {
 
-SurfaceProfile freeSurfaceProfile(const BitMask& workMask, const BedModel& model) {
-  SurfaceProfile p;
-  if (workMask.rows == 0 || workMask.cols == 0) return p;
-  // The largest 8-connected region, found from the mask's runs with a union-find instead of a
-  // per-pixel label image. A run's root is the component's first run in raster order, so among
-  // regions of equal area the first one wins, as with cv::connectedComponents' label order.
-  // The buffers live per thread, so a stream of frames does not allocate for each one.
+// The largest 8-connected region of the mask, into `region` (the mask's size). Found from the
+// mask's runs with a union-find instead of a per-pixel label image. A run's root is the
+// component's first run in raster order, so among regions of equal area the first one wins, as
+// with cv::connectedComponents' label order. The buffers live per thread, so a stream of frames
+// does not allocate for each one. Returns false when the mask is empty.
+bool largestRegion(const BitMask& mask, BitMask& region) {
   struct Run {
     int v, s, e;  // row, columns [s, e)
   };
   thread_local std::vector<Run> runs;
   thread_local std::vector<int> parent;
   thread_local std::vector<long> area;
-  thread_local std::vector<int> top;
-  thread_local std::vector<std::uint64_t> open;
   runs.clear();
   parent.clear();
   auto find = [&](int i) {
@@ -74,14 +63,14 @@ SurfaceProfile freeSurfaceProfile(const BitMask& workMask, const BedModel& model
     }
     return i;
   };
-  const int W = workMask.cols;
+  const int W = mask.cols;
   int prevBegin = 0, prevEnd = 0;  // the previous row's runs
-  for (int v = 0; v < workMask.rows; ++v) {
-    const std::uint64_t* row = workMask.row(v);
+  for (int v = 0; v < mask.rows; ++v) {
+    const std::uint64_t* row = mask.row(v);
     const int begin = static_cast<int>(runs.size());
     int j = prevBegin;
-    for (int u = nextSet(row, workMask, 0); u < W; u = nextSet(row, workMask, u)) {
-      const int e = nextClear(row, workMask, u + 1);
+    for (int u = nextSet(row, mask, 0); u < W; u = nextSet(row, mask, u)) {
+      const int e = nextClear(row, mask, u + 1);
       const int id = static_cast<int>(runs.size());
       runs.push_back({v, u, e});
       parent.push_back(id);
@@ -96,30 +85,144 @@ SurfaceProfile freeSurfaceProfile(const BitMask& workMask, const BedModel& model
     prevBegin = begin;
     prevEnd = static_cast<int>(runs.size());
   }
-  if (runs.empty()) return p;
+  region.create(mask.rows, mask.cols);
+  std::fill(region.bits.begin(), region.bits.end(), std::uint64_t{0});
+  if (runs.empty()) return false;
   area.assign(runs.size(), 0);
   for (std::size_t i = 0; i < runs.size(); ++i)
     area[static_cast<std::size_t>(find(static_cast<int>(i)))] += runs[i].e - runs[i].s;
   int best = 0;
   for (std::size_t i = 1; i < runs.size(); ++i)
     if (area[i] > area[static_cast<std::size_t>(best)]) best = static_cast<int>(i);
-  // Runs come in raster order, so a column's top is the first run of the region covering it;
-  // `open` marks the columns still without one, so each column is written once.
-  top.assign(static_cast<std::size_t>(W), -1);
-  open.assign(static_cast<std::size_t>(workMask.words), ~std::uint64_t{0});
   for (std::size_t i = static_cast<std::size_t>(best); i < runs.size(); ++i) {
     if (find(static_cast<int>(i)) != best) continue;
     const Run& r = runs[i];
+    std::uint64_t* row = region.row(r.v);
     for (int w = r.s >> 6; w <= (r.e - 1) >> 6; ++w) {
       const int lo = std::max(r.s - 64 * w, 0), hi = std::min(r.e - 64 * w, 64);  // bits [lo, hi)
-      const std::uint64_t span = (hi == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << hi) - 1) & (~std::uint64_t{0} << lo);
-      std::uint64_t fresh = open[static_cast<std::size_t>(w)] & span;
-      open[static_cast<std::size_t>(w)] &= ~span;
-      for (; fresh != 0; fresh &= fresh - 1) top[static_cast<std::size_t>(64 * w + std::countr_zero(fresh))] = r.v;
+      row[w] |= (hi == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << hi) - 1) & (~std::uint64_t{0} << lo);
     }
   }
+  return true;
+}
+
+// Per column the row of the region's topmost pixel, -1 where the column holds none.
+void columnTops(const BitMask& region, std::vector<int>& top) {
+  thread_local std::vector<std::uint64_t> open;
+  top.assign(static_cast<std::size_t>(region.cols), -1);
+  open.assign(static_cast<std::size_t>(region.words), ~std::uint64_t{0});
+  int left = region.cols;
+  for (int v = 0; v < region.rows && left > 0; ++v) {
+    const std::uint64_t* row = region.row(v);
+    for (int w = 0; w < region.words; ++w) {
+      std::uint64_t fresh = row[w] & open[static_cast<std::size_t>(w)];
+      open[static_cast<std::size_t>(w)] &= ~fresh;
+      for (; fresh != 0; fresh &= fresh - 1, --left) top[static_cast<std::size_t>(64 * w + std::countr_zero(fresh))] = v;
+    }
+  }
+}
+
+// Summed-area table of a packed mask: (rows + 1) x (cols + 1), CV_32S, S(v, u) = set pixels
+// above row v and left of column u.
+void summedArea(const BitMask& m, cv::Mat& sum) {
+  sum.create(m.rows + 1, m.cols + 1, CV_32S);
+  sum.row(0).setTo(0);
+  for (int v = 0; v < m.rows; ++v) {
+    const std::uint64_t* row = m.row(v);
+    const int* above = sum.ptr<int>(v);
+    int* out = sum.ptr<int>(v + 1);
+    out[0] = 0;
+    int run = 0;
+    for (int u = 0; u < m.cols; ++u) {
+      run += static_cast<int>((row[u >> 6] >> (u & 63)) & 1U);
+      out[u + 1] = above[u + 1] + run;
+    }
+  }
+}
+
+inline int boxSum(const cv::Mat& s, int v0, int u0, int v1, int u1) {  // rows [v0, v1), columns [u0, u1)
+  return s.at<int>(v1, u1) - s.at<int>(v0, u1) - s.at<int>(v1, u0) + s.at<int>(v0, u0);
+}
+
+}  // namespace
+
+SurfaceProfile freeSurfaceProfile(const cv::Mat& workMask, const BedModel& model, double windowR) {
+  if (workMask.empty()) return {};
+  if (workMask.type() != CV_8UC1) {
+    cv::Mat m8;
+    cv::compare(workMask, 0, m8, cv::CMP_NE);
+    return freeSurfaceProfile(packMask(m8), model, windowR);
+  }
+  return freeSurfaceProfile(packMask(workMask), model, windowR);
+}
+
+SurfaceProfile freeSurfaceProfile(const BitMask& workMask, const BedModel& model, double windowR) {
+  SurfaceProfile p;
+  if (workMask.rows == 0 || workMask.cols == 0) return p;
+  thread_local BitMask region;
+  thread_local std::vector<int> top;
+  thread_local cv::Mat bedSum, insideSum;
+  if (!largestRegion(workMask, region)) return p;
+  columnTops(region, top);
   const DrumGeometry& d = model.workDrum;
+  const int H = region.rows, W = region.cols;
+  // The drum's inside, summed (the model's, when it carries it for this size).
+  const cv::Mat* inside = &model.insideSum;
+  if (inside->rows != H + 1 || inside->cols != W + 1) {
+    cv::Mat in8 = model.inside;
+    if (in8.rows != H || in8.cols != W) return p;
+    summedArea(packMask(in8), insideSum);
+    inside = &insideSum;
+  }
+  summedArea(region, bedSum);
+  const int h = std::max(1, static_cast<int>(std::lround(windowR * d.r)));
+  // Local density at pixel (u, v): the region's share of the drum's inside within the box of
+  // half-width h centred there.
+  const auto density = [&](int u, int v) {
+    const int v0 = std::max(0, v - h), v1 = std::min(H, v + h + 1), u0 = std::max(0, u - h), u1 = std::min(W, u + h + 1);
+    const int in = boxSum(*inside, v0, u0, v1, u1);
+    return in > 0 ? static_cast<double>(boxSum(bedSum, v0, u0, v1, u1)) / in : 0.0;
+  };
   for (int u = 0; u < W; ++u) {
+    const double dx = u - d.cx;
+    if (std::abs(dx) >= d.r - 1.0) continue;
+    // Above the highest top within the box's columns, less h, the density is 0.
+    int start = H;
+    for (int k = std::max(0, u - h); k <= std::min(W - 1, u + h); ++k)
+      if (top[static_cast<std::size_t>(k)] >= 0) start = std::min(start, top[static_cast<std::size_t>(k)]);
+    if (start >= H) continue;
+    const int rimTop = static_cast<int>(std::ceil(d.cy - std::sqrt(d.r * d.r - dx * dx)));
+    const int rimBottom = static_cast<int>(std::floor(d.cy + std::sqrt(d.r * d.r - dx * dx)));
+    int v = std::max({0, start - h, rimTop});
+    double prev = density(u, v);
+    if (prev >= 0.5) continue;  // dense from the rim down: no free surface in this column
+    double cross = -1;
+    for (++v; v <= std::min(H - 1, rimBottom); ++v) {
+      const double rho = density(u, v);
+      if (rho >= 0.5) {
+        cross = v - 1 + (0.5 - prev) / (rho - prev);
+        break;
+      }
+      prev = rho;
+    }
+    // The 0.5 line on the rim: the bed does not reach a free surface in this column.
+    if (cross < 0 || std::hypot(dx, cross - d.cy) >= d.r - 1.0) continue;
+    const cv::Point2d pt = model.toImage(u, cross);
+    p.x.push_back(pt.x);
+    p.y.push_back(pt.y);
+  }
+  return p;
+}
+
+SurfaceProfile topmostSurfaceProfile(const BitMask& workMask, const BedModel& model) {
+  SurfaceProfile p;
+  if (workMask.rows == 0 || workMask.cols == 0) return p;
+  thread_local BitMask region;
+  thread_local std::vector<int> top;
+  if (!largestRegion(workMask, region)) return p;
+  columnTops(region, top);
+  const DrumGeometry& d = model.workDrum;
+  for (int u = 0; u < region.cols; ++u) {
     const int v = top[static_cast<std::size_t>(u)];
     if (v < 0) continue;
     // Top pixel on the rim: the bed does not reach the free surface in this column.
@@ -192,6 +295,13 @@ SurfaceShape surfaceShape(const SurfaceProfile& profile, const DrumGeometry& dru
     s.sShape = c[3];
   }
   return s;
+}
+
+SurfaceShape meanSurfaceShape(const BedOccupancy& occupancy, const BedModel& model, const SurfaceWindows& windows) {
+  if (occupancy.frames() == 0) return {};
+  thread_local BitMask mean;
+  occupancy.atLeast((occupancy.frames() + 1) / 2, mean);
+  return surfaceShape(freeSurfaceProfile(mean, model), model.drum, windows);
 }
 
 }  // namespace powdertwin::drum

@@ -146,8 +146,9 @@ void printOne(const DrumAnalysis& a, std::optional<double> expansion) {
   if (a.radiusM)
     std::cout << "centroid          (" << fmt(a.centroidR.x * *a.radiusM * 1e3) << ", "
               << fmt(a.centroidR.y * *a.radiusM * 1e3) << ") mm\n";
-  std::cout << "dynamic angle     " << fmt(a.angleDeg) << " deg (sd " << fmt(a.angleStdDeg) << ")\n"
-            << "flowing angle     " << fmt(a.flowingAngleDeg) << " deg\n"
+  std::cout << "dynamic angle     " << fmt(a.angleDeg) << " +- " << fmt(a.angleUncertaintyDeg) << " deg (sd "
+            << fmt(a.angleStdDeg) << " over frames)\n"
+            << "flowing angle     " << fmt(a.flowingAngleDeg) << " +- " << fmt(a.flowingAngleUncertaintyDeg) << " deg\n"
             << "surface shape     curvature " << fmt(a.curvature, 4) << ", s-shape " << fmt(a.sShape, 4)
             << ", max deviation " << fmt(a.maxDeviationR, 4) << " R\n"
             << "avalanches        " << a.avalanches.count() << " (" << fmt(a.avalanches.frequencyHz) << " /s, mean "
@@ -158,12 +159,13 @@ void printOne(const DrumAnalysis& a, std::optional<double> expansion) {
 }
 
 void printTable(const std::vector<DrumAnalysis>& runs) {
-  std::printf("%-24s %6s %5s %8s %8s %8s %8s %6s %7s %7s %5s %6s %-11s\n", "file", "frames", "skip", "x_px", "y_px", "x/R",
-              "y/R", "fill", "angle", "flow", "aval", "Fr", "regime");
+  std::printf("%-24s %6s %5s %8s %8s %8s %8s %6s %7s %5s %7s %5s %5s %6s %-11s\n", "file", "frames", "skip", "x_px", "y_px",
+              "x/R", "y/R", "fill", "angle", "+-", "flow", "+-", "aval", "Fr", "regime");
   for (const auto& a : runs)
-    std::printf("%-24s %6ld %5ld %8.2f %8.2f %8.4f %8.4f %6.3f %7.2f %7.2f %5zu %6s %-11s\n",
+    std::printf("%-24s %6ld %5ld %8.2f %8.2f %8.4f %8.4f %6.3f %7.2f %5.2f %7.2f %5.2f %5zu %6s %-11s\n",
                 fs::path(a.source).filename().string().c_str(), a.frames, a.skippedFrames, a.centroidPx.x,
-                a.centroidPx.y, a.centroidR.x, a.centroidR.y, a.fillFraction, a.angleDeg, a.flowingAngleDeg,
+                a.centroidPx.y, a.centroidR.x, a.centroidR.y, a.fillFraction, a.angleDeg, a.angleUncertaintyDeg,
+                a.flowingAngleDeg, a.flowingAngleUncertaintyDeg,
                 a.avalanches.count(), a.froude ? fmt(*a.froude, 3).c_str() : "-",
                 a.regime.empty() ? "-" : a.regime.c_str());
 }

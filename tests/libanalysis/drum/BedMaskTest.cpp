@@ -152,7 +152,7 @@ TEST(BedMask, PackedMomentsAndSurfaceEqualOpenCV) {
         xs.push_back(pt.x);
         ys.push_back(pt.y);
       }
-      const SurfaceProfile p = freeSurfaceProfile(packed, m);
+      const SurfaceProfile p = topmostSurfaceProfile(packed, m);
       ASSERT_GT(xs.size(), 50U);
       EXPECT_EQ(p.x, xs);
       EXPECT_EQ(p.y, ys);
