@@ -3,9 +3,10 @@
 // The bed's free surface: per image column where the bed's local packing density, seen in a
 // square window about a particle diameter or two across, first reaches one half from above
 // (the 0.5 iso-density line of the bed's largest connected region), and the angles and shape
-// terms derived from it. Loose particles above the bed (a spray on a cascade, grains in
-// flight touching the bed) fill less than half of such a window and do not count; on a straight
-// edge the line is the edge itself (the window is point-symmetric), to a fraction of a pixel.
+// terms derived from it. On a straight edge the line is the edge itself (the window is
+// point-symmetric), to a fraction of a pixel; a bumpy surface of grains gives its mean level, and
+// a lone grain touching the bed raises it by a fraction of the grain's height. Grains in flight,
+// a different few in every frame, are left out by the time-averaged surface (meanSurfaceShape).
 //
 // Angle convention: degrees from the horizontal, positive when the surface rises to the LEFT of
 // the image (the bed climbing on the left, i.e. a drum turning clockwise as seen by the camera).

@@ -18,3 +18,7 @@ add_executable(drum_twin_vs_liggghts drum_twin_vs_liggghts.cpp
                ${PROJECT_SOURCE_DIR}/tests/reference/LiggghtsRun.cpp)
 target_link_libraries(drum_twin_vs_liggghts PRIVATE powdertwin_analysis powdertwin_dem powdertwin_warnings)
 target_compile_definitions(drum_twin_vs_liggghts PRIVATE POWDERTWIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The loop's own bias on footage drawn from an engine's dump (docs/diagnosis.md).
+add_executable(drum_loop_bias drum_loop_bias.cpp)
+target_link_libraries(drum_loop_bias PRIVATE powdertwin_analysis powdertwin_dem powdertwin_warnings)
