@@ -72,6 +72,12 @@ foreach(_case NamesTheMissingEffectAndCutsTheError NamesNoEffectOnTheControl Nam
   set_tests_properties(loop.${_case} PROPERTIES LABELS "${_labels}" TIMEOUT 2400 COST 30000
                        ENVIRONMENT "OMP_WAIT_POLICY=passive")
 endforeach()
+# The starting model on the independently drawn controls lab-d and lab-e: within the noise band.
+foreach(_case DarkGlossyBedWithVignetting)
+  add_test(NAME loop.StartModel.${_case} COMMAND test_loop --gtest_filter=StartModelOnIndependentControls.${_case})
+  set_tests_properties(loop.StartModel.${_case} PROPERTIES LABELS loop TIMEOUT 1200 COST 3000
+                       ENVIRONMENT "OMP_WAIT_POLICY=passive")
+endforeach()
 powdertwin_test_suite(gui gui LIBS powdertwin_gui_app Qt6::Test
                       ENV "QT_QPA_PLATFORM=offscreen")  # screenshots go to build/screenshots
 # The desktop program refuses a view that does not exist (exit 2, the views named).
