@@ -72,8 +72,8 @@ foreach(_case NamesTheMissingEffectAndCutsTheError NamesNoEffectOnTheControl Nam
   set_tests_properties(loop.${_case} PROPERTIES LABELS "${_labels}" TIMEOUT 2400 COST 30000
                        ENVIRONMENT "OMP_WAIT_POLICY=passive")
 endforeach()
-# The starting model on the independently drawn control lab-d: within the noise band (26 CPU-s,
-# two simulations at a time; lab-e is outside the band, docs/diagnosis.md).
+# The starting model on the independently drawn control lab-i: within the noise band (26 CPU-s,
+# two simulations at a time; lab-j is outside the band, docs/diagnosis.md).
 foreach(_case DarkGlossyBedWithVignetting)
   add_test(NAME loop.StartModel.${_case} COMMAND test_loop --gtest_filter=StartModelOnIndependentControls.${_case})
   set_tests_properties(loop.StartModel.${_case} PROPERTIES LABELS loop TIMEOUT 1200 COST 3000

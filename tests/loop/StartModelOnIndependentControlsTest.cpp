@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: Apache-2.0
-// The loop adds no bias of its own on footage it did not draw: the bundled control lab-d (the
+// The loop adds no bias of its own on footage it did not draw: the bundled control lab-i (the
 // plain model's LIGGGHTS runs drawn by tools/recipes/drum/render_drum_dump.py, written apart from
 // the twin's camera: a dark glossy bed on a back light with vignetting, a 4 px dark rim, blur and
 // noise, another image size and drum position) is measured and the starting model, the
 // parameters LIGGGHTS ran with, is simulated at every speed as `powdertwin diagnose` does. Its
 // objective must lie within the noise band N + 2 sqrt(2N) and no feature of any speed beyond
 // three noise units. Reduced length in CI (0.7 s spin-up, 0.6 s recorded, as the diagnosis
-// tests); the full-length figures, and those of lab-e, are in docs/diagnosis.md.
+// tests); the full-length figures, and those of lab-j, are in docs/diagnosis.md.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,6 +1,6 @@
 #!/bin/sh
 # SPDX-License-Identifier: Apache-2.0
-# Makes the independently drawn controls of data/drum/ (lab-d, lab-e at 44, 98 and 132 rpm): the
+# Makes the independently drawn controls of data/drum/ (lab-i, lab-j at 44, 98 and 132 rpm): the
 # plain-model LIGGGHTS runs of the closed-loop sets (the runs of lab-c, make_loop_data.sh: same
 # deck, seed and lengths), drawn by render_drum_dump.py, a renderer in Python and NumPy written
 # apart from the twin's camera and from render_lab_footage, in two looks of its own
@@ -33,13 +33,13 @@ run lab-c_132rpm 132
 
 render="$py $here/render_drum_dump.py"
 for rpm in 44 98 132; do
-  # lab-d: a dark bed on a back-lit drum; glossy spheres, vignetting, a thin dark rim
-  $render "lab-c_${rpm}rpm.dump" "$repo/data/drum/lab-d_${rpm}rpm.mp4" --seed "$rpm" \
+  # lab-i: a dark bed on a back-lit drum; glossy spheres, vignetting, a thin dark rim
+  $render "lab-c_${rpm}rpm.dump" "$repo/data/drum/lab-i_${rpm}rpm.mp4" --seed "$rpm" \
     --width 432 --height 408 --cx 213.4 --cy 199.2 --radius-px 171 \
     --rim-px 4 --rim-level 25 --outside-level 60 --empty-level 200 --powder-level 70 \
     --shading glossy --light vignette --light-strength 0.18 --blur 1.3 --noise 4.5
-  # lab-e: a light bed on a dark drum; matte spheres, a light gradient, a darker thin rim
-  $render "lab-c_${rpm}rpm.dump" "$repo/data/drum/lab-e_${rpm}rpm.mp4" --seed "$((rpm + 1))" \
+  # lab-j: a light bed on a dark drum; matte spheres, a light gradient, a darker thin rim
+  $render "lab-c_${rpm}rpm.dump" "$repo/data/drum/lab-j_${rpm}rpm.mp4" --seed "$((rpm + 1))" \
     --width 400 --height 400 --cx 198.0 --cy 203.5 --radius-px 166 \
     --rim-px 4 --rim-level 20 --outside-level 60 --empty-level 60 --powder-level 200 \
     --shading lambert --light gradient --light-strength 0.25 --light-direction 30 --blur 1.2 --noise 4
