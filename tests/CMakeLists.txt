@@ -2,6 +2,12 @@
 # One GoogleTest program per folder: every *.cpp in it joins that folder's suite.
 include(GoogleTest)
 
+# The main of every test program: each program writes into a temporary folder of its own (TMPDIR
+# for the tests and what they start), each test into its own folder in it (support/TestFolder.h).
+add_library(powdertwin_test_main STATIC support/TestFolder.cpp support/TestMain.cpp)
+target_link_libraries(powdertwin_test_main PUBLIC GTest::gtest PRIVATE powdertwin_warnings)
+target_include_directories(powdertwin_test_main PUBLIC ${PROJECT_SOURCE_DIR})
+
 # powdertwin_test_suite(<name> <folder> [ONE_PROCESS | NO_TESTS] [LIBS libs...] [ENV vars...])
 # ONE_PROCESS: the suite runs as a single ctest test (for suites whose tests share an expensive
 # set-up, such as a reference-engine run), instead of one ctest test per GoogleTest test.
@@ -16,7 +22,7 @@ function(powdertwin_test_suite name folder)
     return()
   endif()
   add_executable(test_${name} ${_sources})
-  target_link_libraries(test_${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gmock GTest::gtest_main powdertwin_warnings)
+  target_link_libraries(test_${name} PRIVATE ${ARG_LIBS} powdertwin_test_main GTest::gmock powdertwin_warnings)
   target_compile_definitions(test_${name} PRIVATE
     POWDERTWIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     POWDERTWIN_BINARY_DIR="${PROJECT_BINARY_DIR}"
@@ -125,7 +131,6 @@ set_tests_properties(reference.others PROPERTIES LABELS reference TIMEOUT 1200 C
 add_test(NAME package.find_package
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
                  -DCONSUMER=${CMAKE_CURRENT_SOURCE_DIR}/package/consumer
-                 -DWORK=${PROJECT_BINARY_DIR}/package-test
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/package/InstallAndConsume.cmake)
 set_tests_properties(package.find_package PROPERTIES LABELS package TIMEOUT 600)
 # libFuzzer targets need clang (-fsanitize=fuzzer); see tests/fuzz/CMakeLists.txt.

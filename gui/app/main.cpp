@@ -4,6 +4,7 @@
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QLocale>
+#include <QPointer>
 #include <QTimer>
 
 #include <QMessageBox>
@@ -77,5 +78,10 @@ int main(int argc, char** argv) {
       finish();
     }
   });
-  return QApplication::exec();
+  const QPointer<QWidget> alive(window);
+  const int code = QApplication::exec();
+  // A window still open when the loop ends (--screenshot, a quit from the session) is closed
+  // here, so that its views remove their scratch folders from the temporary folder.
+  delete alive.data();
+  return code;
 }

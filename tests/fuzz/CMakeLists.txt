@@ -23,8 +23,14 @@ target_compile_options(fuzz_shear_export PRIVATE ${_fuzz_flags})
 target_link_options(fuzz_shear_export PRIVATE ${_fuzz_flags})
 target_link_libraries(fuzz_shear_export PRIVATE GSL::gsl)
 # The committed corpus runs once through the target (no mutation) as a regression test.
-add_test(NAME fuzz.shear_export_corpus
-         COMMAND fuzz_shear_export -runs=0 ${CMAKE_CURRENT_SOURCE_DIR}/corpus/shear_export)
+# It runs in a temporary folder of its own (what the targets write goes there), as every test.
+function(powdertwin_fuzz_corpus_test target)
+  add_test(NAME fuzz.${target}_corpus
+           COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:fuzz_${target}>
+                   "-DARGS=-runs=0 ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${target}" -DEXPECT_CODE=0 -DEXPECT_TEXT=
+                   -P ${PROJECT_SOURCE_DIR}/tests/ExpectExit.cmake)
+endfunction()
+powdertwin_fuzz_corpus_test(shear_export)
 set_tests_properties(fuzz.shear_export_corpus PROPERTIES LABELS fuzz)
 
 # Other engines' output (sim import): the dump reader and the shear deck's record.
@@ -44,7 +50,7 @@ foreach(_target engine_dump shear_record)
   target_compile_options(fuzz_${_target} PRIVATE ${_fuzz_flags})
   target_link_options(fuzz_${_target} PRIVATE ${_fuzz_flags})
   target_link_libraries(fuzz_${_target} PRIVATE Eigen3::Eigen ZLIB::ZLIB)
-  add_test(NAME fuzz.${_target}_corpus COMMAND fuzz_${_target} -runs=0 ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${_target})
+  powdertwin_fuzz_corpus_test(${_target})
   set_tests_properties(fuzz.${_target}_corpus PROPERTIES LABELS fuzz)
 endforeach()
 
@@ -54,7 +60,7 @@ function(powdertwin_fuzz_target name source)
   add_executable(fuzz_${name} ${source} ${ARGN})
   target_include_directories(fuzz_${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer,address,undefined)
-  add_test(NAME fuzz.${name}_corpus COMMAND fuzz_${name} -runs=0 ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
+  powdertwin_fuzz_corpus_test(${name})
   set_tests_properties(fuzz.${name}_corpus PROPERTIES LABELS fuzz)
 endfunction()
 powdertwin_fuzz_target(parameter_set ParameterSetFuzzer.cpp)

@@ -20,7 +20,6 @@
 #include <QSpinBox>
 #include <QTabWidget>
 #include <QTableWidget>
-#include <QTemporaryDir>
 #include <QTest>
 
 #include <fstream>
@@ -96,7 +95,7 @@ std::string libraryMessage(const QString& dir, double lower, double upper) {
 
 // One small calibration built in the form and run, shared by the tests that need its result.
 struct FormRun {
-  QTemporaryDir dir;
+  testing::TestDir dir;
   QString out, config;
   json result;
   int trials = 0;
@@ -179,7 +178,7 @@ TEST(CalibrationForm, FilledInAndRunGivesWhatCalibrateGivesForTheConfigItWrote) 
 
 TEST(CalibrationForm, ABoundTypedWrongShowsTheLibrarysMessageAndKeepsRunDisabled) {
   app();
-  QTemporaryDir dir;
+  testing::TestDir dir;
   std::unique_ptr<MainWindow> window(createMainWindow());
   window->show();
   window->showView("calibration");
@@ -212,7 +211,7 @@ TEST(CalibrationForm, ABoundTypedWrongShowsTheLibrarysMessageAndKeepsRunDisabled
 
 TEST(CalibrationForm, AnOpenedConfigFillsTheFormAndIsWrittenBackAsTheSameCalibration) {
   app();
-  QTemporaryDir dir;
+  testing::TestDir dir;
   const auto file = testconfig::smallDrumConfig(dir.path().toStdString());
   std::unique_ptr<MainWindow> window(createMainWindow());
   window->show();
@@ -254,7 +253,7 @@ TEST(CalibrationProject, KeepsTheRunsAndNamesAResultFolderThatIsGone) {
   app();
   const FormRun& run = formRun();
   ASSERT_FALSE(run.result.is_null());
-  QTemporaryDir dir;
+  testing::TestDir dir;
   const QString diagnosisFolder = writeDiagnosisFolder(dir.filePath("demo"));
   const QString runFile = dir.filePath("runs/drum_run.h5");
   QDir().mkpath(dir.filePath("runs"));

@@ -7,7 +7,6 @@
 
 #include <QLabel>
 #include <QTableWidget>
-#include <QTemporaryDir>
 
 #include <fstream>
 #include <memory>
@@ -30,7 +29,7 @@ using testing::waitUntil;
 
 TEST(CalibrationView, RunsACalibrationAsTheCommandLineDoesAndShowsItsTrialsAsTheyCome) {
   app();
-  QTemporaryDir dir;
+  testing::TestDir dir;
   const QString config = QString::fromStdString(testconfig::smallDrumConfig(dir.path().toStdString()).string());
   std::unique_ptr<MainWindow> window(createMainWindow());
   window->resize(1400, 900);
@@ -72,7 +71,7 @@ TEST(CalibrationView, RunsACalibrationAsTheCommandLineDoesAndShowsItsTrialsAsThe
 
 TEST(CalibrationView, ACancelledRunKeepsItsHistory) {
   app();
-  QTemporaryDir dir;
+  testing::TestDir dir;
   const QString config = QString::fromStdString(testconfig::smallDrumConfig(dir.path().toStdString()).string());
   std::unique_ptr<MainWindow> window(createMainWindow());
   window->show();
@@ -93,7 +92,7 @@ TEST(CalibrationView, ACancelledRunKeepsItsHistory) {
 
 TEST(CalibrationView, AJsonThatIsNoCalibrationIsRefusedNamingTheKey) {
   app();
-  QTemporaryDir dir;
+  testing::TestDir dir;
   std::ofstream(dir.filePath("calibration.json").toStdString()) << R"({"objective": {}, "trials": []})";
   std::unique_ptr<MainWindow> window(createMainWindow());
   window->show();

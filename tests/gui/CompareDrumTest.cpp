@@ -18,7 +18,6 @@
 #include <QDoubleSpinBox>
 #include <QTabWidget>
 #include <QTableWidget>
-#include <QTemporaryDir>
 
 #include <cmath>
 #include <fstream>
@@ -161,7 +160,7 @@ TEST(CompareDrum, ShowsTheDeviationsOfTheCliAndReopensFromTheProject) {
   saveScreenshot(*w.window, "compare_view_drum");
 
   // The project keeps both files and the page; reopened, it shows the same comparison.
-  QTemporaryDir dir;
+  testing::TestDir dir;
   const QString project = dir.filePath("drum.ptproj");
   ASSERT_TRUE(w.window->saveProjectAs(project));
   const QJsonObject state = w.view->saveState();
@@ -207,7 +206,7 @@ TEST(CompareDrum, OneSliderMovesBothSidesAndTheOverlayIsTheLibrarys) {
 
   // The time-averaged overlay is the very picture `powdertwin drum overlay` writes.
   w.view->findChild<QComboBox*>("compareDrumDisplay")->setCurrentIndex(1);
-  QTemporaryDir dir;
+  testing::TestDir dir;
   const QString png = dir.filePath("overlay.png");
   const auto cli = runCli({"drum", "overlay", lab, sim, "-o", png});
   ASSERT_EQ(cli.exitCode, 0) << cli.err;
@@ -271,7 +270,7 @@ TEST(CompareDrum, ALaunchedTwinFillsInLiveAndStopsWhenCancelled) {
   EXPECT_DOUBLE_EQ(w.drum->twinSettings().conditions.rpm, 44.0) << "the lab video's rpm";
   EXPECT_DOUBLE_EQ(w.drum->twinSettings().conditions.length, 0.008) << "the Simulation tab's drum";
 
-  QTemporaryDir dir;
+  testing::TestDir dir;
   const QString video = dir.filePath("twin_44rpm.mp4");
   w.drum->runTwin(video);
   EXPECT_TRUE(w.drum->twinRunning());
@@ -308,7 +307,7 @@ TEST(CompareDrum, ACompletedTwinRunIsComparedAsTheCliComparesItsVideo) {
   ASSERT_TRUE(w.window->showView("compare"));
   w.window->openPaths({lab});
   ASSERT_TRUE(w.idle());
-  QTemporaryDir dir;
+  testing::TestDir dir;
   const QString video = dir.filePath("twin_44rpm.mp4");
   w.view->findChild<QTabWidget*>("comparePages")->setCurrentWidget(w.drum);
   w.drum->runTwin(video);
@@ -332,7 +331,7 @@ TEST(CompareDrum, ACompletedTwinRunIsComparedAsTheCliComparesItsVideo) {
 
 TEST(CompareDrum, AFileThatIsNotAVideoGivesAnErrorNamingIt) {
   app();
-  QTemporaryDir dir;
+  testing::TestDir dir;
   const QString broken = dir.filePath("broken_44rpm.mp4");
   std::ofstream(broken.toStdString()) << "this is not a video\n";
   Window w;

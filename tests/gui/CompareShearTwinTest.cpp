@@ -12,7 +12,6 @@
 #include <QPushButton>
 #include <QSpinBox>
 #include <QTableWidget>
-#include <QTemporaryDir>
 
 #include <cmath>
 #include <fstream>
@@ -40,7 +39,7 @@ using testing::saveScreenshot;
 using testing::waitUntil;
 
 // An instrument's test at a set 3 kPa with shears at 0.3 and 0.7 of it (as the CLI's --match test).
-QString writeMeasuredShear(const QTemporaryDir& dir) {
+QString writeMeasuredShear(const testing::TestDir& dir) {
   using namespace powdertwin::shear;
   LocusTruth t = locusFromFlowability(3000, 25, 6.0, 0.9, 105);
   t.shearFractions = {0.3, 0.7};
@@ -80,11 +79,11 @@ qsizetype simulatedPoints(ChartPanel& panel) {
   return n;
 }
 
-QStringList filesIn(const QTemporaryDir& dir) { return QDir(dir.path()).entryList(QDir::Files | QDir::Hidden); }
+QStringList filesIn(const testing::TestDir& dir) { return QDir(dir.path()).entryList(QDir::Files | QDir::Hidden); }
 
 TEST(CompareShearTwin, ALaunchedTwinFillsInLiveAndIsComparedAsTheCliComparesItsExport) {
   app();
-  QTemporaryDir dir;
+  testing::TestDir dir;
   const QString measured = writeMeasuredShear(dir);
   ShearTwinWindow w(measured);
   CompareView& view = *w.view;
@@ -166,7 +165,7 @@ TEST(CompareShearTwin, ALaunchedTwinFillsInLiveAndIsComparedAsTheCliComparesItsE
 
 TEST(CompareShearTwin, CancelStopsTheRunAndLeavesNoFile) {
   app();
-  QTemporaryDir dir;
+  testing::TestDir dir;
   const QString measured = writeMeasuredShear(dir);
   ShearTwinWindow w(measured);
   CompareView& view = *w.view;

@@ -6,7 +6,6 @@
 
 #include <QLabel>
 #include <QTableWidget>
-#include <QTemporaryDir>
 
 #include <cmath>
 #include <fstream>
@@ -32,7 +31,7 @@ using testing::waitUntil;
 
 // A twin-like run of the bundled 4 kPa test's protocol: a hundred times faster at 100 Hz, its
 // phases labelled, τ 8 % above the measurement's locus.
-QString writeSimulated(const QTemporaryDir& dir) {
+QString writeSimulated(const testing::TestDir& dir) {
   using namespace powdertwin::shear;
   LocusTruth t = locusFromFlowability(4000, 33, 6.0, 0.9, 105);
   SynthesisOptions o;
@@ -53,7 +52,7 @@ QString writeSimulated(const QTemporaryDir& dir) {
 
 TEST(CompareView, ShowsTheComparisonOfTheCli) {
   app();
-  QTemporaryDir dir;
+  testing::TestDir dir;
   const QString measured = sourcePath("data/shear/nmc622-old_04kPa_r1.txt");
   const QString simulated = writeSimulated(dir);
   std::unique_ptr<MainWindow> window(createMainWindow());

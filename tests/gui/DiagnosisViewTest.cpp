@@ -14,7 +14,6 @@
 #include <QPushButton>
 #include <QRegularExpression>
 #include <QTableWidget>
-#include <QTemporaryDir>
 
 #include <fstream>
 #include <memory>
@@ -44,7 +43,7 @@ using testing::waitUntil;
 TEST(DiagnosisView, ShowsTheResultADiagnosisWrote) {
   app();
   // As the main job leaves them: out/diagnosis/ with the result and the set, out/overlay_*.png.
-  QTemporaryDir out;
+  testing::TestDir out;
   ASSERT_TRUE(QDir(out.path()).mkdir("diagnosis"));
   const QDir dir(out.filePath("diagnosis"));
   const auto j = diagnosis::toJson(airDragResult());
@@ -102,7 +101,7 @@ TEST(DiagnosisView, ShowsTheResultADiagnosisWrote) {
 
 TEST(DiagnosisView, AJsonThatIsNoDiagnosisIsRefusedNamingTheKey) {
   app();
-  QTemporaryDir dir;
+  testing::TestDir dir;
   std::ofstream(dir.filePath("diagnosis.json").toStdString()) << R"({"effect": "none", "error_before": 1.0})";
   std::unique_ptr<MainWindow> window(createMainWindow());
   window->show();
@@ -118,7 +117,7 @@ TEST(DiagnosisView, AJsonThatIsNoDiagnosisIsRefusedNamingTheKey) {
 
 TEST(DiagnosisView, RunsADiagnosisAsTheCommandLineDoes) {
   app();
-  QTemporaryDir dir;
+  testing::TestDir dir;
   const QString config = QString::fromStdString(testconfig::smallDrumConfig(dir.path().toStdString()).string());
   std::unique_ptr<MainWindow> window(createMainWindow());
   window->show();
@@ -147,7 +146,7 @@ TEST(DiagnosisView, RunsADiagnosisAsTheCommandLineDoes) {
 
 TEST(DiagnosisView, ACancelledRunKeepsItsHistoriesAndWritesNoResult) {
   app();
-  QTemporaryDir dir;
+  testing::TestDir dir;
   const QString config = QString::fromStdString(testconfig::smallDrumConfig(dir.path().toStdString()).string());
   std::unique_ptr<MainWindow> window(createMainWindow());
   window->show();
@@ -169,7 +168,7 @@ TEST(DiagnosisView, ACancelledRunKeepsItsHistoriesAndWritesNoResult) {
 // overlay embedded as a PNG that decodes to the image beside the result.
 TEST(DiagnosisView, ExportsItsReportWithTheNumbersAndImagesItShows) {
   app();
-  QTemporaryDir out;
+  testing::TestDir out;
   const QString folder = writeDiagnosisFolder(out.path());
   std::unique_ptr<MainWindow> window(createMainWindow());
   window->show();

@@ -5,13 +5,14 @@
 // gives an error dialog naming it.
 #include <gtest/gtest.h>
 
+#include <QChart>
 #include <QComboBox>
 #include <QDir>
 #include <QDoubleSpinBox>
 #include <QFile>
+#include <QLineSeries>
 #include <QSlider>
 #include <QTabWidget>
-#include <QTemporaryDir>
 
 #include <cmath>
 #include <memory>
@@ -39,7 +40,7 @@ using testing::saveScreenshot;
 using testing::waitUntil;
 
 // A bundled drum video when there is one, else a short synthetic one written next to the test.
-QString drumVideo(const QTemporaryDir& dir) {
+QString drumVideo(const testing::TestDir& dir) {
   QDir bundled(testing::sourcePath("data/drum"));
   const QStringList videos = bundled.entryList({"*.mp4", "*.avi", "*.mkv", "*.mov"}, QDir::Files, QDir::Name);
   // The 44 rpm recording matches the speed the test sets; any other bundled one will do.
@@ -74,7 +75,7 @@ nlohmann::json cliAnalysis(const QString& video) {
 
 TEST(DrumView, ShowsTheNumbersOfTheCliForTheSameVideo) {
   app();
-  QTemporaryDir dir;
+  testing::TestDir dir;
   const QString video = drumVideo(dir);
   std::unique_ptr<MainWindow> window(createMainWindow());
   window->resize(1400, 860);
@@ -133,7 +134,7 @@ TEST(DrumView, ShowsTheNumbersOfTheCliForTheSameVideo) {
   saveScreenshot(*window, "drum_view_average");
 
   // Every plot exports as PNG and SVG and every table as CSV.
-  QTemporaryDir out;
+  testing::TestDir out;
   const QStringList written = window->exportCurrentView(out.path());
   EXPECT_EQ(written.size(), 2 * 2 + 2);
   for (const QString& f : written) EXPECT_GT(QFileInfo(f).size(), 100) << f.toStdString();
@@ -141,7 +142,7 @@ TEST(DrumView, ShowsTheNumbersOfTheCliForTheSameVideo) {
 
 TEST(DrumView, AFileThatIsNotAVideoGivesAnErrorNamingIt) {
   app();
-  QTemporaryDir dir;
+  testing::TestDir dir;
   const QString path = dir.filePath("not_a_video.mp4");
   QFile f(path);
   ASSERT_TRUE(f.open(QIODevice::WriteOnly));

@@ -11,7 +11,6 @@
 #include <QPushButton>
 #include <QStandardItemModel>
 #include <QTabWidget>
-#include <QTemporaryDir>
 #include <QThread>
 
 #include <atomic>
@@ -129,7 +128,7 @@ TEST(Frame, DescribeErrorSeparatesBadInputFromInternalFailures) {
 
 TEST(Frame, OpeningAFileOfUnknownTypeSaysSo) {
   app();
-  QTemporaryDir dir;
+  testing::TestDir dir;
   const QString path = dir.filePath("notes.xyz");
   QFile f(path);
   ASSERT_TRUE(f.open(QIODevice::WriteOnly));
@@ -147,7 +146,7 @@ TEST(Frame, OpeningAFileOfUnknownTypeSaysSo) {
 
 TEST(Frame, ProjectRoundTripsAndABrokenProjectNamesLineAndColumn) {
   app();
-  QTemporaryDir dir;
+  testing::TestDir dir;
   const QString projectPath = dir.filePath("study.ptproj");
   Project project;
   project.currentTab = 2;
@@ -230,7 +229,7 @@ namespace {
 
 TEST(Frame, DroppedFilesOpenAndAProjectBringsThemBack) {
   app();
-  QTemporaryDir dir;
+  testing::TestDir dir;
   const QStringList files = {testing::sourcePath("data/shear/nmc622-new_05kPa_r1.txt"),
                              testing::sourcePath("data/shear/nmc622-new_05kPa_r2.txt")};
   std::unique_ptr<MainWindow> window(createMainWindow());

@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Shared by the GUI tests: one QApplication per test program (offscreen platform, set by CMake),
-// settings kept in a throw-away folder, screenshots into $POWDERTWIN_SCREENSHOTS, and a way to
-// run the powdertwin CLI for the values the widgets must agree with.
+// settings kept in the program's temporary folder, a folder of the test's own for its files,
+// screenshots into $POWDERTWIN_SCREENSHOTS, and a way to run the powdertwin CLI for the values
+// the widgets must agree with.
 #include <QApplication>
 #include <QCoreApplication>
 #include <QDir>
@@ -10,12 +11,13 @@
 #include <QMessageBox>
 #include <QProcess>
 #include <QString>
-#include <QTemporaryDir>
 #include <QWidget>
 
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
+
+#include "tests/support/TestFolder.h"
 
 namespace powdertwin::gui::testing {
 
@@ -23,9 +25,10 @@ inline QApplication& app() {
   static int argc = 1;
   static char name[] = "test_gui";
   static char* argv[] = {name, nullptr};
-  static QTemporaryDir settingsDir;
   static QApplication* instance = [] {
-    qputenv("XDG_CONFIG_HOME", settingsDir.path().toUtf8());
+    const std::filesystem::path settings = powdertwin::testing::programFolder() / "settings";
+    std::filesystem::create_directories(settings);
+    qputenv("XDG_CONFIG_HOME", QByteArray::fromStdString(settings.string()));
     auto* a = new QApplication(argc, argv);
     QApplication::setOrganizationName("PowderTwinTest");
     QApplication::setApplicationName("test_gui");
@@ -33,6 +36,21 @@ inline QApplication& app() {
   }();
   return *instance;
 }
+
+// A new empty folder in the running test's own (tests/support/TestFolder.h), with the calls of a
+// QTemporaryDir: it stays, and its path is printed, when the test fails.
+class TestDir {
+ public:
+  TestDir() {
+    static int made = 0;
+    path_ = QString::fromStdString(powdertwin::testing::testFolder("files-" + std::to_string(++made)).string());
+  }
+  const QString& path() const { return path_; }
+  QString filePath(const QString& name) const { return QDir(path_).filePath(name); }
+
+ private:
+  QString path_;
+};
 
 // Processes events until done() holds or timeoutMs passed; returns done().
 inline bool waitUntil(const std::function<bool()>& done, int timeoutMs = 20000) {

@@ -11,7 +11,6 @@
 #include <QLineEdit>
 #include <QPushButton>
 #include <QTableWidget>
-#include <QTemporaryDir>
 #include <QTest>
 
 #include <fstream>
@@ -94,7 +93,7 @@ TEST(ParameterSetView, ShowsTheSetAsParamsCheckReadsIt) {
 
 TEST(ParameterSetView, AValueIsCheckedAsItIsTypedWithTheMessageOfParamsCheck) {
   app();
-  QTemporaryDir dir;
+  testing::TestDir dir;
   const QString file = dir.filePath("set.json");
   ASSERT_TRUE(QFile::copy(sourcePath("data/params/nmc622-old_004kPa.json"), file));
   Opened o = openInWindow(file);
@@ -144,7 +143,7 @@ TEST(ParameterSetView, AValueIsCheckedAsItIsTypedWithTheMessageOfParamsCheck) {
 
 TEST(ParameterSetView, AnInvalidSetIsNeitherSavedNorExported) {
   app();
-  QTemporaryDir dir;
+  testing::TestDir dir;
   const QString file = dir.filePath("set.json");
   ASSERT_TRUE(QFile::copy(sourcePath("data/params/nmc622-old_004kPa.json"), file));
   Opened o = openInWindow(file);
@@ -162,7 +161,7 @@ TEST(ParameterSetView, AnInvalidSetIsNeitherSavedNorExported) {
 
 TEST(ParameterSetView, ExportsTheDecksThatPowdertwinExportWrites) {
   app();
-  QTemporaryDir dir;
+  testing::TestDir dir;
   const QString file = sourcePath("data/params/nmc622-old_004kPa.json");
   Opened o = openInWindow(file);
   ASSERT_TRUE(o.view->parameterSet().has_value());
@@ -188,7 +187,7 @@ TEST(ParameterSetView, ExportsTheDecksThatPowdertwinExportWrites) {
 
 TEST(ParameterSetView, TheProjectKeepsAnUnsavedEdit) {
   app();
-  QTemporaryDir dir;
+  testing::TestDir dir;
   const QString file = dir.filePath("set.json");
   ASSERT_TRUE(QFile::copy(sourcePath("data/params/nmc622-old_004kPa.json"), file));
   QJsonObject state;

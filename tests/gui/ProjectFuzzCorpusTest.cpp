@@ -11,6 +11,7 @@
 #include "gui/app/ProjectFile.h"
 #include "libanalysis/common/InputError.h"
 #include "tests/fuzz/CorpusReplay.h"
+#include "tests/support/TestFolder.h"
 
 TEST(ProjectFuzzCorpus, EveryInputOpensOrIsRefusedAsInputError) {
   const auto o = powdertwin::testing::replayCorpus<powdertwin::InputError>("project_file", [](const std::filesystem::path& file) {
@@ -23,7 +24,7 @@ TEST(ProjectFuzzCorpus, EveryInputOpensOrIsRefusedAsInputError) {
 namespace {
 
 std::string messageOfProject(const std::string& name, const std::string& bytes) {
-  const std::filesystem::path file = std::filesystem::temp_directory_path() / name;
+  const std::filesystem::path file = powdertwin::testing::testFolder() / name;
   std::ofstream(file, std::ios::binary) << bytes;
   try {
     (void)powdertwin::gui::loadProject(QString::fromStdString(file.string()));

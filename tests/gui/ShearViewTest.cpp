@@ -7,7 +7,6 @@
 
 #include <QFile>
 #include <QTableWidget>
-#include <QTemporaryDir>
 
 #include <cmath>
 #include <memory>
@@ -119,7 +118,7 @@ TEST(ShearView, ShowsTheValuesOfTheCliForTheBundledExports) {
   saveScreenshot(*window, "shear_view_repeats");
 
   // Exports: 4 plots x (PNG, SVG) + 2 tables; the results CSV has one line per locus.
-  QTemporaryDir out;
+  testing::TestDir out;
   const QStringList written = window->exportCurrentView(out.path());
   EXPECT_EQ(written.size(), 4 * 2 + 2);
   QFile csv(QDir(out.path()).filePath("shear_results.csv"));
@@ -131,7 +130,7 @@ TEST(ShearView, ShowsTheValuesOfTheCliForTheBundledExports) {
 
 TEST(ShearView, ABrokenExportNamesFileLineAndColumn) {
   app();
-  QTemporaryDir dir;
+  testing::TestDir dir;
   QFile source(sourcePath("data/shear/nmc622-new_03kPa_r1.txt"));
   ASSERT_TRUE(source.open(QIODevice::ReadOnly));
   QList<QByteArray> lines = source.readAll().split('\n');

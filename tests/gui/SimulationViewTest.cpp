@@ -12,7 +12,6 @@
 #include <QPushButton>
 #include <QSpinBox>
 #include <QTabWidget>
-#include <QTemporaryDir>
 #include <QThread>
 
 #include <memory>
@@ -124,7 +123,7 @@ TEST(SimulationView, ACompletedRunSavesHdf5AndXdmfLikeTheCli) {
   ASSERT_TRUE(w.view->hasResult());
   saveScreenshot(*w.window, "simulation_finished");
 
-  QTemporaryDir dir;
+  testing::TestDir dir;
   const QString h5 = dir.filePath("gui_run.h5");
   const QString xdmf = w.view->saveRun(h5);
   QFile file(h5);

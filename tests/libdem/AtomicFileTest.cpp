@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "libdem/io/AtomicFile.h"
+#include "tests/support/TestFolder.h"
 
 namespace fs = std::filesystem;
 
@@ -18,16 +19,10 @@ std::string slurp(const fs::path& p) {
   return s.str();
 }
 
-fs::path scratchDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("powdertwin-test-" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
 }  // namespace
 
 TEST(AtomicFile, WritesNewContentAndLeavesNoTemporary) {
-  const fs::path dir = scratchDir("atomic-ok");
+  const fs::path dir = powdertwin::testing::testFolder();
   const fs::path target = dir / "out.txt";
   powdertwin::writeTextAtomically(target, "first");
   powdertwin::writeTextAtomically(target, "second");
@@ -36,7 +31,7 @@ TEST(AtomicFile, WritesNewContentAndLeavesNoTemporary) {
 }
 
 TEST(AtomicFile, FailedWriteKeepsTheOldFile) {
-  const fs::path dir = scratchDir("atomic-fail");
+  const fs::path dir = powdertwin::testing::testFolder();
   const fs::path target = dir / "out.txt";
   powdertwin::writeTextAtomically(target, "old");
   EXPECT_THROW(powdertwin::writeAtomically(target,

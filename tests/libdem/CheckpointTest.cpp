@@ -10,19 +10,13 @@
 #include "libdem/io/Trajectory.h"
 #include "tests/libdem/DemTestSupport.h"
 #include "tests/libdem/MeshTestSupport.h"
+#include "tests/support/TestFolder.h"
 
 using namespace powdertwin::dem;
 using namespace powdertwin::dem::testing;
 namespace fs = std::filesystem;
 
 namespace {
-
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("powdertwin-dem-" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
 
 Simulation scene(int threads) {
   PairProperties p = props(0.5, 0.5, 0.4);
@@ -43,7 +37,7 @@ Simulation scene(int threads) {
 }  // namespace
 
 TEST(Checkpoint, ContinuesBitIdentically) {
-  const fs::path dir = scratch("ck");
+  const fs::path dir = powdertwin::testing::testFolder();
   for (int threads : {1, 2}) {
     Simulation straight = scene(threads);
     const int steps = threads == 1 ? 600 : 300;  // two threads: kept short for busy CI machines
@@ -71,7 +65,7 @@ TEST(Checkpoint, ContinuesBitIdentically) {
 TEST(Checkpoint, ContinuesBitIdenticallyWithMovingMeshes) {
   // A turning barred trough and a force-controlled lid: the meshes' poses, the several
   // contacts per particle and their features all come back.
-  const fs::path dir = scratch("ck-mesh");
+  const fs::path dir = powdertwin::testing::testFolder();
   const auto build = [](int threads) {
     MiniShearCell cell = miniShearCell(1, 0.2, threads);
     WallMotion turn = cell.sim.wall(cell.trough).motion;
@@ -104,7 +98,7 @@ TEST(Checkpoint, ContinuesBitIdenticallyWithMovingMeshes) {
 }
 
 TEST(Checkpoint, TruncatedOrForeignFilesAreRefusedByName) {
-  const fs::path dir = scratch("ck-bad");
+  const fs::path dir = powdertwin::testing::testFolder();
   Simulation sim = scene(1);
   sim.run(10);
   sim.saveCheckpoint(dir / "good.ck", "");
@@ -130,7 +124,7 @@ TEST(Checkpoint, TruncatedOrForeignFilesAreRefusedByName) {
 
 TEST(Checkpoint, ASetUpThatDiffersInOneParticleIsRefusedNamingIt) {
   // Same counts everywhere, one radius different: the state would load and run, wrongly.
-  const fs::path dir = scratch("ck-other");
+  const fs::path dir = powdertwin::testing::testFolder();
   const auto build = [](double lastRadius) {
     OneMaterial m = oneMaterial(props(0.5, 0.5));
     Simulation sim(m.table, quiet());
@@ -155,7 +149,7 @@ TEST(Checkpoint, ASetUpThatDiffersInOneParticleIsRefusedNamingIt) {
 }
 
 TEST(Trajectory, FramesHoldTheSnapshotsAndXdmfPointsAtThem) {
-  const fs::path dir = scratch("traj");
+  const fs::path dir = powdertwin::testing::testFolder();
   Simulation sim = scene(1);
   TrajectoryInfo info;
   info.parameters = "{\"test\": 1}";

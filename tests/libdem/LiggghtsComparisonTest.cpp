@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "tests/libdem/DemTestSupport.h"
+#include "tests/support/TestFolder.h"
 
 using namespace powdertwin::dem;
 using namespace powdertwin::dem::testing;
@@ -55,7 +56,7 @@ std::string deck(const Case& c) {
 }
 
 bool runLiggghts(const Case& c, std::array<double, 12>& out) {
-  const fs::path dir = fs::temp_directory_path() / "powdertwin-dem-liggghts";
+  const fs::path dir = powdertwin::testing::testFolder() / "liggghts";
   fs::create_directories(dir);
   std::ofstream(dir / "in.pair") << deck(c);
   const std::string cmd = "cd '" + dir.string() + "' && /usr/bin/liggghts -in in.pair -log none 2>&1";

@@ -11,6 +11,7 @@
 #include "libdem/core/Errors.h"
 #include "libdem/sim/SnapshotExchange.h"
 #include "tests/libdem/DemTestSupport.h"
+#include "tests/support/TestFolder.h"
 
 using namespace powdertwin::dem;
 using namespace powdertwin::dem::testing;
@@ -77,8 +78,7 @@ double restingForce(const WallGeometry& floor) {
 }  // namespace
 
 TEST(TriangleMesh, AsciiAndBinaryStlFloorsPushLikeThePlane) {
-  const fs::path dir = fs::temp_directory_path() / "powdertwin-dem-stl";
-  fs::create_directories(dir);
+  const fs::path dir = powdertwin::testing::testFolder();
   writeAsciiFloor(dir / "a.stl", 0.01);
   writeBinaryFloor(dir / "b.stl", 0.01);
   const TriangleMesh a = readStl(dir / "a.stl");
@@ -92,8 +92,7 @@ TEST(TriangleMesh, AsciiAndBinaryStlFloorsPushLikeThePlane) {
 }
 
 TEST(TriangleMesh, TruncatedFilesAreNamedWithTheirPlace) {
-  const fs::path dir = fs::temp_directory_path() / "powdertwin-dem-stl-bad";
-  fs::create_directories(dir);
+  const fs::path dir = powdertwin::testing::testFolder();
   writeBinaryFloor(dir / "b.stl", 0.01);
   fs::resize_file(dir / "b.stl", 120);
   try {

@@ -19,6 +19,7 @@
 #include "libanalysis/export/EngineRun.h"
 #include "libanalysis/export/EngineShearRecord.h"
 #include "libanalysis/export/ShearCellDeck.h"
+#include "tests/support/TestFolder.h"
 
 using namespace powdertwin;
 namespace fs = std::filesystem;
@@ -26,11 +27,8 @@ using exchange::Engine;
 
 namespace {
 
-fs::path freshFolder(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("powdertwin-exported-" + name);
-  fs::remove_all(dir);
-  return dir;
-}
+// A folder the deck writer makes (it is not there yet).
+fs::path freshFolder(const std::string& name) { return powdertwin::testing::testFolder() / name; }
 
 bool have(Engine e) { return !exchange::engineExecutable(e).empty(); }
 

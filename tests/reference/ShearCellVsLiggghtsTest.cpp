@@ -14,6 +14,7 @@
 #include "libanalysis/shear/ShearExportReader.h"
 #include "libanalysis/twin/ShearTwin.h"
 #include "tests/reference/LiggghtsRun.h"
+#include "tests/support/TestFolder.h"
 
 using namespace powdertwin;
 namespace fs = std::filesystem;
@@ -25,7 +26,7 @@ constexpr int kParticles = 2600;  // spheres of 2 mm, on both sides
 TEST(ShearCellVsLiggghts, SteadyPreshearStressAgrees) {
   if (reference::liggghtsExecutable().empty()) GTEST_SKIP() << "liggghts is not installed (Debian package liggghts)";
   if (std::system("command -v python3 > /dev/null 2>&1") != 0) GTEST_SKIP() << "python3 is not installed";
-  const fs::path dir = fs::temp_directory_path() / "powdertwin-shear-vs-liggghts";
+  const fs::path dir = powdertwin::testing::testFolder() / "liggghts";
   fs::remove_all(dir);
   const std::string script = std::string(POWDERTWIN_SOURCE_DIR) + "/tools/bench/shear_cell/shear_cell_liggghts.sh";
   const double preshear = 0.8, window = 0.4;  // s

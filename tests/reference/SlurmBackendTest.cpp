@@ -18,6 +18,7 @@
 #include "libanalysis/export/Backend.h"
 #include "libanalysis/export/EngineRun.h"
 #include "libanalysis/export/SlurmJob.h"
+#include "tests/support/TestFolder.h"
 
 using namespace powdertwin;
 namespace fs = std::filesystem;
@@ -25,7 +26,7 @@ namespace fs = std::filesystem;
 namespace {
 
 const fs::path& clusterDir() {
-  static const fs::path dir = fs::temp_directory_path() / "powdertwin-slurm-test";
+  static const fs::path dir = powdertwin::testing::testFolder() / "cluster";  // the suite's folder
   return dir;
 }
 
@@ -67,7 +68,7 @@ class SlurmBackend : public ::testing::Test {
     exchange::Backend b;
     b.kind = kind;
     b.scheduler = exchange::Scheduler::Slurm;
-    b.runRoot = fs::temp_directory_path() / ("powdertwin-slurm-runs-" + name);
+    b.runRoot = powdertwin::testing::testFolder() / ("runs-" + name);
     b.program = POWDERTWIN_CLI;
     fs::remove_all(b.runRoot);
     return b;
@@ -149,15 +150,14 @@ std::size_t lines(const fs::path& file) {
 }
 
 std::size_t queued() {
-  const fs::path out = fs::temp_directory_path() / "powdertwin-slurm-queue.txt";
+  const fs::path out = powdertwin::testing::testFolder() / "queue.txt";
   if (std::system(("squeue -h -o %i > " + out.string() + " 2>&1").c_str()) != 0) return 999;
   return lines(out);
 }
 }  // namespace
 
 TEST_F(SlurmBackend, CalibrationSubmitsItsCandidatesAndACancelCancelsThem) {
-  const fs::path dir = fs::temp_directory_path() / "powdertwin-slurm-calibration";
-  fs::remove_all(dir);
+  const fs::path dir = powdertwin::testing::testFolder();
   const fs::path config = calibrationConfig(dir, 0.3);
   const std::string cli = std::string(POWDERTWIN_CLI) + " calibrate " + config.string() +
                           " --scheduler slurm --quiet --run-dir " + (dir / "runs").string();

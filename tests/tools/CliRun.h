@@ -11,14 +11,6 @@
 
 namespace powdertwin::clitest {
 
-// An empty folder for one test's files: TMP/powdertwin-<suite>-<name>, emptied if it was there.
-inline std::filesystem::path scratchFolder(const std::string& suite, const std::string& name) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("powdertwin-" + suite + "-" + name);
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
-
 struct Result {
   int code;
   std::string out;

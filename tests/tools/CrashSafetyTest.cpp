@@ -23,6 +23,7 @@
 #include <thread>
 #include <vector>
 
+#include "tests/support/TestFolder.h"
 #include "tests/tools/CliRun.h"
 #include "tests/tools/SmallDrumConfig.h"
 
@@ -32,8 +33,6 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {
-
-fs::path scratch(const std::string& name) { return powdertwin::clitest::scratchFolder("crash", name); }
 
 std::string readFile(const fs::path& f) {
   std::ifstream in(f, std::ios::binary);
@@ -167,7 +166,7 @@ const std::string kDrum =
 }  // namespace
 
 TEST(CrashSafety, SimulationKilledAtRandomMomentsEndsInTheStateOfAnUninterruptedRun) {
-  const fs::path dir = scratch("sim");
+  const fs::path dir = powdertwin::testing::testFolder();
   const std::string fullArgs = kDrum + " --checkpoint " + (dir / "full.ck").string() + " --out " + (dir / "full.h5").string() + " --json";
   int code = -1;
   const double typical = timed([&] {
@@ -201,7 +200,7 @@ TEST(CrashSafety, SimulationKilledAtRandomMomentsEndsInTheStateOfAnUninterrupted
 }
 
 TEST(CrashSafety, CtrlCKeepsTheStateSaysWhereAndTheSameCommandContinues) {
-  const fs::path dir = scratch("sigint");
+  const fs::path dir = powdertwin::testing::testFolder();
   const fs::path ck = dir / "run.ck";
   const std::string args = kDrum + " --checkpoint " + ck.string() + " --json";
   const Child full = start(kDrum + " --checkpoint " + (dir / "full.ck").string() + " --json", dir, 100);
@@ -229,7 +228,7 @@ fs::path smallConfig(const fs::path& dir) { return powdertwin::testconfig::small
 }  // namespace
 
 TEST(CrashSafety, CalibrationKilledAtRandomMomentsResumesFromItsHistory) {
-  const fs::path dir = scratch("calibrate");
+  const fs::path dir = powdertwin::testing::testFolder();
   const fs::path config = smallConfig(dir);
   int code = -1;
   const double typical = timed([&] {
@@ -255,7 +254,7 @@ TEST(CrashSafety, CalibrationKilledAtRandomMomentsResumesFromItsHistory) {
 }
 
 TEST(CrashSafety, DiagnosisKilledAtRandomMomentsResumesFromItsHistories) {
-  const fs::path dir = scratch("diagnose");
+  const fs::path dir = powdertwin::testing::testFolder();
   const fs::path config = smallConfig(dir);
   const std::string common = "diagnose " + config.string() + " --json --parallel 1 --effects air_drag,rolling_resistance";
   int code = -1;

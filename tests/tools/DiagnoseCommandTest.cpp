@@ -9,6 +9,7 @@
 #include <fstream>
 #include <string>
 
+#include "tests/support/TestFolder.h"
 #include "tests/tools/CliRun.h"
 
 namespace fs = std::filesystem;
@@ -18,9 +19,7 @@ using powdertwin::clitest::run;
 namespace {
 
 fs::path writeConfig(const std::string& name, const std::string& text) {
-  const fs::path dir = fs::temp_directory_path() / "powdertwin-cli-diagnose";
-  fs::create_directories(dir);
-  const fs::path file = dir / name;
+  const fs::path file = powdertwin::testing::testFolder() / name;
   std::ofstream(file) << text;
   return file;
 }

@@ -12,6 +12,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
+#include "tests/support/TestFolder.h"
 
 namespace fs = std::filesystem;
 
@@ -58,15 +59,13 @@ cv::Mat drumFrame(double angleDeg, double fill = 0.5) {
 class DrumCommandTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir = fs::temp_directory_path() / ("powdertwin_drum_cli_" + std::to_string(::getpid()));
-    fs::create_directories(dir);
+    dir = powdertwin::testing::testFolder();
     cv::VideoWriter w((dir / "exp_44rpm.avi").string(), cv::CAP_FFMPEG, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 25.0,
                       cv::Size(300, 300), false);
     for (int i = 0; i < 8; ++i) w.write(drumFrame(30 + i % 3));
     w.release();
     cv::imwrite((dir / "sim.png").string(), drumFrame(40, 0.55));
   }
-  void TearDown() override { fs::remove_all(dir); }
   fs::path dir;
 };
 

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "tests/support/TestFolder.h"
 #include "tests/tools/CliRun.h"
 
 namespace fs = std::filesystem;
@@ -16,8 +17,6 @@ using powdertwin::clitest::Result;
 using powdertwin::clitest::run;
 
 namespace {
-
-fs::path exportScratch(const std::string& name) { return powdertwin::clitest::scratchFolder("cli-export", name); }
 
 fs::path plainSet(const fs::path& dir) {
   const fs::path p = dir / "plain.json";
@@ -31,7 +30,7 @@ const std::string kSmallDrum = "--radius 0.012 --length 0.004 --fill 0.4 --settl
 }  // namespace
 
 TEST(ExportCli, WritesADeckAndSaysWhatItHolds) {
-  const fs::path dir = exportScratch("deck");
+  const fs::path dir = powdertwin::testing::testFolder();
   const fs::path p = plainSet(dir);
   const Result r = run("export liggghts " + p.string() + " --scene drum --rpm 98 -o " + (dir / "lig").string() + " --json",
                        false);
@@ -46,7 +45,7 @@ TEST(ExportCli, WritesADeckAndSaysWhatItHolds) {
 }
 
 TEST(ExportCli, RefusesWhatCannotBeExported) {
-  const fs::path dir = exportScratch("refuse");
+  const fs::path dir = powdertwin::testing::testFolder();
   const fs::path p = plainSet(dir);
   Result r = run("export liggghts " + p.string() + " --scene shear --rpm 44 -o " + (dir / "x").string());
   EXPECT_EQ(r.code, 2);
@@ -59,7 +58,7 @@ TEST(ExportCli, RefusesWhatCannotBeExported) {
 }
 
 TEST(ExportCli, CaveatsGoToStderr) {
-  const fs::path dir = exportScratch("caveats");
+  const fs::path dir = powdertwin::testing::testFolder();
   const fs::path p = dir / "mu.json";
   ASSERT_EQ(run("params new --static-friction 0.7 --dynamic-friction 0.6 --cohesion 300 -o " + p.string()).code, 0);
   const Result r = run("export lammps " + p.string() + " -o " + (dir / "lmp").string());
@@ -70,7 +69,7 @@ TEST(ExportCli, CaveatsGoToStderr) {
 }
 
 TEST(SimImportCli, TheTwinsDumpReadsBackToTheSameAnalysis) {
-  const fs::path dir = exportScratch("import");
+  const fs::path dir = powdertwin::testing::testFolder();
   const Result sim = run("sim drum " + kSmallDrum + " --rpm 60 --seconds 0.2 --fps 25 --frame-interval 0.04 --quiet --dump " +
                              (dir / "run.dump").string() + " --json",
                          false);
@@ -86,7 +85,7 @@ TEST(SimImportCli, TheTwinsDumpReadsBackToTheSameAnalysis) {
 }
 
 TEST(SimImportCli, ABadDumpNamesTheFileAndTheLine) {
-  const fs::path dir = exportScratch("bad");
+  const fs::path dir = powdertwin::testing::testFolder();
   const fs::path dump = dir / "cut.dump";
   std::ofstream(dump) << "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n3\nITEM: BOX BOUNDS ff ff ff\n-1 1\n-1 1\n-1 1\n"
                       << "ITEM: ATOMS id type x y z radius\n1 1 0 0 0 0.001\n2 1 0 0.1 0 0.001\n";

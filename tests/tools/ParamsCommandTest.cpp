@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "tests/support/TestFolder.h"
 #include "tests/tools/CliRun.h"
 
 namespace fs = std::filesystem;
@@ -22,8 +23,7 @@ const std::string kData = std::string(POWDERTWIN_SOURCE_DIR) + "/data/";
 }  // namespace
 
 TEST(ParamsCli, StartValuesFromTheTesterFollowTheLoci) {
-  const fs::path dir = fs::temp_directory_path() / "powdertwin-cli-params";
-  fs::create_directories(dir);
+  const fs::path dir = powdertwin::testing::testFolder();
   const Result r = run("params from-shear " + kData + "shear/nmc622-old_04kPa_r1.txt " + kData +
                        "shear/nmc622-old_04kPa_r2.txt -o " + (dir / "start.json").string() + " --json");
   ASSERT_EQ(r.code, 0) << r.out;
@@ -56,8 +56,7 @@ TEST(ParamsCli, BundledPaperSetsAreValid) {
 }
 
 TEST(ParamsCli, BadFileExitsTwoNamingTheKey) {
-  const fs::path dir = fs::temp_directory_path() / "powdertwin-cli-params";
-  fs::create_directories(dir);
+  const fs::path dir = powdertwin::testing::testFolder();
   std::ofstream(dir / "bad.json") << R"({"contacts": {"particle_particle": {"restitution": 0}}})";
   const Result r = run("params check " + (dir / "bad.json").string());
   EXPECT_EQ(r.code, 2) << r.out;

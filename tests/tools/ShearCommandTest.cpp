@@ -14,15 +14,13 @@
 
 #include "libanalysis/shear/ShearExportWriter.h"
 #include "libanalysis/shear/SyntheticShearTest.h"
+#include "tests/support/TestFolder.h"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-// Per process: ctest runs these tests side by side, each in a process of its own.
-fs::path stderrFile() {
-  return fs::temp_directory_path() / ("powdertwin_shear_cli_" + std::to_string(::getpid()) + "_stderr.txt");
-}
+fs::path stderrFile() { return powdertwin::testing::testFolder() / "stderr.txt"; }
 
 struct ShearCliRun {
   int code = -1;
@@ -46,11 +44,7 @@ ShearCliRun runCli(const std::string& args) {
 
 std::string data(const std::string& name) { return std::string("'") + POWDERTWIN_SOURCE_DIR + "/data/shear/" + name + "'"; }
 
-fs::path shearScratch(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("powdertwin_shear_cli_" + std::to_string(::getpid()));
-  fs::create_directories(d);
-  return d / name;
-}
+fs::path shearScratch(const std::string& name) { return powdertwin::testing::testFolder() / name; }
 
 }  // namespace
 

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "tests/support/TestFolder.h"
 #include "tests/tools/CliRun.h"
 
 namespace fs = std::filesystem;
@@ -17,15 +18,13 @@ using powdertwin::clitest::run;
 
 namespace {
 
-fs::path simScratch(const std::string& name) { return powdertwin::clitest::scratchFolder("cli-sim", name); }
-
 // A small drum (104 particles) so each run takes a fraction of a second.
 const std::string kQuietSmallDrum = "--radius 0.012 --length 0.004 --fill 0.4 --settle-seconds 0.04 --quiet";
 
 }  // namespace
 
 TEST(SimDrumCli, WritesTrajectoryXdmfAndCheckpointThatResumes) {
-  const fs::path dir = simScratch("ok");
+  const fs::path dir = powdertwin::testing::testFolder();
   const Result a = run("sim drum " + kQuietSmallDrum + " --rpm 60 --seconds 0.02 --frame-interval 0.005 --seed 11 --out " +
                        (dir / "run.h5").string() + " --checkpoint " + (dir / "run.ck").string() + " --json");
   ASSERT_EQ(a.code, 0) << a.out;
@@ -48,7 +47,7 @@ TEST(SimDrumCli, WritesTrajectoryXdmfAndCheckpointThatResumes) {
 }
 
 TEST(SimDrumCli, VideoOfTheRecordedPartReadsBackThroughTheDrumAnalysis) {
-  const fs::path dir = simScratch("video");
+  const fs::path dir = powdertwin::testing::testFolder();
   std::ofstream(dir / "set.json") << R"({"contacts": {"particle_wall": {"static_friction": 0.4}},
     "scenes": {"drum": {"rpm": 60, "fill": 0.4}}})";
   const Result a = run("sim drum " + kQuietSmallDrum + " --params " + (dir / "set.json").string() +
@@ -71,7 +70,7 @@ TEST(SimDrumCli, VideoOfTheRecordedPartReadsBackThroughTheDrumAnalysis) {
 }
 
 TEST(SimDrumCli, TooLargeTimeStepExitsTwoNamingTheRayleighLimit) {
-  const fs::path dir = simScratch("dt");
+  const fs::path dir = powdertwin::testing::testFolder();
   const Result r = run("sim drum " + kQuietSmallDrum + " --dt 1e-4 --seconds 0.01 --out " + (dir / "run.h5").string());
   EXPECT_EQ(r.code, 2) << r.out;
   EXPECT_NE(r.out.find("Rayleigh"), std::string::npos) << r.out;
@@ -79,7 +78,7 @@ TEST(SimDrumCli, TooLargeTimeStepExitsTwoNamingTheRayleighLimit) {
 }
 
 TEST(SimDrumCli, BadParameterFileExitsTwoWithLineAndColumn) {
-  const fs::path dir = simScratch("json");
+  const fs::path dir = powdertwin::testing::testFolder();
   std::ofstream(dir / "bad.json") << "{\n  \"rpm\": 44,\n  \"length\": 0.01,,\n}\n";
   const Result r = run("sim drum --params " + (dir / "bad.json").string() + " --out " + (dir / "run.h5").string());
   EXPECT_EQ(r.code, 2) << r.out;

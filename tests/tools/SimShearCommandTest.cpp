@@ -12,6 +12,7 @@
 
 #include "libanalysis/shear/ShearExportWriter.h"
 #include "libanalysis/shear/SyntheticShearTest.h"
+#include "tests/support/TestFolder.h"
 #include "tests/tools/CliRun.h"
 
 namespace fs = std::filesystem;
@@ -19,8 +20,6 @@ using powdertwin::clitest::Result;
 using powdertwin::clitest::run;
 
 namespace {
-
-fs::path simShearScratch(const std::string& name) { return powdertwin::clitest::scratchFolder("cli-simshear", name); }
 
 // A small cell on a short protocol (two shear points): about ten seconds.
 const std::string kSmallCell =
@@ -31,7 +30,7 @@ const std::string kSmallCell =
 }  // namespace
 
 TEST(SimShearCli, ExportIsReadByShearAnalyzeAndJsonNamesTheRun) {
-  const fs::path dir = simShearScratch("ok");
+  const fs::path dir = powdertwin::testing::testFolder();
   const Result a = run("sim shear " + kSmallCell + " --seed 7 --static-friction 0.5 --export " + (dir / "twin.txt").string() +
                            " --out " + (dir / "run.h5").string() + " --frame-interval 0.2 --json",
                        false);
@@ -96,7 +95,7 @@ TEST(SimShearCli, MatchRunsAtTheMeasuredLoadsAndComparesTheCurves) {
   o.finalPreshear = true;
   ShearSeries s = synthesizeShearTest({t}, o, 3);
   s.metadata.preshearNormalStress = 3000.0;
-  const fs::path dir = simShearScratch("match");
+  const fs::path dir = powdertwin::testing::testFolder();
   std::ofstream(dir / "measured.txt", std::ios::binary) << writeShearSeries(s, englishTabStyle());
   const Result r = run("sim shear " + kSmallCell + " --match " + (dir / "measured.txt").string() + " --json", false);
   ASSERT_EQ(r.code, 0) << r.out;

@@ -15,6 +15,7 @@
 #include "libanalysis/calibration/QuadraticModel.h"
 #include "libanalysis/common/InputError.h"
 #include "libanalysis/params/ParameterNames.h"
+#include "tests/support/TestFolder.h"
 
 using namespace powdertwin;
 using namespace powdertwin::calibration;
@@ -127,9 +128,7 @@ TEST(Calibration, TwoParametersTheMeasurementsCannotTellApartAreFlagged) {
 }
 
 TEST(Calibration, ResumesFromItsHistoryWithoutSimulatingAgain) {
-  const fs::path dir = fs::temp_directory_path() / "powdertwin-calibration-resume";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = powdertwin::testing::testFolder();
   const auto f = [](double a, double) { return std::vector<double>{0.2 * a, 30.0 + 20.0 * a}; };
   auto c = std::make_shared<AnalyticCondition>(f, f(0.4, 0.0), 0.01);
   CalibrationOptions o;
@@ -157,9 +156,7 @@ TEST(Calibration, ResumesFromItsHistoryWithoutSimulatingAgain) {
 }
 
 TEST(Calibration, HistoryOfAnotherSetUpIsNotTakenAndUnmeasuredValuesReadBack) {
-  const fs::path dir = fs::temp_directory_path() / "powdertwin-calibration-setup";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = powdertwin::testing::testFolder();
   const auto f = [](double a, double) { return std::vector<double>{0.2 * a, 30.0 + 20.0 * a, 1.0}; };
   auto c = std::make_shared<AnalyticCondition>(f, f(0.4, 0.0), 0.01);
   c->unmeasurableLast = true;
@@ -195,8 +192,7 @@ TEST(DrumFeatures, BlockStandardErrorSeesCorrelatedNoise) {
 }
 
 TEST(CalibrationConfig, ErrorsNameTheKey) {
-  const fs::path dir = fs::temp_directory_path() / "powdertwin-calibration-config";
-  fs::create_directories(dir);
+  const fs::path dir = powdertwin::testing::testFolder();
   const auto errorOf = [&](const std::string& text) {
     std::ofstream(dir / "c.json") << text;
     try {

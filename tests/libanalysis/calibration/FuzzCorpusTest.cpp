@@ -11,14 +11,13 @@
 #include "libanalysis/common/InputError.h"
 #include "libanalysis/params/ParameterSetJson.h"
 #include "tests/fuzz/CorpusReplay.h"
+#include "tests/support/TestFolder.h"
 
 using namespace powdertwin;
 namespace fs = std::filesystem;
 
 TEST(CalibrationConfigFuzzCorpus, EveryInputReadsOrIsRefusedAsInputError) {
-  const fs::path dir = fs::temp_directory_path() / "powdertwin-config-corpus";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = powdertwin::testing::testFolder();
   params::writeParameterSet(dir / "start.json", params::plainModel());
   std::ofstream(dir / "exp_44rpm.mp4") << "not read while the config is";
   std::ofstream(dir / "old_04kPa_r1.txt") << "not read while the config is";

@@ -13,6 +13,7 @@
 #include "libanalysis/calibration/CalibrationConfig.h"
 #include "libanalysis/shear/ShearExportWriter.h"
 #include "tests/libanalysis/twin/SmallShearCell.h"
+#include "tests/support/TestFolder.h"
 
 using namespace powdertwin;
 using namespace powdertwin::calibration;
@@ -57,8 +58,7 @@ TEST(ShearCondition, AnExportGivesTauPreAndEveryPeakWithTheirNoise) {
 }
 
 TEST(ShearCondition, TheConfigsShearSectionMakesShearConditions) {
-  const fs::path dir = fs::temp_directory_path() / "powdertwin-shear-condition-config";
-  fs::create_directories(dir);
+  const fs::path dir = powdertwin::testing::testFolder();
   const fs::path config = dir / "calibrate.json";
   std::ofstream(config) << R"({"shear": {"exports": [")" << kExport.string()
                         << R"("], "cell": {"particles": 1500, "wall_height": "0.02 m"}},
@@ -79,7 +79,7 @@ TEST(ShearCondition, TheTwinReproducesItsOwnMeasurementWithinTheNoise) {
   params::ParameterSet set = params::plainModel();
   set.wall.staticFriction = set.wall.dynamicFriction = 0.5;
   const twin::ShearTwinResult measured = twin::runShearTwin(set, smallCell());
-  const fs::path file = fs::temp_directory_path() / "powdertwin-shear-condition-twin.txt";
+  const fs::path file = powdertwin::testing::testFolder() / "twin.txt";
   shear::ExportStyle style = shear::englishTabStyle();
   style.lidHeight = style.phaseColumn = style.shearArea = true;
   std::ofstream(file) << shear::writeShearSeries(measured.series, style);

@@ -7,6 +7,7 @@
 #include "libanalysis/common/InputError.h"
 #include "libanalysis/drum/DrumGeometry.h"
 #include "tests/libanalysis/drum/SyntheticDrum.h"
+#include "tests/support/TestFolder.h"
 
 using namespace powdertwin::drum;
 
@@ -46,8 +47,7 @@ TEST(DrumGeometry, CircleFitRejectsOutliers) {
 }
 
 TEST(DrumGeometry, CalibrationRoundTripAndErrors) {
-  const auto dir = std::filesystem::temp_directory_path() / "powdertwin_drum_calib";
-  std::filesystem::create_directories(dir);
+  const auto dir = powdertwin::testing::testFolder();
   const auto f = dir / "drum.json";
   saveDrumCalibration(f, {201.25, 198.5, 171.75});
   const DrumGeometry d = loadDrumCalibration(f);

@@ -12,6 +12,7 @@
 #include "libanalysis/drum/DrumAnalysis.h"
 #include "libanalysis/drum/FrameSource.h"
 #include "tests/libanalysis/drum/SyntheticDrum.h"
+#include "tests/support/TestFolder.h"
 
 namespace fs = std::filesystem;
 using namespace powdertwin::drum;
@@ -20,11 +21,7 @@ namespace {
 
 class FrameSourceTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir = fs::temp_directory_path() / ("powdertwin_drum_frames_" + std::to_string(::getpid()));
-    fs::create_directories(dir);
-  }
-  void TearDown() override { fs::remove_all(dir); }
+  void SetUp() override { dir = powdertwin::testing::testFolder(); }
 
   // n frames of a bed whose angle steps by 1° per frame.
   std::vector<cv::Mat> frames(int n, drumtest::Look look = {}) {

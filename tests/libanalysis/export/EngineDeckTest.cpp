@@ -13,6 +13,7 @@
 #include "libanalysis/export/DrumDeck.h"
 #include "libanalysis/export/ShearCellDeck.h"
 #include "libdem/walls/TriangleMesh.h"
+#include "tests/support/TestFolder.h"
 
 using namespace powdertwin;
 namespace fs = std::filesystem;
@@ -26,11 +27,8 @@ std::string readText(const fs::path& file) {
   return s.str();
 }
 
-fs::path freshFolder(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("powdertwin-deck-" + name);
-  fs::remove_all(dir);
-  return dir;
-}
+// A folder the deck writer makes (it is not there yet).
+fs::path freshFolder(const std::string& name) { return powdertwin::testing::testFolder() / name; }
 
 twin::DrumConditions shortDrum() {
   twin::DrumConditions c;

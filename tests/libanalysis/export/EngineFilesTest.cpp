@@ -10,6 +10,7 @@
 #include "libanalysis/common/InputError.h"
 #include "libanalysis/export/EngineDump.h"
 #include "libanalysis/export/EngineShearRecord.h"
+#include "tests/support/TestFolder.h"
 
 using namespace powdertwin;
 namespace fs = std::filesystem;
@@ -29,7 +30,7 @@ void writeGz(const fs::path& file, const std::string& text) {
 }  // namespace
 
 TEST(EngineFiles, GzippedDumpWithSpinsReads) {
-  const fs::path file = fs::temp_directory_path() / "powdertwin-dump-test.dump.gz";
+  const fs::path file = powdertwin::testing::testFolder() / "test.dump.gz";
   writeGz(file, std::string(kDump) + kDump);
   std::size_t snaps = 0;
   const std::size_t n = exchange::readEngineDump(file, [&](const exchange::DumpSnapshot& s) {
@@ -45,13 +46,13 @@ TEST(EngineFiles, GzippedDumpWithSpinsReads) {
 }
 
 TEST(EngineFiles, TruncatedGzipIsAnErrorNamingTheFile) {
-  const fs::path whole = fs::temp_directory_path() / "powdertwin-dump-whole.dump.gz";
+  const fs::path whole = powdertwin::testing::testFolder() / "whole.dump.gz";
   std::string text;
   for (int i = 0; i < 200; ++i) text += kDump;
   writeGz(whole, text);
   std::ifstream in(whole, std::ios::binary);
   std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const fs::path cut = fs::temp_directory_path() / "powdertwin-dump-cut.dump.gz";
+  const fs::path cut = powdertwin::testing::testFolder() / "cut.dump.gz";
   std::ofstream(cut, std::ios::binary) << bytes.substr(0, bytes.size() / 2);
   try {
     exchange::readEngineDump(cut, [](const exchange::DumpSnapshot&) {});
@@ -62,7 +63,7 @@ TEST(EngineFiles, TruncatedGzipIsAnErrorNamingTheFile) {
 }
 
 TEST(EngineFiles, ShearRecordBecomesTheInstrumentsSeries) {
-  const fs::path file = fs::temp_directory_path() / "powdertwin-shear-raw.txt";
+  const fs::path file = powdertwin::testing::testFolder() / "shear-raw.txt";
   std::ofstream(file) << "# step time Fx Fy Fz Tx Ty Tz zlid phase cycle\n"
                       << "333 0.01 0 0 2.4 0 0 0.05 0.02 1 1\n"
                       << "666 0.02 0 0 4.8 0 0 0.10 0.0199 2 1\n"

@@ -8,6 +8,7 @@
 #include "libanalysis/common/InputError.h"
 #include "libanalysis/params/ParameterNames.h"
 #include "libanalysis/params/ParameterSetJson.h"
+#include "tests/support/TestFolder.h"
 
 using namespace powdertwin;
 using nlohmann::json;
@@ -116,8 +117,7 @@ TEST(ParameterSet, ModulusOutsideWhatLiggghtsAcceptsIsAWarningOnly) {
 }
 
 TEST(ParameterSet, SyntaxErrorsNameLineAndColumn) {
-  const auto dir = std::filesystem::temp_directory_path() / "powdertwin-params-test";
-  std::filesystem::create_directories(dir);
+  const auto dir = powdertwin::testing::testFolder();
   std::ofstream(dir / "bad.json") << "{\n  \"name\": \"x\",,\n}\n";
   try {
     params::readParameterSet(dir / "bad.json");

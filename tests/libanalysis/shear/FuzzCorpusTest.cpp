@@ -10,6 +10,7 @@
 #include "libanalysis/common/InputError.h"
 #include "libanalysis/shear/ShearEvaluation.h"
 #include "libanalysis/shear/ShearExportReader.h"
+#include "tests/support/TestFolder.h"
 
 using namespace powdertwin::shear;
 namespace fs = std::filesystem;
@@ -96,8 +97,7 @@ TEST(ShearExportInBlocks, EveryInputReadsAsItDoesAtOnce) {
 }
 
 TEST(ShearExportInBlocks, LineEndingsEncodingsAndErrorsAfterTheFirstBlock) {
-  const fs::path dir = fs::temp_directory_path() / "powdertwin-shear-blocks";
-  fs::create_directories(dir);
+  const fs::path dir = powdertwin::testing::testFolder();
   std::string rows;
   for (int i = 0; i < 3000; ++i) rows += std::to_string(i) + ";" + std::to_string(3000 + i % 7) + ";" + std::to_string(2000 + i % 5) + "\n";
   const std::string header = "Probe;NMC 622 \xE4\nZeit [s];Normalspannung [Pa];Schubspannung [Pa]\n";  // Latin-1 ä

@@ -13,6 +13,7 @@
 #include "libanalysis/shear/ShearExportWriter.h"
 #include "libanalysis/shear/ShearFileEvaluation.h"
 #include "libanalysis/shear/SyntheticShearTest.h"
+#include "tests/support/TestFolder.h"
 
 namespace fs = std::filesystem;
 using namespace powdertwin::shear;
@@ -20,7 +21,7 @@ using namespace powdertwin::shear;
 namespace {
 
 fs::path writeExport(const ShearSeries& series, const ExportStyle& style, const std::string& name) {
-  const fs::path file = fs::temp_directory_path() / ("powdertwin-streamed-" + std::to_string(getpid()) + "-" + name);
+  const fs::path file = powdertwin::testing::testFolder() / name;
   std::ofstream(file, std::ios::binary) << writeShearSeries(series, style);
   return file;
 }
@@ -136,7 +137,7 @@ TEST(ShearFileEvaluation, AProblemInALaterPartNamesTheFileAndTheLine) {
   // A row near the end that lost its last fields.
   const std::size_t at = text.rfind('\t', text.size() * 9 / 10);
   text.erase(at, text.find('\n', at) - at);
-  const fs::path file = fs::temp_directory_path() / ("powdertwin-streamed-" + std::to_string(getpid()) + "-cut.txt");
+  const fs::path file = powdertwin::testing::testFolder() / "cut.txt";
   std::ofstream(file, std::ios::binary) << text;
   try {
     evaluateShearFile(file, {}, {}, {}, 500);

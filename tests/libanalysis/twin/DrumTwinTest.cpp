@@ -11,6 +11,7 @@
 #include "libanalysis/drum/VideoFileWriter.h"
 #include "libanalysis/params/ParameterSetJson.h"
 #include "libanalysis/twin/DrumTwin.h"
+#include "tests/support/TestFolder.h"
 
 using namespace powdertwin;
 namespace fs = std::filesystem;
@@ -81,9 +82,7 @@ TEST(DrumTwin, ConditionsReadFromTheSceneSection) {
 }
 
 TEST(DrumTwin, FramesOfTheVirtualCameraReadLikeLabFootage) {
-  const fs::path dir = fs::temp_directory_path() / "powdertwin-drum-twin";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = powdertwin::testing::testFolder();
   const drum::DrumCamera camera = twin::defaultTwinCamera();
   drum::VideoFileWriter video(dir / "twin.mp4", 25, camera.image, camera.colour);
   twin::DrumTwinHooks hooks;
