@@ -224,20 +224,22 @@ void CalibrationView::show(const QString& path, json r) {
     const int row = estimates_->rowCount();
     estimates_->insertRow(row);
     estimates_->setItem(row, 0, textItem(QString::fromStdString(it.key())));
-    estimates_->setItem(row, 1, quantityItem(numberAt(e, "start"), {}, 4));
-    estimates_->setItem(row, 2, quantityItem(numberAt(e, "value"), {}, 4));
-    estimates_->setItem(row, 3, quantityItem(numberAt(e, "low"), {}, 4));
-    estimates_->setItem(row, 4, quantityItem(numberAt(e, "high"), {}, 4));
+    // All four to the digits of the interval's half-width, as `powdertwin calibrate` prints them.
+    const Precision digits = Precision::uncertainty(0.5 * (numberAt(e, "high") - numberAt(e, "low")));
+    estimates_->setItem(row, 1, quantityItem(numberAt(e, "start"), {}, digits));
+    estimates_->setItem(row, 2, quantityItem(numberAt(e, "value"), {}, digits));
+    estimates_->setItem(row, 3, quantityItem(numberAt(e, "low"), {}, digits));
+    estimates_->setItem(row, 4, quantityItem(numberAt(e, "high"), {}, digits));
     estimates_->setItem(row, 5, textItem(e.value("at_bound", false) ? tr("yes: widen the range") : tr("no")));
-    values << tr("%1 = %2 [%3, %4]")
-                  .arg(QString::fromStdString(it.key()), formatNumber(numberAt(e, "value"), 4), formatNumber(numberAt(e, "low"), 4),
-                       formatNumber(numberAt(e, "high"), 4));
+    values << tr("%1 = %2").arg(QString::fromStdString(it.key()),
+                                localInterval(numberAt(e, "value"), numberAt(e, "low"), numberAt(e, "high")));
   }
   const json& objective = result_["objective"];
   QString text = tr("<b>Calibrated</b>: %1").arg(values.join("; ").toHtmlEscaped());
   text += "<br>" + tr("Objective %1 at the start, %2 calibrated, over %3 observations (about one per observation is "
                       "within the measurement noise); %4 simulations")
-                       .arg(formatNumber(numberAt(objective, "start"), 3), formatNumber(numberAt(objective, "value"), 3))
+                       .arg(localFigure(numberAt(objective, "start"), Precision::significant(3)),
+                            localFigure(numberAt(objective, "value"), Precision::significant(3)))
                        .arg(static_cast<int>(numberAt(objective, "observations")))
                        .arg(static_cast<int>(numberAt(result_, "simulations")));
   if (result_.contains("warnings") && result_["warnings"].is_array())

@@ -49,14 +49,13 @@ QTableWidget* makeTable(const QString& name, const QStringList& headers) {
   return t;
 }
 
-// "alpha_cg = 189.8 [178.7, 200.9]" for each fitted parameter of a candidate.
+// "alpha_cg = 190 [179, 201]" for each fitted parameter of a candidate, to the interval's digits.
 QString estimatesText(const json& parameters) {
   QStringList parts;
   if (parameters.is_object())
     for (auto it = parameters.begin(); it != parameters.end(); ++it)
-      parts << QObject::tr("%1 = %2 [%3, %4]")
-                   .arg(QString::fromStdString(it.key()), formatNumber(numberAt(*it, "value"), 3),
-                        formatNumber(numberAt(*it, "low"), 3), formatNumber(numberAt(*it, "high"), 3));
+      parts << QObject::tr("%1 = %2").arg(QString::fromStdString(it.key()),
+                                          localInterval(numberAt(*it, "value"), numberAt(*it, "low"), numberAt(*it, "high")));
   return parts.join("; ");
 }
 

@@ -28,6 +28,18 @@ QString formatStress(double pascal, int decimals) {
 
 QString formatAngle(double degrees, int decimals) { return formatQuantity(degrees, QStringLiteral("°"), decimals); }
 
+namespace {
+QString localised(const std::string& figure) {
+  return QString::fromStdString(figure).replace(QLatin1Char('.'), QLocale().decimalPoint());
+}
+}  // namespace
+
+QString localFigure(double value, Precision precision) { return localised(powdertwin::formatFigure(value, precision)); }
+
+QString localInterval(double value, double low, double high) {
+  return localised(powdertwin::formatWithInterval(value, low, high));
+}
+
 std::optional<double> parseNumber(const QString& text) {
   const QString t = text.trimmed();
   bool ok = false;

@@ -6,6 +6,8 @@
 
 #include <optional>
 
+#include "libanalysis/common/Figures.h"
+
 namespace powdertwin::gui {
 
 // "4.52 kPa" / "4,52 kPa"; NaN shows as "–".
@@ -16,6 +18,12 @@ QString formatQuantity(double value, const QString& unit, int decimals);
 inline double toKilopascal(double pascal) { return pascal / 1000.0; }
 QString formatStress(double pascal, int decimals = 2);
 QString formatAngle(double degrees, int decimals = 1);
+
+// The library's figures (libanalysis/common/Figures.h: the digits from an uncertainty, a
+// resolution or a count of significant digits, as the CLI prints them) in the user's locale.
+QString localFigure(double value, Precision precision);
+// "0,591 [0,570, 0,612]" in a locale with a decimal comma.
+QString localInterval(double value, double low, double high);
 
 // A number as typed: in the user's locale or with a decimal point; nothing when it is none.
 std::optional<double> parseNumber(const QString& text);

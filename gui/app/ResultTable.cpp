@@ -18,6 +18,13 @@ QTableWidgetItem* quantityItem(double value, const QString& unit, int decimals) 
   return item;
 }
 
+QTableWidgetItem* quantityItem(double value, const QString& unit, Precision precision) {
+  QTableWidgetItem* item = quantityItem(value, unit, 0);
+  const QString figure = localFigure(value, precision);
+  item->setText(unit.isEmpty() || !std::isfinite(value) ? figure : figure + QChar(0x00A0) + unit);
+  return item;
+}
+
 QTableWidgetItem* textItem(const QString& text) {
   auto* item = new QTableWidgetItem(text);
   item->setFlags(item->flags() & ~Qt::ItemIsEditable);

@@ -5,6 +5,8 @@
 #include <QString>
 #include <QTableWidget>
 
+#include "libanalysis/common/Figures.h"
+
 namespace powdertwin::gui {
 
 inline constexpr int kKeyRole = Qt::UserRole + 1;
@@ -29,6 +31,8 @@ class ResultTable : public QTableWidget {
 
 // A cell showing value with unit in the locale, keeping the number (in that unit) in UserRole.
 QTableWidgetItem* quantityItem(double value, const QString& unit, int decimals);
+// The same with the digits the precision gives (libanalysis/common/Figures.h).
+QTableWidgetItem* quantityItem(double value, const QString& unit, Precision precision);
 // A read-only cell of text.
 QTableWidgetItem* textItem(const QString& text);
 

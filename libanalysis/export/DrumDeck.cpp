@@ -6,6 +6,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "libanalysis/common/Figures.h"
 #include "libanalysis/common/InputError.h"
 #include "libdem/walls/MeshShapes.h"
 
@@ -78,8 +79,9 @@ ExportedDeck exportDrumDeck(Engine engine, const params::ParameterSet& set, cons
   d.steps = nsettle + nspin + nrec;
   d.dumpInterval = nout * c.timeStep;
   if (std::abs(d.dumpInterval * c.fps - 1.0) > 1e-6)
-    addCaveat(d.caveats, "frames every " + num(d.dumpInterval) + " s (a whole number of steps), not 1/" + num(c.fps) + " s");
-  addCaveat(d.caveats, "settling runs the whole " + num(c.settleTime) +
+    addCaveat(d.caveats, "frames every " + formatFigure(d.dumpInterval, Precision::resolution(c.timeStep)) +
+                             " s (a whole number of steps), not 1/" + formatFigure(c.fps, Precision::significant(4)) + " s");
+  addCaveat(d.caveats, "settling runs the whole " + formatFigure(c.settleTime) +
                            " s; the twin stops earlier once the bed is at rest (the rotation is the same)");
 
   const int classes = static_cast<int>(set.particles.sizes.size());

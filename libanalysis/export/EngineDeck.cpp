@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <algorithm>
 
+#include "libanalysis/common/Figures.h"
 #include "libanalysis/common/InputError.h"
 
 namespace powdertwin::exchange {
@@ -132,8 +133,8 @@ const char* rollingName(dem::RollingModel m) { return m == dem::RollingModel::CD
 
 void frictionCaveat(const dem::PairProperties& pair, const std::string& who, std::vector<std::string>& caveats) {
   if (pair.staticFriction != pair.dynamicFriction)
-    addCaveat(caveats, who + ": one friction coefficient, the dynamic " + num(pair.dynamicFriction) +
-                           " (the twin sticks up to mu_s " + num(pair.staticFriction) + ")");
+    addCaveat(caveats, who + ": one friction coefficient, the dynamic " + formatFigure(pair.dynamicFriction) +
+                           " (the twin sticks up to mu_s " + formatFigure(pair.staticFriction) + ")");
 }
 }  // namespace
 
@@ -195,12 +196,12 @@ std::string lammpsContact(const params::ParticleParameters& p, const dem::PairPr
     const double weight = p.density * std::numbers::pi / 6.0 * d * d * d * 9.81;
     const double k = representativeTangentialStiffness(p, 10.0 * weight);
     s += " rolling sds " + num(k) + " 0 " + num(q.rollingFriction);
-    addCaveat(caveats, "rolling resistance: LAMMPS' rolling spring (sds) with a constant stiffness " + num(k) +
+    addCaveat(caveats, "rolling resistance: LAMMPS' rolling spring (sds) with a constant stiffness " + formatFigure(k) +
                            " N/m (the tangential stiffness of a contact under ten particle weights) where the twin's " +
                            rollingName(q.rolling) + " follows each contact");
   }
   if (q.cohesionEnergyDensity > 0.0)
-    addCaveat(caveats, who + ": no simplified-JKR cohesion in LAMMPS' pair granular (" + num(q.cohesionEnergyDensity) +
+    addCaveat(caveats, who + ": no simplified-JKR cohesion in LAMMPS' pair granular (" + formatFigure(q.cohesionEnergyDensity) +
                            " J/m^3 in the twin); the deck runs without it");
   return s;
 }

@@ -9,6 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "libanalysis/common/Figures.h"
 #include "libanalysis/common/InputError.h"
 #include "libdem/walls/MeshShapes.h"
 
@@ -204,9 +205,7 @@ ExportedDeck exportShearCellDeck(Engine engine, const params::ParameterSet& set,
     addCaveat(d.caveats, "the lid carries the load as a dead weight (fix addforce on a rigid body free only along z) with "
                          "a viscous drag that caps its speed at the servo's top speed under the full load, not a servo");
   }
-  char window[32];
-  std::snprintf(window, sizeof window, "%.3g", static_cast<double>(nwin) * sample);
-  addCaveat(d.caveats, std::string("steadiness of a pre-shear is checked after whole windows of ") + window +
+  addCaveat(d.caveats, "steadiness of a pre-shear is checked after whole windows of " + formatFigure(static_cast<double>(nwin) * sample) +
                            " s (the twin checks after every sample)");
 
   const int classes = static_cast<int>(set.particles.sizes.size());

@@ -16,6 +16,7 @@
 #include "gui/app/CalibrationView.h"
 #include "gui/app/ChartPanel.h"
 #include "gui/app/MainWindow.h"
+#include "gui/app/Quantity.h"
 #include "tests/tools/SmallDrumConfig.h"
 
 namespace powdertwin::gui {
@@ -58,8 +59,14 @@ TEST(CalibrationView, RunsACalibrationAsTheCommandLineDoesAndShowsItsTrialsAsThe
   EXPECT_EQ(estimates->item(0, 0)->text(), "rolling_friction");
   EXPECT_DOUBLE_EQ(estimates->item(0, 2)->data(Qt::UserRole).toDouble(), j["uncertainty"]["rolling_friction"]["value"].get<double>());
   EXPECT_DOUBLE_EQ(estimates->item(0, 3)->data(Qt::UserRole).toDouble(), j["uncertainty"]["rolling_friction"]["low"].get<double>());
+  // Shown to the digits of the interval's half-width, as `calibrate` prints it (not to a fixed
+  // four decimals).
+  const auto& e = j["uncertainty"]["rolling_friction"];
+  const double value = e["value"], low = e["low"], high = e["high"];
+  EXPECT_EQ(estimates->item(0, 2)->text(), localFigure(value, Precision::uncertainty(0.5 * (high - low))));
   auto* summary = view->findChild<QLabel*>("calibrationSummary");
   EXPECT_TRUE(summary->text().contains("rolling_friction")) << summary->text().toStdString();
+  EXPECT_TRUE(summary->text().contains("rolling_friction = " + localInterval(value, low, high))) << summary->text().toStdString();
 
   // The folder it wrote opens again into a new window as it was.
   std::unique_ptr<MainWindow> again(createMainWindow());

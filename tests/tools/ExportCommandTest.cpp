@@ -60,12 +60,15 @@ TEST(ExportCli, RefusesWhatCannotBeExported) {
 TEST(ExportCli, CaveatsGoToStderr) {
   const fs::path dir = powdertwin::testing::testFolder();
   const fs::path p = dir / "mu.json";
-  ASSERT_EQ(run("params new --static-friction 0.7 --dynamic-friction 0.6 --cohesion 300 -o " + p.string()).code, 0);
+  // A calibrated cohesion, with every digit of a double: the caveat shows the ones that mean something.
+  ASSERT_EQ(run("params new --static-friction 0.7 --dynamic-friction 0.6 --cohesion 359.2668416594824 -o " + p.string()).code, 0);
   const Result r = run("export lammps " + p.string() + " -o " + (dir / "lmp").string());
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_NE(r.out.find("export: lammps: particle-particle: one friction coefficient, the dynamic 0.6"), std::string::npos)
       << r.out;
-  EXPECT_NE(r.out.find("no simplified-JKR cohesion"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("no simplified-JKR cohesion in LAMMPS' pair granular (359 J/m^3 in the twin)"), std::string::npos)
+      << r.out;
+  EXPECT_EQ(r.out.find("359.2668"), std::string::npos) << r.out;
 }
 
 TEST(SimImportCli, TheTwinsDumpReadsBackToTheSameAnalysis) {

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "libanalysis/common/Figures.h"
 #include "tests/support/TestFolder.h"
 #include "tests/tools/CliRun.h"
 
@@ -41,6 +42,16 @@ TEST(ParamsCli, StartValuesFromTheTesterFollowTheLoci) {
   const Result c = run("params check " + (dir / "start.json").string() + " --json");
   ASSERT_EQ(c.code, 0) << c.out;
   EXPECT_EQ(nlohmann::json::parse(c.out)["parameters"]["contacts"]["particle_particle"]["static_friction"], muS);
+  // The text shows each with the digits its spread over the loci leaves; the JSON keeps them all.
+  const Result text = run("params from-shear " + kData + "shear/nmc622-old_04kPa_r1.txt " + kData +
+                          "shear/nmc622-old_04kPa_r2.txt -o " + (dir / "again.json").string());
+  ASSERT_EQ(text.code, 0) << text.out;
+  EXPECT_NE(text.out.find("mu_s = " + powdertwin::formatWithUncertainty(muS, j["static_friction"]["sd"]) + "  "),
+            std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("mu_d = " + powdertwin::formatWithUncertainty(muD, j["dynamic_friction"]["sd"]) + "  "),
+            std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("k    = " + powdertwin::formatWithUncertainty(k, j["cohesion_energy_density"]["sd"]) + " J/m^3"),
+            std::string::npos) << text.out;
 }
 
 TEST(ParamsCli, BundledPaperSetsAreValid) {

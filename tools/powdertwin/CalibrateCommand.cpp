@@ -22,6 +22,7 @@
 #include "gui/charts/OffscreenApplication.h"
 #include "libanalysis/calibration/Calibration.h"
 #include "libanalysis/calibration/CalibrationRun.h"
+#include "libanalysis/common/Figures.h"
 #include "libanalysis/common/InputError.h"
 #include "libanalysis/params/ParameterSetJson.h"
 #include "libdem/io/AtomicFile.h"
@@ -90,9 +91,13 @@ void runCalibrate(const CalibrateFlags& f, const BackendFlags& backend) {
     std::printf("  objective %.3g at the start, %.3g calibrated (%d observations; ~1 per observation is within the noise)\n",
                 r.startObjective, r.objective, r.observations);
     std::printf("  %-28s %12s %12s %12s %12s\n", "parameter", "start", "calibrated", "95% low", "95% high");
-    for (const auto& e : r.estimates)
-      std::printf("  %-28s %12.5g %12.5g %12.5g %12.5g%s\n", e.name.c_str(), e.start, e.value, e.low, e.high,
+    for (const auto& e : r.estimates) {
+      // All four to the digits of the interval's half-width.
+      const Precision p = Precision::uncertainty(0.5 * (e.high - e.low));
+      std::printf("  %-28s %12s %12s %12s %12s%s\n", e.name.c_str(), formatFigure(e.start, p).c_str(),
+                  formatFigure(e.value, p).c_str(), formatFigure(e.low, p).c_str(), formatFigure(e.high, p).c_str(),
                   e.atBound ? "  (at a bound)" : "");
+    }
     for (const auto& w : r.warnings) std::printf("  warning: %s\n", w.c_str());
     std::printf("wrote %s, %s, %s, %s\n", (out / "calibrated.json").c_str(), (out / "calibration.json").c_str(),
                 (out / "trials.csv").c_str(), (out / "convergence.png").c_str());

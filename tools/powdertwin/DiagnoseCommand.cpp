@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "libanalysis/common/Figures.h"
 #include "libanalysis/common/InputError.h"
 #include "libanalysis/diagnosis/Diagnosis.h"
 #include "libanalysis/diagnosis/DiagnosisRun.h"
@@ -33,16 +34,20 @@ struct DiagnoseFlags {
 
 void printReport(const diagnosis::DiagnosisResult& r) {
   std::printf("residual of the starting model (simulated - measured, in units of the measurement noise):\n");
-  for (const auto& f : r.residual)
-    std::printf("  %-18s %-14s measured %9.4f  simulated %9.4f  noise %7.4f  z %+6.1f\n", f.condition.c_str(),
-                f.name.c_str(), f.measured, f.simulated, f.noise, f.z());
+  for (const auto& f : r.residual) {
+    // To the digits of the measurement's noise.
+    const Precision p = Precision::uncertainty(f.noise);
+    std::printf("  %-18s %-14s measured %9s  simulated %9s  noise %7s  z %+6.1f\n", f.condition.c_str(), f.name.c_str(),
+                formatFigure(f.measured, p).c_str(), formatFigure(f.simulated, p).c_str(), formatFigure(f.noise, p).c_str(),
+                f.z());
+  }
   std::printf("objective: %.3g at the start, %d observations, within the noise below %.3g\n", r.startObjective,
               r.observations, r.noiseBand);
   std::printf("candidates (objective after calibrating each; share of the residual removed):\n");
   const auto row = [](const diagnosis::CandidateScore& c) {
     std::printf("  %-22s objective %9.3g  removed %5.1f %%", c.effect.c_str(), c.objective, 100.0 * c.removed);
     for (const auto& e : c.estimates)
-      std::printf("  %s %.4g [%.4g, %.4g]", e.name.c_str(), e.value, e.low, e.high);
+      std::printf("  %s %s", e.name.c_str(), formatWithInterval(e.value, e.low, e.high).c_str());
     std::printf("\n");
   };
   row(r.existing);

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "libanalysis/common/Figures.h"
 #include "libanalysis/common/InputError.h"
 #include "libanalysis/params/ParameterSetJson.h"
 #include "libanalysis/params/StartValues.h"
@@ -60,12 +61,13 @@ void runFromShear(const FromShearFlags& f) {
     return;
   }
   std::printf("start values from %zu yield loci (%zu files):\n", sv.loci, sv.set.provenance.measurements.size());
-  std::printf("  particle-particle static friction   mu_s = %.3f +- %.3f  (tan phi_lin)\n", sv.staticFriction,
-              sv.staticSpread);
-  std::printf("  particle-particle dynamic friction  mu_d = %.3f +- %.3f  (slope of the steady locus)\n",
-              sv.dynamicFriction, sv.dynamicSpread);
-  std::printf("  cohesion energy density             k    = %.0f +- %.0f J/m^3  (tau_c)\n", sv.cohesion,
-              sv.cohesionSpread);
+  // Each to the digits its spread over the loci leaves.
+  std::printf("  particle-particle static friction   mu_s = %s  (tan phi_lin)\n",
+              formatWithUncertainty(sv.staticFriction, sv.staticSpread).c_str());
+  std::printf("  particle-particle dynamic friction  mu_d = %s  (slope of the steady locus)\n",
+              formatWithUncertainty(sv.dynamicFriction, sv.dynamicSpread).c_str());
+  std::printf("  cohesion energy density             k    = %s J/m^3  (tau_c)\n",
+              formatWithUncertainty(sv.cohesion, sv.cohesionSpread).c_str());
   for (const auto& n : sv.notes) std::printf("  note: %s\n", n.c_str());
   if (f.output.empty()) std::cout << set.dump(2) << "\n";
   else std::printf("wrote %s\n", f.output.c_str());

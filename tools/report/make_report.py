@@ -11,7 +11,9 @@ overlay_*.png). Writes OUT_DIR/report.html atomically (a temporary file, then a 
 """
 import html
 import json
+import math
 import os
+import re
 import sys
 
 
@@ -23,12 +25,97 @@ def load(path):
         return None
 
 
+# Figures with the digits that mean something, by the rule of the library's formatFigure
+# (libanalysis/common/Figures.h) that the CLI, the GUI and the decks' caveats use: from an
+# uncertainty (shown to two significant digits, the value to the same place), else three
+# significant digits; an exponent beyond 1e6 and below 1e-3. The JSON files keep every digit.
+def _leading_place(x):
+    p = math.floor(math.log10(x))
+    if 10.0 ** (p + 1) <= x:
+        p += 1
+    if 10.0 ** p > x:
+        p -= 1
+    return p
+
+
+def _round_half_away(x):
+    # As C++'s std::round (Python's round() takes halves to the even neighbour).
+    return math.copysign(math.floor(abs(x) + 0.5), x)
+
+
+def _rounded(v, place):
+    if place >= 0:
+        return _round_half_away(v / 10.0 ** place) * 10.0 ** place
+    return _round_half_away(v * 10.0 ** -place) / 10.0 ** -place
+
+
+def _figure(v, place, trim):
+    if math.isnan(v):
+        return "-"
+    if math.isinf(v):
+        return "inf" if v > 0 else "-inf"
+    r = _rounded(v, place)
+    if r == 0:
+        r = 0.0
+    if r != 0 and (abs(r) >= 1e6 or abs(r) < 1e-3):
+        text = f"{r:.{max(0, _leading_place(abs(r)) - place)}e}"
+        mantissa, exponent = text.split("e")
+        text = mantissa + "e" + exponent[0] + exponent[1:].rjust(2, "0")
+    else:
+        text = f"{r:.{max(0, -place)}f}"
+    if trim:
+        mantissa, _, exponent = text.partition("e")
+        if "." in mantissa:
+            mantissa = mantissa.rstrip("0").rstrip(".")
+        text = mantissa + ("e" + exponent if exponent else "")
+    return text
+
+
+def figure(v, digits=3):
+    """v to `digits` significant digits, trailing zeros dropped."""
+    if v == 0 or not math.isfinite(v):
+        return _figure(v, 1 - digits, True)
+    return _figure(v, _leading_place(abs(v)) - digits + 1, True)
+
+
+def _usable(u):
+    return u is not None and math.isfinite(u) and u > 0
+
+
+def with_uncertainty(v, u):
+    if not _usable(u):
+        return figure(v)
+    place = _leading_place(u) - 1
+    return f"{_figure(v, place, False)} ± {_figure(u, place, False)}"
+
+
+def with_interval(v, low, high):
+    half = 0.5 * abs(high - low)
+    if not _usable(half):
+        return f"{figure(v)} [{figure(low)}, {figure(high)}]"
+    place = _leading_place(half) - 1
+    return f"{_figure(v, place, False)} [{_figure(low, place, False)}, {_figure(high, place, False)}]"
+
+
 def fmt(v, digits=3):
+    """A value of a JSON file as the report shows it: numbers and quantities with units ("359.2668
+    J/m^3", as parameter sets write them) to `digits` significant digits, anything else as text."""
     if v is None:
         return "–"
-    if isinstance(v, float):
-        return f"{v:.{digits}g}"
+    if isinstance(v, bool):
+        return "yes" if v else "no"
+    if isinstance(v, (int, float)):
+        return html.escape(figure(float(v), digits))
+    m = re.fullmatch(r"\s*([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*(\S.*)?", str(v))
+    if m:
+        number = figure(float(m.group(1)), digits)
+        return html.escape(number + (" " + m.group(2) if m.group(2) else ""))
     return html.escape(str(v))
+
+
+def fmt_pm(stat, scale=1.0):
+    """A mean ± standard deviation of a repeats entry, to the digits of its deviation."""
+    return html.escape(with_uncertainty(stat["mean"] * scale, stat["std"] * scale))
 
 
 def table(header, rows):
@@ -52,11 +139,8 @@ def shear_section(folder, shear):
     rows = []
     for s in shear.get("repeats", []):
         rows.append([fmt(s["sample"]), fmt(s["nominal_sigma_pre"] / 1000, 3), fmt(s["n"]),
-                     f"{fmt(s['sigma1']['mean'] / 1000)} ± {fmt(s['sigma1']['std'] / 1000, 2)}",
-                     f"{fmt(s['sigma_c']['mean'] / 1000)} ± {fmt(s['sigma_c']['std'] / 1000, 2)}",
-                     f"{fmt(s['ffc']['mean'])} ± {fmt(s['ffc']['std'], 2)}",
-                     f"{fmt(s['phi_lin_deg']['mean'])} ± {fmt(s['phi_lin_deg']['std'], 2)}",
-                     f"{fmt(s['mu_static']['mean'])} / {fmt(s['mu_dynamic']['mean'])}"])
+                     fmt_pm(s["sigma1"], 1 / 1000), fmt_pm(s["sigma_c"], 1 / 1000), fmt_pm(s["ffc"]),
+                     fmt_pm(s["phi_lin_deg"]), f"{fmt_pm(s['mu_static'])} / {fmt_pm(s['mu_dynamic'])}"])
     parts.append(table(["sample", "σpre (kPa)", "repeats", "σ1 (kPa)", "σc (kPa)", "ffc", "φlin (°)", "μs / μd"], rows))
     ff = []
     for f in shear.get("flow_function", []):
@@ -105,11 +189,11 @@ def diagnosis_section(folder, d):
         return parts + ["<p class='missing'>diagnosis/diagnosis.json is missing.</p>"]
     parts.append(f"<p class='verdict'><b>Effect: {html.escape(d['effect'])}</b> — {html.escape(d['verdict'])}</p>")
     o = d["objective"]
-    parts.append(f"<p>Objective of the starting model {o['start']:.4g} over {o['observations']} observations "
-                 f"(within the noise below {o['noise_band']:.3g}); {d['simulations']} simulations in {d['wall_seconds']:.0f} s.</p>")
+    parts.append(f"<p>Objective of the starting model {figure(o['start'])} over {o['observations']} observations "
+                 f"(within the noise below {figure(o['noise_band'])}); {d['simulations']} simulations in {d['wall_seconds']:.0f} s.</p>")
     rows = []
     for c in [d["existing"]] + d["candidates"]:
-        est = "; ".join(f"{k} {v['value']:.4g} [{v['low']:.4g}, {v['high']:.4g}]" for k, v in c["parameters"].items())
+        est = "; ".join(html.escape(f"{k} {with_interval(v['value'], v['low'], v['high'])}") for k, v in c["parameters"].items())
         rows.append([fmt(c["effect"]), fmt(c["objective"], 4), f"{100 * c['removed']:.1f} %", est])
     parts.append("<h3>Candidates</h3>" + table(["effect", "objective", "residual removed", "fitted (95 % interval)"], rows))
     rows = []

@@ -104,7 +104,7 @@ TEST(EngineDeck, LiggghtsDrumDeckCarriesEveryPairAndItsMeshes) {
 
 TEST(EngineDeck, LammpsDrumDeckSaysWhatItCannotExpress) {
   params::ParameterSet set = params::plainModel();
-  set.particleParticle.cohesionEnergyDensity = 500.0;
+  set.particleParticle.cohesionEnergyDensity = 359.2668416594824;  // a calibrated value, every digit of a double
   set.particleParticle.rollingFriction = 0.1;
   const fs::path dir = freshFolder("lmp");
   const exchange::ExportedDeck d = exchange::exportDrumDeck(exchange::Engine::Lammps, set, shortDrum(), dir);
@@ -113,6 +113,11 @@ TEST(EngineDeck, LammpsDrumDeckSaysWhatItCannotExpress) {
   for (const auto& cv : d.caveats) {
     cohesion |= cv.find("no simplified-JKR cohesion") != std::string::npos;
     rolling |= cv.find("rolling spring") != std::string::npos;
+    // A caveat is read by people: its figures have the digits that mean something.
+    EXPECT_EQ(cv.find("359.2668"), std::string::npos) << cv;
+    if (cv.find("cohesion") != std::string::npos) {
+      EXPECT_NE(cv.find("(359 J/m^3 in the twin)"), std::string::npos) << cv;
+    }
   }
   EXPECT_TRUE(cohesion);
   EXPECT_TRUE(rolling);
