@@ -86,13 +86,19 @@ add_test(NAME gui.UnknownTabIsRefused
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/ExpectExit.cmake)
 set_tests_properties(gui.UnknownTabIsRefused PROPERTIES LABELS gui ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 # --screenshot renders each view with the files given (exit 0 and "wrote" only when no error
-# dialog came up): the two Compare pages, the Parameters tab with a bundled set, the Calibration
-# and Diagnosis tabs as they open.
+# dialog came up): the two Compare pages, the Parameters tab with a bundled set, a GranuDrum
+# photograph in the Drum tab, and every tab as it opens (each says what to open and how).
 file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/screenshots)
 set(_shots
     "compare_shear|--tab compare ${PROJECT_SOURCE_DIR}/data/shear/nmc622-old_04kPa_r1.txt ${PROJECT_SOURCE_DIR}/data/shear/nmc622-old_04kPa_r2.txt"
     "compare_drum|--tab compare ${PROJECT_SOURCE_DIR}/data/drum/lab-c_44rpm.mp4 ${PROJECT_SOURCE_DIR}/data/drum/sim-lab_44rpm.mp4"
     "parameters|--tab parameters ${PROJECT_SOURCE_DIR}/data/params/nmc622-old_004kPa.json"
+    "drum_photograph|--tab drum ${PROJECT_SOURCE_DIR}/data/granudrum/gd_nature_45rpm_averaged.bmp"
+    "empty_shear|--tab shear"
+    "empty_drum|--tab drum"
+    "empty_simulation|--tab simulation"
+    "empty_compare|--tab compare"
+    "empty_parameters|--tab parameters"
     "calibration|--tab calibration"
     "diagnosis|--tab diagnosis")
 foreach(_shot IN LISTS _shots)

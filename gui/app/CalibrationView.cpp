@@ -22,6 +22,7 @@
 #include "gui/app/BackgroundTask.h"
 #include "gui/app/CalibrationForm.h"
 #include "gui/app/ChartPanel.h"
+#include "gui/app/EmptyHint.h"
 #include "gui/app/ErrorDialog.h"
 #include "gui/app/Quantity.h"
 #include "gui/app/ResultFolder.h"
@@ -78,6 +79,11 @@ CalibrationView::CalibrationView(BackgroundTask& task, QWidget* parent) : View(t
   }
   estimates_->setMaximumHeight(150);  // a few parameters: the trials and the plot get the room
   convergence_ = new ChartPanel(QStringLiteral("convergence"));
+  addEmptyHint(estimates_, tr("<b>No calibration yet.</b> Fill in the form on the left (drum videos with their speed, "
+                              "the free parameters and their bounds) and press <i>Run calibration…</i>, or "
+                              "<i>Open calibration…</i> for a folder that <tt>powdertwin calibrate</tt> wrote."));
+  addEmptyHint(trials_, tr("Each simulated candidate shows here as the calibration runs."));
+  convergence_->setEmptyText(tr("The objective of each trial shows here as the calibration runs."));
 
   auto* lower = new QSplitter(Qt::Horizontal);
   lower->addWidget(trials_);

@@ -9,6 +9,7 @@
 
 #include <memory>
 
+#include "gui/app/EmptyHint.h"
 #include "gui/app/ErrorDialog.h"
 #include "gui/charts/ChartExport.h"
 #include "gui/charts/ChartStyle.h"
@@ -26,6 +27,14 @@ ChartPanel::ChartPanel(const QString& name, QWidget* parent) : QChartView(parent
   refit_.setInterval(60);
   connect(&refit_, &QTimer::timeout, this, &ChartPanel::rebuild);
 }
+
+void ChartPanel::setEmptyText(const QString& text) {
+  if (!emptyHint_) emptyHint_ = new EmptyHint(viewport(), text);
+  emptyHint_->setText(text);
+  rebuild();
+}
+
+QString ChartPanel::emptyText() const { return emptyHint_ ? emptyHint_->text() : tr("No data yet"); }
 
 void ChartPanel::resizeEvent(QResizeEvent* event) {
   QChartView::resizeEvent(event);
@@ -56,9 +65,10 @@ void ChartPanel::rebuild() {
   QChart* fresh = factory_ ? factory_() : nullptr;
   if (!fresh) {
     fresh = new QChart;
-    fresh->setTitle(tr("No data yet"));
+    if (!emptyHint_) fresh->setTitle(tr("No data yet"));
     fresh->legend()->hide();
   }
+  if (emptyHint_) emptyHint_->setShown(!factory_);
   setChart(fresh);  // the view owns the new chart; the old one is ours to delete
   delete old;
   charts::fitToSize(*fresh, QSizeF(viewport()->size()));

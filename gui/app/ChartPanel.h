@@ -11,6 +11,8 @@
 
 namespace powdertwin::gui {
 
+class EmptyHint;
+
 class ChartPanel : public QChartView {
   Q_OBJECT
  public:
@@ -23,6 +25,9 @@ class ChartPanel : public QChartView {
   void setFactory(Factory factory);  // rebuilds the chart on screen
   bool hasChart() const { return static_cast<bool>(factory_); }
   void rebuild();
+  // What the panel says while it has no chart: what to open and how ("No data yet" until set).
+  void setEmptyText(const QString& text);
+  QString emptyText() const;
 
   // Writes the chart to path (.png or .svg, atomically). Throws on a bad extension or I/O error.
   void exportTo(const QString& path, QSize size = QSize(1000, 700)) const;
@@ -37,6 +42,7 @@ class ChartPanel : public QChartView {
   QString name_;
   Factory factory_;
   QTimer refit_;  // charts with equal axis scales (Mohr circles) are re-fitted after a resize
+  EmptyHint* emptyHint_ = nullptr;  // what it says while it has no chart
 };
 
 }  // namespace powdertwin::gui

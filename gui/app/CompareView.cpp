@@ -22,6 +22,7 @@
 #include "gui/app/BackgroundTask.h"
 #include "gui/app/ChartPanel.h"
 #include "gui/app/DrumRecording.h"
+#include "gui/app/EmptyHint.h"
 #include "gui/app/Quantity.h"
 #include "gui/app/ResultTable.h"
 #include "gui/app/ShearView.h"
@@ -117,6 +118,12 @@ CompareView::CompareView(BackgroundTask& task, QWidget* parent) : View(task, par
                                       tr("τ simulated [kPa]"), tr("rms [kPa]"), tr("Samples")});
   phases_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
   phases_->horizontalHeader()->setStretchLastSection(true);
+  curvesChart_->setEmptyText(tr("<b>Measurement against simulation.</b> Open a measured shear test and a simulated one "
+                                "(<i>Open measurement…</i>, <i>Open simulation…</i> above, or File ▸ Open… while this "
+                                "tab is shown: the first file is the measurement), or open the measurement and "
+                                "<i>Run twin…</i> with the Simulation tab's parameters. Drum videos: the <i>Drum</i> page."));
+  lociChart_->setEmptyText(tr("Both yield loci show here once both tests are open."));
+  addEmptyHint(phases_, tr("The phases of both tests, paired, show here."));
 
   auto* lower = new QSplitter(Qt::Horizontal);
   lower->addWidget(lociChart_);

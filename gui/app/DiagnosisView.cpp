@@ -24,6 +24,7 @@
 
 #include "gui/app/BackgroundTask.h"
 #include "gui/app/DiagnosisReport.h"
+#include "gui/app/EmptyHint.h"
 #include "gui/app/ErrorDialog.h"
 #include "gui/app/Quantity.h"
 #include "gui/app/ResultFolder.h"
@@ -126,6 +127,12 @@ DiagnosisView::DiagnosisView(BackgroundTask& task, QWidget* parent) : View(task,
                                                   tr("Residual removed [%]"), tr("Simulations"), tr("Warnings")});
   residual_ = makeTable("diagnosisResidual", {tr("Condition"), tr("Speed [rpm]"), tr("Feature"), tr("Measured"),
                                               tr("Starting model"), tr("Noise"), tr("z")});
+  const QString howTo = tr("<b>No diagnosis open.</b> Press <i>Run diagnosis…</i> with a config of drum videos "
+                           "(the format of <tt>powdertwin diagnose</tt>, docs/diagnosis.md), or "
+                           "<i>Open diagnosis…</i> for a folder it wrote.");
+  addEmptyHint(perCondition_, howTo);
+  addEmptyHint(candidates_, howTo);
+  addEmptyHint(residual_, howTo);
   overlays_ = new QWidget;
   overlayList_ = new QVBoxLayout(overlays_);
   auto* overlayScroll = new QScrollArea;

@@ -24,6 +24,7 @@
 #include "gui/app/ChartPanel.h"
 #include "gui/app/DrumFrameView.h"
 #include "gui/app/DrumRecording.h"
+#include "gui/app/EmptyHint.h"
 #include "gui/app/QtJson.h"
 #include "gui/app/Quantity.h"
 #include "gui/app/ResultTable.h"
@@ -126,6 +127,11 @@ DrumComparePanel::DrumComparePanel(BackgroundTask& task, QWidget* parent) : QWid
   deviations_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
   deviations_->horizontalHeader()->setStretchLastSection(true);
   chart_ = new ChartPanel(QStringLiteral("drum_centroid_angle"));
+  chart_->setEmptyText(tr("The centroid and the dynamic angle of both recordings over time show here."));
+  addEmptyHint(deviations_, tr("<b>Lab video against simulation.</b> Open a lab video and a simulation video of the same "
+                               "speed (<i>Open lab video…</i>, <i>Open simulation video…</i> above, or File ▸ Open… "
+                               "while this page is shown: the first file is the experiment), or open the lab video "
+                               "and <i>Run twin…</i>. The deviations of the time-averaged beds show here."));
   auto* lower = new QSplitter(Qt::Horizontal);
   lower->addWidget(deviations_);
   lower->addWidget(chart_);

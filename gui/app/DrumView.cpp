@@ -24,10 +24,12 @@
 #include "gui/app/ChartPanel.h"
 #include "gui/app/DrumFrameView.h"
 #include "gui/app/DrumRecording.h"
+#include "gui/app/EmptyHint.h"
 #include "gui/app/QtJson.h"
 #include "gui/app/Quantity.h"
 #include "gui/app/ResultTable.h"
 #include "gui/charts/DrumCharts.h"
+#include "libanalysis/drum/RecordingName.h"
 
 namespace powdertwin::gui {
 
@@ -41,7 +43,9 @@ DrumView::DrumView(BackgroundTask& task, QWidget* parent) : View(task, parent) {
   rpm_->setDecimals(1);
   rpm_->setSuffix(" rpm");
   rpm_->setSpecialValueText(tr("unknown"));
-  rpm_->setToolTip(tr("Drum speed, for the Froude number and flow regime"));
+  rpm_->setToolTip(tr("Drum speed of the recording shown, for the Froude number and flow regime: a file opens with the "
+                      "speed its name gives (\"…_45rpm.bmp\", as powdertwin drum analyze reads it), else with this one; "
+                      "change it and Analyse again to correct it"));
   radiusMm_ = new QDoubleSpinBox;
   radiusMm_->setObjectName("drumRadiusMm");
   radiusMm_->setRange(0, 2000);
@@ -77,6 +81,9 @@ DrumView::DrumView(BackgroundTask& task, QWidget* parent) : View(task, parent) {
 
   results_ = new ResultTable;
   results_->setObjectName("drumResults");
+  addEmptyHint(results_, tr("<b>No drum recording open.</b><br>Open a drum video, an image sequence or a photograph "
+                            "(File ▸ Open…, or drop it on the window). A speed in its name (\"exp_44rpm.mp4\") is "
+                            "taken as the drum speed."));
   perFrame_ = new QTableWidget(0, 8);
   perFrame_->setObjectName("drumPerFrame");
   perFrame_->setHorizontalHeaderLabels({tr("Time [s]"), tr("Centroid x [px]"), tr("Centroid y [px]"),
@@ -125,6 +132,8 @@ DrumView::DrumView(BackgroundTask& task, QWidget* parent) : View(task, parent) {
   // Right: the time series.
   centroidChart_ = new ChartPanel("centroid");
   angleChart_ = new ChartPanel("angle");
+  angleChart_->setEmptyText(tr("The dynamic angle of repose over time shows here once a drum video is open."));
+  centroidChart_->setEmptyText(tr("The bed centroid over time shows here once a drum video is open."));
   auto* right = new QSplitter(Qt::Vertical);
   right->addWidget(angleChart_);
   right->addWidget(centroidChart_);
@@ -146,7 +155,7 @@ DrumView::DrumView(BackgroundTask& task, QWidget* parent) : View(task, parent) {
   connect(display_, &QComboBox::currentIndexChanged, this, [this](int i) { setShowAverage(i == 1); });
   connect(recordingCombo_, &QComboBox::currentIndexChanged, this, &DrumView::selectRecording);
   connect(reanalyse_, &QPushButton::clicked, this, [this] {
-    if (current_ >= 0) analyse(recordings_[static_cast<std::size_t>(current_)]->path);
+    if (current_ >= 0) analyse(recordings_[static_cast<std::size_t>(current_)]->path, true);
   });
   connect(&player_, &QTimer::timeout, this, [this] {
     if (slider_->maximum() <= 0) return;
@@ -176,11 +185,16 @@ drum::DrumAnalysisOptions DrumView::options() const {
 }
 
 void DrumView::openFiles(const QStringList& paths) {
-  for (const QString& path : paths) analyse(path);
+  for (const QString& path : paths) analyse(path, false);
 }
 
-void DrumView::analyse(const QString& path) {
-  const drum::DrumAnalysisOptions base = options();
+void DrumView::analyse(const QString& path, bool asSet) {
+  drum::DrumAnalysisOptions base = options();
+  // A file opens with the speed its name gives, as `powdertwin drum analyze` reads it; "Analyse
+  // again" takes the speed as set.
+  if (!asSet) {
+    if (const auto rpm = drum::rpmFromFileName(path.toStdString())) base.rpm = rpm;
+  }
   task().start(tr("Analysing %1").arg(QFileInfo(path).fileName()), [this, path, base](TaskContext& context) {
     std::shared_ptr<DrumRecording> recording = loadDrumRecording(path, base, context);
     return std::function<void()>([this, recording] { addRecording(recording); });
@@ -233,6 +247,11 @@ void DrumView::selectRecording(int index) {
   }
   const auto recording = recordings_[static_cast<std::size_t>(index)];
   reanalyse_->setEnabled(true);
+  {
+    // The settings show what this recording was analysed with.
+    const QSignalBlocker block(rpm_);
+    rpm_->setValue(recording->options.rpm.value_or(0.0));
+  }
   fillResults();
   fillPerFrame();
   centroidChart_->setFactory([recording] { return charts::drumCentroidChart(recording->analysis); });
@@ -293,7 +312,14 @@ void DrumView::fillResults() {
   t.addSection(tr("Recording"));
   t.addQuantity("frames", tr("Frames analysed"), double(a.frames), "", 0);
   t.addQuantity("skipped_frames", tr("Skipped frames"), double(a.skippedFrames), "", 0);
-  t.addQuantity("fps", tr("Frame rate"), a.fps, "1/s", 2);
+  if (a.fps > 0)
+    t.addQuantity("fps", tr("Frame rate"), a.fps, "1/s", 2);
+  else
+    t.addText("fps", tr("Frame rate"), a.frames <= 1 ? tr("none: a single picture") : tr("unknown (images)"));
+  if (a.rpm)
+    t.addQuantity("rpm", tr("Drum speed"), *a.rpm, "rpm", 1);
+  else
+    t.addText("rpm", tr("Drum speed"), tr("unknown: set it under Analysis settings"));
   t.addText("bed_polarity", tr("Bed"), a.darkBed ? tr("dark on light") : tr("light on dark"));
   t.addSection(tr("Drum (image)"));
   t.addQuantity("drum.cx", tr("Centre x"), a.drum.cx, "px", 1);
@@ -312,15 +338,20 @@ void DrumView::fillResults() {
   t.addQuantity("fill_fraction", tr("Fill fraction"), a.fillFraction * 100.0, "%", 2);
   t.addSection(tr("Free surface"));
   t.addQuantity("angle_deg", tr("Dynamic angle of repose"), a.angleDeg, "°", 2);
-  t.addQuantity("angle_std_deg", tr("Dynamic angle, std over frames"), a.angleStdDeg, "°", 2);
+  if (a.frames > 1)
+    t.addQuantity("angle_std_deg", tr("Dynamic angle, std over frames"), a.angleStdDeg, "°", 2);
+  else
+    t.addText("angle_std_deg", tr("Dynamic angle, std over frames"), tr("none: a single picture"));
   t.addQuantity("flowing_angle_deg", tr("Flowing angle (chord D/5)"), a.flowingAngleDeg, "°", 2);
   t.addQuantity("surface.curvature", tr("Curvature c₂"), a.curvature, "1/R", 4);
   t.addQuantity("surface.s_shape", tr("S-shape c₃"), a.sShape, "1/R²", 4);
   t.addQuantity("surface.max_deviation_r", tr("Largest deviation from line"), a.maxDeviationR, "R", 4);
-  t.addSection(tr("Avalanches"));
-  t.addQuantity("avalanches.count", tr("Count"), double(a.avalanches.count()), "", 0);
-  t.addQuantity("avalanches.frequency_hz", tr("Frequency"), a.avalanches.frequencyHz, "Hz", 3);
-  t.addQuantity("avalanches.mean_amplitude_deg", tr("Mean amplitude"), a.avalanches.meanAmplitudeDeg, "°", 2);
+  if (a.frames > 1) {
+    t.addSection(tr("Avalanches"));
+    t.addQuantity("avalanches.count", tr("Count"), double(a.avalanches.count()), "", 0);
+    t.addQuantity("avalanches.frequency_hz", tr("Frequency"), a.avalanches.frequencyHz, "Hz", 3);
+    t.addQuantity("avalanches.mean_amplitude_deg", tr("Mean amplitude"), a.avalanches.meanAmplitudeDeg, "°", 2);
+  }
   if (a.froude) {
     t.addSection(tr("Regime"));
     t.addQuantity("froude", tr("Froude number ω²R/g"), *a.froude, "", 4);

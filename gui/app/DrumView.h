@@ -57,7 +57,9 @@ class DrumView : public View {
   drum::DrumAnalysisOptions options() const;
 
  private:
-  void analyse(const QString& path);
+  // asSet: with the settings as they are (Analyse again); else the speed from the file's name
+  // when it gives one.
+  void analyse(const QString& path, bool asSet);
   void addRecording(std::shared_ptr<DrumRecording> recording);
   void selectRecording(int index);
   void fillResults();

@@ -19,6 +19,7 @@
 #include <exception>
 #include <functional>
 
+#include "gui/app/EmptyHint.h"
 #include "gui/app/ErrorDialog.h"
 #include "gui/app/Quantity.h"
 #include "libanalysis/common/InputError.h"
@@ -155,6 +156,9 @@ ParameterSetView::ParameterSetView(BackgroundTask& task, QWidget* parent) : View
                               showStatus();
                             },
                             table_));
+  addEmptyHint(table_, tr("<b>No parameter set open.</b><br>Open one with <i>Open…</i> above or File ▸ Open…, or drop "
+                          "a .json file here (data/params holds the paper's sets; <tt>powdertwin params new</tt> and "
+                          "<tt>params from-shear</tt> write new ones). Every value can then be edited here."));
   connect(table_, &QTableWidget::itemChanged, this, [this](QTableWidgetItem* item) {
     if (!filling_ && item->column() == 1) rowEdited(item->row());
   });

@@ -16,6 +16,7 @@
 
 #include "gui/app/BackgroundTask.h"
 #include "gui/app/ChartPanel.h"
+#include "gui/app/EmptyHint.h"
 #include "gui/app/Quantity.h"
 #include "gui/app/ResultTable.h"
 #include "gui/charts/ShearCharts.h"
@@ -117,6 +118,13 @@ ShearView::ShearView(BackgroundTask& task, QWidget* parent) : View(task, parent)
   locusChart_ = new ChartPanel("yield_locus");
   flowChart_ = new ChartPanel("flow_function");
   frictionChart_ = new ChartPanel("friction");
+  addEmptyHint(fileTree_, tr("<b>No shear test open.</b><br>Open ring shear tester exports (RST-01 .txt or .csv): "
+                             "File ▸ Open…, or drop them on the window."));
+  seriesChart_->setEmptyText(tr("The recorded series with the points of each shear shows here once an export is open."));
+  locusChart_->setEmptyText(tr("The yield locus with its Mohr circles shows here once an export is open."));
+  flowChart_->setEmptyText(tr("The flow function shows here: open the exports of one powder at several pre-shear "
+                              "stresses (several files at once in File ▸ Open…)."));
+  frictionChart_->setEmptyText(tr("The friction coefficients over the repeats show here once exports are open."));
 
   results_ = makeTable("shearResults");
   QStringList headers{tr("Test"), tr("Locus")};

@@ -27,6 +27,7 @@
 #include <filesystem>
 
 #include "gui/app/BackgroundTask.h"
+#include "gui/app/EmptyHint.h"
 #include "gui/app/ErrorDialog.h"
 #include "gui/app/ParticleEndView.h"
 #include "gui/app/Quantity.h"
@@ -143,6 +144,8 @@ SimulationView::SimulationView(BackgroundTask& task, QWidget* parent) : View(tas
   savedList_->setObjectName("simSavedRuns");
   savedList_->setMaximumHeight(90);
   savedList_->setToolTip(tr("Runs saved as HDF5 + XDMF (the project keeps them)"));
+  addEmptyHint(savedList_, tr("Set the drum and the parameters on the left and press <i>Run</i>; <i>Save run…</i> "
+                              "keeps a run (HDF5 + XDMF) and lists it here."));
   rightLayout->addWidget(new QLabel(tr("Saved runs")));
   rightLayout->addWidget(savedList_);
 

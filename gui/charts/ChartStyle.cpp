@@ -150,7 +150,9 @@ bool fitAxisTitles(QChart& chart) {
     if (!axis->property("fullTitle").isValid()) axis->setProperty("fullTitle", axis->titleText());
     const QString full = axis->property("fullTitle").toString();
     const double room = axis->orientation() == Qt::Vertical ? plot.height() : plot.width();
-    const QString wanted = QFontMetricsF(axis->titleFont()).horizontalAdvance(full) + 8.0 > room ? shortAxisTitle(full) : full;
+    // A chart may name the short form itself ("Centroid [R]" for "Centroid [drum radii]").
+    const QString brief = axis->property("shortTitle").isValid() ? axis->property("shortTitle").toString() : shortAxisTitle(full);
+    const QString wanted = QFontMetricsF(axis->titleFont()).horizontalAdvance(full) + 8.0 > room ? brief : full;
     if (wanted != axis->titleText()) {
       axis->setTitleText(wanted);
       changed = true;

@@ -25,8 +25,8 @@ void setTitleWithDetails(QChart& chart, const QString& title, const QStringList&
 
 // Lays the chart's text out for its size on screen or in an export: the title's details wrapped
 // into as many lines as they need, the legend's entries into as many rows below the plot, and an
-// axis title that is longer than its axis shortened to its symbol and unit ("τ [kPa]"), so that
-// no label is cut short.
+// axis title that is longer than its axis shortened to its symbol and unit ("τ [kPa]", or the
+// axis' "shortTitle" property when the chart names one), so that no label is cut short.
 void fitToSize(QChart& chart, const QSizeF& size);
 
 // A value axis with its title ("Time [s]") and a light grid, attached to chart and series.

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "gui/charts/DrumCharts.h"
 
+#include <QCategoryAxis>
 #include <QChart>
+#include <QLegend>
 #include <QLineSeries>
 #include <QPen>
 #include <QValueAxis>
@@ -35,6 +37,29 @@ QLineSeries* addLine(QChart& chart, const QString& name, int colour, double widt
   return series;
 }
 
+// One picture (a photograph, a single frame) has no time series: its charts show its one value as
+// a point over an axis without times, and say so.
+bool singlePicture(const drum::DrumAnalysis& a) { return a.frames <= 1; }
+
+void showAsPicture(QChart& chart, const QString& title, QValueAxis* time, const QList<QLineSeries*>& series) {
+  setTitleWithDetails(chart, title, {QStringLiteral("a single picture"), QStringLiteral("no time series")});
+  auto* picture = new QCategoryAxis;
+  picture->setStartValue(-0.5);
+  picture->append(QStringLiteral("the picture"), 0.5);
+  picture->setRange(-1.0, 1.0);
+  picture->setLabelsPosition(QCategoryAxis::AxisLabelsPositionCenter);
+  picture->setGridLineVisible(false);
+  chart.addAxis(picture, Qt::AlignBottom);
+  for (QLineSeries* s : series) {
+    s->detachAxis(time);
+    s->attachAxis(picture);
+    s->setPointsVisible(true);
+    s->setMarkerSize(10.0);
+  }
+  chart.removeAxis(time);
+  delete time;
+}
+
 struct Range {
   double lo = std::numeric_limits<double>::infinity();
   double hi = -std::numeric_limits<double>::infinity();
@@ -64,12 +89,14 @@ QChart* drumCentroidChart(const drum::DrumAnalysis& a) {
   }
   auto* axisX = addValueAxis(*chart, Qt::AlignBottom, t.title);
   auto* axisY = addValueAxis(*chart, Qt::AlignLeft, QStringLiteral("Centroid [drum radii]"));
+  axisY->setProperty("shortTitle", QStringLiteral("Centroid [R]"));
   for (auto* s : {x, y}) {
     s->attachAxis(axisX);
     s->attachAxis(axisY);
   }
   setPaddedRange(*axisX, 0, std::max<double>(1.0, static_cast<double>(a.frames - 1)) * t.scale, 0.0);
   setPaddedRange(*axisY, values.lo, values.hi, 0.15);
+  if (singlePicture(a)) showAsPicture(*chart, QStringLiteral("Bed centroid"), axisX, {x, y});
   return chart;
 }
 
@@ -105,18 +132,27 @@ QChart* drumAngleChart(const drum::DrumAnalysis& a) {
   }
   setPaddedRange(*axisX, 0, tEnd, 0.0);
   setPaddedRange(*axisY, values.lo, values.hi, 0.15);
+  if (singlePicture(a)) {
+    chart->removeSeries(mean);  // the mean of one value is that value
+    delete mean;
+    showAsPicture(*chart, QStringLiteral("Dynamic angle of repose"), axisX, {angle, flowing});
+  }
   return chart;
 }
 
 QChart* drumComparisonChart(const drum::DrumAnalysis* experiment, const drum::DrumAnalysis* simulation) {
   auto* chart = new QChart;
   styleChart(*chart, QStringLiteral("Centroid and dynamic angle: experiment and simulation"));
+  // Each entry drawn as its line (gray or black, dashed, dotted or solid): a square of colour
+  // alone cannot tell the three lines of one side apart.
+  chart->legend()->setMarkerShape(QLegend::MarkerShapeFromSeries);
   // Time in s when every recording shown knows its frame rate, else frames for all.
   bool seconds = true;
   for (const auto* a : {experiment, simulation})
     if (a && !(a->fps > 0)) seconds = false;
   auto* axisX = addValueAxis(*chart, Qt::AlignBottom, seconds ? QStringLiteral("Time [s]") : QStringLiteral("Frame"));
   auto* axisCentroid = addValueAxis(*chart, Qt::AlignLeft, QStringLiteral("Centroid [drum radii]"));
+  axisCentroid->setProperty("shortTitle", QStringLiteral("Centroid [R]"));
   auto* axisAngle = addValueAxis(*chart, Qt::AlignRight, QStringLiteral("Dynamic angle [°]"));
   axisAngle->setGridLineVisible(false);
   Range centroid, angle, time;
@@ -129,6 +165,12 @@ QChart* drumComparisonChart(const drum::DrumAnalysis* experiment, const drum::Dr
       QPen pen(colour);
       pen.setWidthF(width);
       pen.setStyle(style);
+      // Dashes and dots of the same length in pixels on the broad and the thin line (Qt scales
+      // them with the width), short enough to show in a legend entry.
+      if (style != Qt::SolidLine) {
+        pen.setCapStyle(Qt::FlatCap);
+        pen.setDashPattern(style == Qt::DashLine ? QList<qreal>{7.0 / width, 4.0 / width} : QList<qreal>{2.0 / width, 3.0 / width});
+      }
       series->setPen(pen);
       chart->addSeries(series);
       series->attachAxis(axisX);

@@ -140,6 +140,52 @@ TEST(DrumView, ShowsTheNumbersOfTheCliForTheSameVideo) {
   for (const QString& f : written) EXPECT_GT(QFileInfo(f).size(), 100) << f.toStdString();
 }
 
+// A GranuDrum photograph (one time-averaged picture, data/granudrum): the speed its name gives, as
+// the CLI reads it; no frame rate and no time series, said as such; each chart shows its one value.
+TEST(DrumView, APhotographShowsTheSpeedOfItsNameAndItsOneValue) {
+  app();
+  const QString photo = testing::sourcePath("data/granudrum/gd_nature_45rpm_averaged.bmp");
+  std::unique_ptr<MainWindow> window(createMainWindow());
+  window->show();  // the default size
+  auto* view = qobject_cast<DrumView*>(window->view("drum"));
+  ASSERT_NE(view, nullptr);
+  auto* rpm = view->findChild<QDoubleSpinBox*>("drumRpm");
+  ASSERT_EQ(rpm->value(), 0.0) << "the speed starts unknown";
+  window->openPaths({photo});
+  ASSERT_TRUE(waitUntil([&] { return !window->task().isRunning(); }));
+  ASSERT_EQ(findErrorDialog(), nullptr) << findErrorDialog()->informativeText().toStdString();
+  ASSERT_EQ(view->recordingCount(), 1);
+
+  const testing::CliResult cli = runCli({"drum", "analyze", photo, "--json"});
+  ASSERT_EQ(cli.exitCode, 0) << cli.err;
+  const nlohmann::json j = nlohmann::json::parse(cli.out);
+  ASSERT_TRUE(j.contains("rpm"));
+  EXPECT_EQ(j["rpm"].get<double>(), 45.0);
+  EXPECT_EQ(rpm->value(), 45.0);
+  EXPECT_NE(rpm->text(), rpm->specialValueText());
+  auto* results = view->findChild<ResultTable*>("drumResults");
+  EXPECT_EQ(results->text("rpm"), formatQuantity(45.0, "rpm", 1));
+  EXPECT_EQ(results->text("frames"), formatQuantity(1, "", 0));
+  EXPECT_EQ(results->text("fps"), "none: a single picture");
+
+  // Each chart: its one point, marked, and a title that says a picture has no time series.
+  for (ChartPanel* panel : view->charts()) {
+    ASSERT_TRUE(panel->hasChart()) << panel->name().toStdString();
+    QChart* chart = panel->chart();
+    EXPECT_TRUE(chart->title().contains("single picture")) << chart->title().toStdString();
+    int points = 0;
+    for (QAbstractSeries* s : chart->series()) {
+      auto* line = qobject_cast<QLineSeries*>(s);
+      ASSERT_NE(line, nullptr);
+      EXPECT_EQ(line->count(), 1) << line->name().toStdString();
+      EXPECT_TRUE(line->pointsVisible()) << line->name().toStdString();
+      points += line->count();
+    }
+    EXPECT_GE(points, 2) << panel->name().toStdString();
+  }
+  saveScreenshot(*window, "drum_view_photograph");
+}
+
 TEST(DrumView, AFileThatIsNotAVideoGivesAnErrorNamingIt) {
   app();
   testing::TestDir dir;
