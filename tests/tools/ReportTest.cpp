@@ -9,8 +9,8 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -21,17 +21,6 @@
 namespace fs = std::filesystem;
 using nlohmann::json;
 using powdertwin::clitest::run;
-
-namespace {
-
-std::string readText(const fs::path& file) {
-  std::ifstream in(file);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-}  // namespace
 
 TEST(Report, FiguresHaveTheDigitsThatMeanSomething) {
   if (std::system("command -v python3 > /dev/null 2>&1") != 0) GTEST_SKIP() << "python3 is not installed";
@@ -73,7 +62,8 @@ TEST(Report, FiguresHaveTheDigitsThatMeanSomething) {
   const std::string cmd = "python3 '" + std::string(POWDERTWIN_SOURCE_DIR) + "/tools/report/make_report.py' '" + dir.string() +
                           "' > /dev/null";
   ASSERT_EQ(std::system(cmd.c_str()), 0);
-  const std::string report = readText(dir / "report.html");
+  std::ifstream html(dir / "report.html");
+  const std::string report((std::istreambuf_iterator<char>(html)), std::istreambuf_iterator<char>());
   // No figure of the report carries a double's 16 digits.
   EXPECT_EQ(report.find("359.2668"), std::string::npos);
   EXPECT_EQ(report.find("0.5912345"), std::string::npos);
