@@ -5,13 +5,14 @@
 // gives an error dialog naming it.
 #include <gtest/gtest.h>
 
+#include <QChart>
 #include <QComboBox>
 #include <QDir>
 #include <QDoubleSpinBox>
 #include <QFile>
+#include <QLineSeries>
 #include <QSlider>
 #include <QTabWidget>
-#include <QTemporaryDir>
 
 #include <cmath>
 #include <memory>
@@ -39,7 +40,7 @@ using testing::saveScreenshot;
 using testing::waitUntil;
 
 // A bundled drum video when there is one, else a short synthetic one written next to the test.
-QString drumVideo(const QTemporaryDir& dir) {
+QString drumVideo(const testing::TestDir& dir) {
   QDir bundled(testing::sourcePath("data/drum"));
   const QStringList videos = bundled.entryList({"*.mp4", "*.avi", "*.mkv", "*.mov"}, QDir::Files, QDir::Name);
   // The 44 rpm recording matches the speed the test sets; any other bundled one will do.
@@ -74,7 +75,7 @@ nlohmann::json cliAnalysis(const QString& video) {
 
 TEST(DrumView, ShowsTheNumbersOfTheCliForTheSameVideo) {
   app();
-  QTemporaryDir dir;
+  testing::TestDir dir;
   const QString video = drumVideo(dir);
   std::unique_ptr<MainWindow> window(createMainWindow());
   window->resize(1400, 860);
@@ -133,15 +134,61 @@ TEST(DrumView, ShowsTheNumbersOfTheCliForTheSameVideo) {
   saveScreenshot(*window, "drum_view_average");
 
   // Every plot exports as PNG and SVG and every table as CSV.
-  QTemporaryDir out;
+  testing::TestDir out;
   const QStringList written = window->exportCurrentView(out.path());
   EXPECT_EQ(written.size(), 2 * 2 + 2);
   for (const QString& f : written) EXPECT_GT(QFileInfo(f).size(), 100) << f.toStdString();
 }
 
+// A GranuDrum photograph (one time-averaged picture, data/granudrum): the speed its name gives, as
+// the CLI reads it; no frame rate and no time series, said as such; each chart shows its one value.
+TEST(DrumView, APhotographShowsTheSpeedOfItsNameAndItsOneValue) {
+  app();
+  const QString photo = testing::sourcePath("data/granudrum/gd_nature_45rpm_averaged.bmp");
+  std::unique_ptr<MainWindow> window(createMainWindow());
+  window->show();  // the default size
+  auto* view = qobject_cast<DrumView*>(window->view("drum"));
+  ASSERT_NE(view, nullptr);
+  auto* rpm = view->findChild<QDoubleSpinBox*>("drumRpm");
+  ASSERT_EQ(rpm->value(), 0.0) << "the speed starts unknown";
+  window->openPaths({photo});
+  ASSERT_TRUE(waitUntil([&] { return !window->task().isRunning(); }));
+  ASSERT_EQ(findErrorDialog(), nullptr) << findErrorDialog()->informativeText().toStdString();
+  ASSERT_EQ(view->recordingCount(), 1);
+
+  const testing::CliResult cli = runCli({"drum", "analyze", photo, "--json"});
+  ASSERT_EQ(cli.exitCode, 0) << cli.err;
+  const nlohmann::json j = nlohmann::json::parse(cli.out);
+  ASSERT_TRUE(j.contains("rpm"));
+  EXPECT_EQ(j["rpm"].get<double>(), 45.0);
+  EXPECT_EQ(rpm->value(), 45.0);
+  EXPECT_NE(rpm->text(), rpm->specialValueText());
+  auto* results = view->findChild<ResultTable*>("drumResults");
+  EXPECT_EQ(results->text("rpm"), formatQuantity(45.0, "rpm", 1));
+  EXPECT_EQ(results->text("frames"), formatQuantity(1, "", 0));
+  EXPECT_EQ(results->text("fps"), "none: a single picture");
+
+  // Each chart: its one point, marked, and a title that says a picture has no time series.
+  for (ChartPanel* panel : view->charts()) {
+    ASSERT_TRUE(panel->hasChart()) << panel->name().toStdString();
+    QChart* chart = panel->chart();
+    EXPECT_TRUE(chart->title().contains("single picture")) << chart->title().toStdString();
+    int points = 0;
+    for (QAbstractSeries* s : chart->series()) {
+      auto* line = qobject_cast<QLineSeries*>(s);
+      ASSERT_NE(line, nullptr);
+      EXPECT_EQ(line->count(), 1) << line->name().toStdString();
+      EXPECT_TRUE(line->pointsVisible()) << line->name().toStdString();
+      points += line->count();
+    }
+    EXPECT_GE(points, 2) << panel->name().toStdString();
+  }
+  saveScreenshot(*window, "drum_view_photograph");
+}
+
 TEST(DrumView, AFileThatIsNotAVideoGivesAnErrorNamingIt) {
   app();
-  QTemporaryDir dir;
+  testing::TestDir dir;
   const QString path = dir.filePath("not_a_video.mp4");
   QFile f(path);
   ASSERT_TRUE(f.open(QIODevice::WriteOnly));

@@ -11,11 +11,11 @@
 #include <cstdlib>
 #include <filesystem>
 #include <string>
-#include <unistd.h>
 
 #include "libanalysis/shear/ShearExportReader.h"
 #include "libanalysis/twin/ShearTwin.h"
 #include "tests/reference/LiggghtsRun.h"
+#include "tests/support/TestFolder.h"
 
 using namespace powdertwin;
 namespace fs = std::filesystem;
@@ -27,7 +27,7 @@ constexpr double kPreshear = 0.8, kWindow = 0.4;  // s
 // LIGGGHTS' steady pre-shear stress: the deck's record as an export, read by the measurement's
 // reader, the mean shear stress of the first pre-shear's last window. `vars`: more deck variables.
 double liggghtsPreshearStress(const std::string& name, const std::string& vars) {
-  const fs::path dir = fs::temp_directory_path() / ("powdertwin-shear-vs-liggghts-" + name + "-" + std::to_string(getpid()));
+  const fs::path dir = powdertwin::testing::testFolder() / ("liggghts-" + name);
   fs::remove_all(dir);
   const std::string script = std::string(POWDERTWIN_SOURCE_DIR) + "/tools/bench/shear_cell/shear_cell_liggghts.sh";
   const std::string cmd = script + " --particles " + std::to_string(kParticles) + " --fractions 0.5 --t-pre1 " +

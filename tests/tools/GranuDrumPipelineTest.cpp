@@ -5,7 +5,6 @@
 // report. What the full-size run finds is in docs/granudrum.md; this checks that every step runs
 // and hands the next what it needs.
 #include <gtest/gtest.h>
-#include <stdlib.h>
 
 #include <cmath>
 #include <filesystem>
@@ -13,6 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "tests/support/TestFolder.h"
 #include "tests/tools/CliRun.h"
 
 namespace fs = std::filesystem;
@@ -24,22 +24,6 @@ namespace {
 
 const fs::path kData = fs::path(POWDERTWIN_SOURCE_DIR) / "data" / "granudrum";
 const std::string kDeckEdges = "1025,1075,1125,1175,1225,1275,1325,1375,1425,1475,1525";
-
-// A folder of the test's own (unique name), removed when the test ends (kept, and named, when it
-// failed).
-struct TempFolder {
-  fs::path path;
-  TempFolder() {
-    std::string pattern = (fs::temp_directory_path() / "powdertwin-granudrum-XXXXXX").string();
-    path = mkdtemp(pattern.data());
-  }
-  ~TempFolder() {
-    if (::testing::Test::HasFailure())
-      std::fprintf(stderr, "the test's files are kept in %s\n", path.c_str());
-    else
-      fs::remove_all(path);
-  }
-};
 
 json readJson(const fs::path& f) {
   std::ifstream in(f);
@@ -64,7 +48,7 @@ fs::path reducedStart(const fs::path& dir) {
 }  // namespace
 
 TEST(GranuDrumPipeline, SizerFileIntoAParameterSet) {
-  TempFolder dir;
+  const fs::path dir = powdertwin::testing::testFolder();
   const Result r = run("params psd " + (kData / "solidsizer_mcc.csv").string() + " --json", false);
   ASSERT_EQ(r.code, 0) << r.out;
   const json j = json::parse(r.out);
@@ -74,7 +58,7 @@ TEST(GranuDrumPipeline, SizerFileIntoAParameterSet) {
   EXPECT_EQ(j["table"]["classes"].size(), 10u);
 
   // Into an existing set: its coarse-graining factor applies, its other values stay.
-  const fs::path set = reducedStart(dir.path);
+  const fs::path set = reducedStart(dir);
   const json s = readJson(set);
   EXPECT_EQ(s["particles"]["density"], "1580 kg/m^3");
   const json& sizes = s["particles"]["size_distribution"];
@@ -88,20 +72,20 @@ TEST(GranuDrumPipeline, SizerFileIntoAParameterSet) {
   EXPECT_EQ(json::parse(check.out)["fractions_given"], "number");
 
   // A bad cell: exit 2, the file, line and column named.
-  std::ofstream(dir.path / "bad.csv") << "Particle,xFmax\n1,1200\n2,12o0\n";
-  const Result bad = run("params psd " + (dir.path / "bad.csv").string());
+  std::ofstream(dir / "bad.csv") << "Particle,xFmax\n1,1200\n2,12o0\n";
+  const Result bad = run("params psd " + (dir / "bad.csv").string());
   EXPECT_EQ(bad.code, 2);
   EXPECT_NE(bad.out.find("bad.csv:3:3:"), std::string::npos) << bad.out;
 }
 
 TEST(GranuDrumPipeline, TwinOfTheInstrumentAgainstAPhotograph) {
-  TempFolder dir;
-  const fs::path start = reducedStart(dir.path);
-  const fs::path traj = dir.path / "run.h5";
+  const fs::path dir = powdertwin::testing::testFolder();
+  const fs::path start = reducedStart(dir);
+  const fs::path traj = dir / "run.h5";
   const Result r = run("sim drum --params " + start.string() +
                            " --instrument granudrum --particles 1000 --rpm 45 --spin-up 0.3 --seconds 0.1 --fps 100"
                            " --dt 2.5e-5 --settle-seconds 0.3 --quiet --json --out " + traj.string() +
-                           " --residence " + (dir.path / "residence.png").string(),
+                           " --residence " + (dir / "residence.png").string(),
                        false);
   ASSERT_EQ(r.code, 0) << r.out;
   const json j = json::parse(r.out);
@@ -114,7 +98,7 @@ TEST(GranuDrumPipeline, TwinOfTheInstrumentAgainstAPhotograph) {
   // 0.3 s at 45 rpm is 81 deg of rotation from rest: too short, and said so.
   ASSERT_FALSE(j["warnings"].empty());
   EXPECT_NE(j["warnings"][0].get<std::string>().find("spin-up is short"), std::string::npos);
-  EXPECT_TRUE(fs::exists(dir.path / "residence.png"));
+  EXPECT_TRUE(fs::exists(dir / "residence.png"));
 
   // The photograph against the trajectory filmed at the photograph's geometry.
   const Result c = run("drum compare " + (kData / "gd_nature_45rpm_averaged.bmp").string() + " " + traj.string() +
@@ -135,9 +119,9 @@ TEST(GranuDrumPipeline, TwinOfTheInstrumentAgainstAPhotograph) {
 }
 
 TEST(GranuDrumPipeline, CalibrationWithHeldOutSpeedsAndItsReport) {
-  TempFolder dir;
+  const fs::path dir = powdertwin::testing::testFolder();
   json config = readJson(kData / "calibrate.json");
-  config["start"] = reducedStart(dir.path).string();
+  config["start"] = reducedStart(dir).string();
   for (const char* list : {"photographs", "held_out"})
     for (auto& p : config["drum"][list]) p["file"] = (kData / p["file"].get<std::string>()).string();
   config["drum"]["spin_up_s"] = 0.5;
@@ -145,9 +129,9 @@ TEST(GranuDrumPipeline, CalibrationWithHeldOutSpeedsAndItsReport) {
   config["drum"]["reuse_bed_s"] = 0.15;
   config["drum"]["scene"] = {{"particles", 1000}, {"time_step", "2.5e-5 s"}, {"fps", 100}, {"settle_time", "0.3 s"}};
   config["budget"] = 6;
-  const fs::path file = dir.path / "calibrate.json";
+  const fs::path file = dir / "calibrate.json";
   writeJson(file, config);
-  const fs::path out = dir.path / "out";
+  const fs::path out = dir / "out";
   const Result r = run("calibrate " + file.string() + " --out " + out.string() + " --json --quiet", false);
   ASSERT_EQ(r.code, 0) << r.out;
   const json j = json::parse(r.out);

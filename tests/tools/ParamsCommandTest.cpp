@@ -9,6 +9,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "libanalysis/common/Figures.h"
+#include "tests/support/TestFolder.h"
 #include "tests/tools/CliRun.h"
 
 namespace fs = std::filesystem;
@@ -22,8 +24,7 @@ const std::string kData = std::string(POWDERTWIN_SOURCE_DIR) + "/data/";
 }  // namespace
 
 TEST(ParamsCli, StartValuesFromTheTesterFollowTheLoci) {
-  const fs::path dir = fs::temp_directory_path() / "powdertwin-cli-params";
-  fs::create_directories(dir);
+  const fs::path dir = powdertwin::testing::testFolder();
   const Result r = run("params from-shear " + kData + "shear/nmc622-old_04kPa_r1.txt " + kData +
                        "shear/nmc622-old_04kPa_r2.txt -o " + (dir / "start.json").string() + " --json");
   ASSERT_EQ(r.code, 0) << r.out;
@@ -41,6 +42,16 @@ TEST(ParamsCli, StartValuesFromTheTesterFollowTheLoci) {
   const Result c = run("params check " + (dir / "start.json").string() + " --json");
   ASSERT_EQ(c.code, 0) << c.out;
   EXPECT_EQ(nlohmann::json::parse(c.out)["parameters"]["contacts"]["particle_particle"]["static_friction"], muS);
+  // The text shows each with the digits its spread over the loci leaves; the JSON keeps them all.
+  const Result text = run("params from-shear " + kData + "shear/nmc622-old_04kPa_r1.txt " + kData +
+                          "shear/nmc622-old_04kPa_r2.txt -o " + (dir / "again.json").string());
+  ASSERT_EQ(text.code, 0) << text.out;
+  EXPECT_NE(text.out.find("mu_s = " + powdertwin::formatWithUncertainty(muS, j["static_friction"]["sd"]) + "  "),
+            std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("mu_d = " + powdertwin::formatWithUncertainty(muD, j["dynamic_friction"]["sd"]) + "  "),
+            std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("k    = " + powdertwin::formatWithUncertainty(k, j["cohesion_energy_density"]["sd"]) + " J/m^3"),
+            std::string::npos) << text.out;
 }
 
 TEST(ParamsCli, BundledPaperSetsAreValid) {
@@ -56,8 +67,7 @@ TEST(ParamsCli, BundledPaperSetsAreValid) {
 }
 
 TEST(ParamsCli, BadFileExitsTwoNamingTheKey) {
-  const fs::path dir = fs::temp_directory_path() / "powdertwin-cli-params";
-  fs::create_directories(dir);
+  const fs::path dir = powdertwin::testing::testFolder();
   std::ofstream(dir / "bad.json") << R"({"contacts": {"particle_particle": {"restitution": 0}}})";
   const Result r = run("params check " + (dir / "bad.json").string());
   EXPECT_EQ(r.code, 2) << r.out;
