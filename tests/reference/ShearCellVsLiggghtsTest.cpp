@@ -1,11 +1,12 @@
 // SPDX-License-Identifier: Apache-2.0
 // The ring shear cell twin against LIGGGHTS 3.8 on the same cell (tools/bench/shear_cell): the
-// default cell with a bed of 2,600 spheres (the full one holds 4,148), consolidated at 4 kPa and
-// pre-shorn for 0.8 s (smaller and shorter so that the check fits CI; the full bed and 1.2 s agreed
-// within 2.4 %, docs/shear-twin.md); the pre-shear stress over the last 0.4 s (the steady part)
-// agrees within 10 %, without rolling resistance and with EPSD2 rolling resistance 0.3 on every
-// pair and wall. (The yield locus slope needs several beds per code to beat a single bed's
-// scatter: tools/bench/shear_twin_vs_liggghts.sh, figures in docs/shear-twin.md.)
+// default cell with a bed of 2,600 spheres (the full one holds 4,148), consolidated at 4 kPa; the
+// first pre-shear's stress over its last 0.4 s (the steady part) agrees within 10 %, without
+// rolling resistance (pre-shorn 0.8 s) and with EPSD2 rolling resistance 0.3 on every pair and
+// wall (pre-shorn 1.6 s: LIGGGHTS' bed with rolling resistance is still stiffening at 0.8 s,
+// 2277 Pa against 2777 Pa at 1.6 s, while the twin's is steady at 2600 Pa from 0.8 s on). The full
+// bed and 1.2 s agreed within 2.4 %, docs/shear-twin.md. (The yield locus slope needs several beds
+// per code to beat a single bed's scatter: tools/bench/shear_twin_vs_liggghts.sh.)
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -22,16 +23,16 @@ namespace fs = std::filesystem;
 
 namespace {
 constexpr int kParticles = 2600;  // spheres of 2 mm, on both sides
-constexpr double kPreshear = 0.8, kWindow = 0.4;  // s
+constexpr double kWindow = 0.4;  // s, the steady part averaged
 
 // LIGGGHTS' steady pre-shear stress: the deck's record as an export, read by the measurement's
 // reader, the mean shear stress of the first pre-shear's last window. `vars`: more deck variables.
-double liggghtsPreshearStress(const std::string& name, const std::string& vars) {
+double liggghtsPreshearStress(const std::string& name, double preshear, const std::string& vars) {
   const fs::path dir = powdertwin::testing::testFolder() / ("liggghts-" + name);
   fs::remove_all(dir);
   const std::string script = std::string(POWDERTWIN_SOURCE_DIR) + "/tools/bench/shear_cell/shear_cell_liggghts.sh";
   const std::string cmd = script + " --particles " + std::to_string(kParticles) + " --fractions 0.5 --t-pre1 " +
-                          std::to_string(kPreshear) + " --t-shear 0.05 --var final_pre=0 " + vars + " " + dir.string() +
+                          std::to_string(preshear) + " --t-shear 0.05 --var final_pre=0 " + vars + " " + dir.string() +
                           " > " + (dir.string() + ".log") + " 2>&1";
   if (std::system(cmd.c_str()) != 0) {
     ADD_FAILURE() << "the LIGGGHTS run failed; see " << dir.string() << ".log";
@@ -43,7 +44,7 @@ double liggghtsPreshearStress(const std::string& name, const std::string& vars) 
   double end = 0.0;
   for (std::size_t i = 0; i < series.size() && (end == 0.0 || series.phase[i] == shear::ShearPhase::PreShear); ++i)
     if (series.phase[i] == shear::ShearPhase::PreShear) end = series.time[i];
-  EXPECT_GT(end, kPreshear - 0.1);
+  EXPECT_GT(end, preshear - 0.1);
   double sum = 0.0;
   int n = 0;
   for (std::size_t i = 0; i < series.size() && series.time[i] <= end; ++i)
@@ -55,11 +56,11 @@ double liggghtsPreshearStress(const std::string& name, const std::string& vars) 
 }
 
 // The twin on the same cell and protocol: the pre-shear's τ is the mean of its last window.
-double twinPreshearStress(const params::ParameterSet& set) {
+double twinPreshearStress(const params::ParameterSet& set, double preshear) {
   twin::ShearCellSetup s;  // the default cell, as the deck's
   s.particles = kParticles;
   s.fractions = {0.5};
-  s.preshearMin = s.preshearMax = kPreshear;
+  s.preshearMin = s.preshearMax = preshear;
   s.steadyWindow = kWindow;
   s.shearMin = 0.0;
   s.shearMax = 0.05;
@@ -76,11 +77,12 @@ params::ParameterSet deckMaterials() {
   return set;
 }
 
-void expectSameSteadyPreshear(const std::string& name, const params::ParameterSet& set, const std::string& deckVars) {
+void expectSameSteadyPreshear(const std::string& name, const params::ParameterSet& set, double preshear,
+                              const std::string& deckVars) {
   if (reference::liggghtsExecutable().empty()) GTEST_SKIP() << "liggghts is not installed (Debian package liggghts)";
   if (std::system("command -v python3 > /dev/null 2>&1") != 0) GTEST_SKIP() << "python3 is not installed";
-  const double liggghts = liggghtsPreshearStress(name, deckVars);
-  const double ours = twinPreshearStress(set);
+  const double liggghts = liggghtsPreshearStress(name, preshear, deckVars);
+  const double ours = twinPreshearStress(set, preshear);
   std::printf("steady pre-shear stress at 4 kPa, %s: twin %.0f Pa, LIGGGHTS %.0f Pa (%+.1f %%)\n", name.c_str(), ours,
               liggghts, 100.0 * (ours - liggghts) / liggghts);
   EXPECT_NEAR(ours / liggghts, 1.0, 0.10);
@@ -88,7 +90,7 @@ void expectSameSteadyPreshear(const std::string& name, const params::ParameterSe
 
 }  // namespace
 
-TEST(ShearCellVsLiggghts, SteadyPreshearStressAgrees) { expectSameSteadyPreshear("plain", deckMaterials(), ""); }
+TEST(ShearCellVsLiggghts, SteadyPreshearStressAgrees) { expectSameSteadyPreshear("plain", deckMaterials(), 0.8, ""); }
 
 TEST(ShearCellVsLiggghts, SteadyPreshearStressAgreesWithRollingResistance) {
   params::ParameterSet set = deckMaterials();
@@ -96,5 +98,5 @@ TEST(ShearCellVsLiggghts, SteadyPreshearStressAgreesWithRollingResistance) {
     c->rolling = dem::RollingModel::EPSD2;
     c->rollingFriction = 0.3;
   }
-  expectSameSteadyPreshear("epsd2", set, "--var rf_pp=0.3 --var rf_pw=0.3");
+  expectSameSteadyPreshear("epsd2", set, 1.6, "--var rf_pp=0.3 --var rf_pw=0.3");
 }
