@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include <opencv2/imgproc.hpp>
+#include "libanalysis/drum/DrumCircleMap.h"
 
 namespace powdertwin::drum {
 
@@ -12,15 +12,7 @@ cv::Mat simulationMaskOnExperiment(const DrumAnalysis& e, const DrumAnalysis& s)
 }
 
 cv::Mat simulationMaskOnExperiment(const DrumAnalysis& e, const DrumGeometry& sd, const cv::Mat& sim) {
-  if (e.imageSize == sim.size() && std::abs(e.drum.cx - sd.cx) < 0.25 && std::abs(e.drum.cy - sd.cy) < 0.25 &&
-      std::abs(e.drum.r - sd.r) < 0.25)
-    return sim;
-  // Similarity transform taking the simulation's drum circle onto the experiment's.
-  const double k = e.drum.r / sd.r;
-  cv::Matx23d A(k, 0, e.drum.cx - k * sd.cx, 0, k, e.drum.cy - k * sd.cy);
-  cv::Mat out;
-  cv::warpAffine(sim, out, A, e.imageSize, cv::INTER_NEAREST, cv::BORDER_CONSTANT, cv::Scalar(0));
-  return out;
+  return ontoDrumCircle(sim, sd, e.imageSize, e.drum, cv::INTER_NEAREST);
 }
 
 DrumComparison compareDrums(const DrumAnalysis& e, const DrumAnalysis& s) {

@@ -70,17 +70,6 @@ ImageDifference imageDifference(const cv::Mat& experiment, const cv::Mat& reside
   return d;
 }
 
-cv::Mat residenceOnExperiment(const cv::Mat& residence, const DrumGeometry& rd, cv::Size size, const DrumGeometry& ed) {
-  if (residence.size() == size && std::abs(rd.cx - ed.cx) < 0.25 && std::abs(rd.cy - ed.cy) < 0.25 &&
-      std::abs(rd.r - ed.r) < 0.25)
-    return residence;
-  const double k = ed.r / rd.r;
-  const cv::Matx23d A(k, 0, ed.cx - k * rd.cx, 0, k, ed.cy - k * rd.cy);
-  cv::Mat out;
-  cv::warpAffine(residence, out, A, size, cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar(0));
-  return out;
-}
-
 nlohmann::json toJson(const ImageDifference& d, const ImageDifferenceSettings& s) {
   return {{"image_difference_mm2", d.areaMm2},
           {"image_difference_px", d.areaPx},

@@ -7,7 +7,8 @@
 //   simulation: its residence picture (ResidencePicture.h, 0-255), closed the same way, powder
 //               where it exceeds 10.
 // A video stands in for a photograph by its time-averaged bed: the fraction of frames each pixel
-// was bed, scaled to 0-255 (powderBrightPicture).
+// was bed, scaled to 0-255 (powderBrightPicture). A picture made at another camera's drum circle
+// is carried onto the experiment's first (DrumCircleMap.h, linear interpolation).
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
 
@@ -39,11 +40,6 @@ cv::Mat powderBrightPicture(const DrumAnalysis& experiment);
 // `drumRadiusM` the drum's inner radius. Throws std::invalid_argument for mismatched pictures.
 ImageDifference imageDifference(const cv::Mat& experimentBright, const cv::Mat& residence, const DrumGeometry& drum,
                                 double drumRadiusM, const ImageDifferenceSettings& settings = {});
-
-// A residence picture made at another camera's drum circle, carried onto the experiment's
-// picture (the similarity that takes one circle onto the other; linear interpolation).
-cv::Mat residenceOnExperiment(const cv::Mat& residence, const DrumGeometry& residenceDrum, cv::Size experimentSize,
-                              const DrumGeometry& experimentDrum);
 
 nlohmann::json toJson(const ImageDifference& d, const ImageDifferenceSettings& settings);
 

@@ -11,6 +11,7 @@ list(APPEND POWDERTWIN_ANALYSIS_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/Avalanches.cpp
   ${CMAKE_CURRENT_LIST_DIR}/FroudeNumber.cpp
   ${CMAKE_CURRENT_LIST_DIR}/DrumAnalysis.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/DrumCircleMap.cpp
   ${CMAKE_CURRENT_LIST_DIR}/DrumComparison.cpp
   ${CMAKE_CURRENT_LIST_DIR}/DrumOverlay.cpp
   ${CMAKE_CURRENT_LIST_DIR}/RecordingName.cpp

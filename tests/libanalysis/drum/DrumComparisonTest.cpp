@@ -2,6 +2,7 @@
 // Experiment versus simulation deviations and the overlay picture.
 #include <gtest/gtest.h>
 
+#include "libanalysis/drum/DrumCircleMap.h"
 #include "libanalysis/drum/DrumComparison.h"
 #include "libanalysis/drum/DrumOverlay.h"
 #include "tests/libanalysis/drum/SyntheticDrum.h"
@@ -102,6 +103,37 @@ TEST(DrumComparison, OneMaskOfAnotherCameraIsMappedTheSameWay) {
   // The same camera: the mask comes back unchanged.
   const cv::Mat own = e.meanMask();
   EXPECT_EQ(simulationMaskOnExperiment(e, e.drum, own).data, own.data);
+}
+
+// A grey picture (a residence picture) is carried by the same transform as a mask, with linear
+// interpolation: a grey disc of the other camera's drum lands on the experiment's circle with its
+// level kept inside and its edge graded, where the mask's nearest neighbour keeps 0 and 255 only.
+TEST(DrumCircleMap, GreyPicturesAndMasksShareOneTransform) {
+  const DrumGeometry from{180.0, 210.0, 150.0}, to{199.5, 199.5, 170.0};
+  cv::Mat grey = cv::Mat::zeros(400, 400, CV_8U);
+  cv::circle(grey, {180, 210}, 100, cv::Scalar(120), cv::FILLED);
+  const cv::Mat linear = ontoDrumCircle(grey, from, {400, 400}, to, cv::INTER_LINEAR);
+  const cv::Mat nearest = ontoDrumCircle(grey, from, {400, 400}, to, cv::INTER_NEAREST);
+  // The disc's centre maps onto the other circle's centre, its radius scales by 170/150.
+  const cv::Point2d c = drumCircleMap(from, to) * cv::Vec3d(180.0, 210.0, 1.0);
+  EXPECT_NEAR(c.x, 199.5, 1e-9);
+  EXPECT_NEAR(c.y, 199.5, 1e-9);
+  EXPECT_EQ(linear.at<uchar>(199, 199), 120);
+  EXPECT_EQ(linear.at<uchar>(199, 199 + 100), 120);  // inside 113 px
+  EXPECT_EQ(linear.at<uchar>(199, 199 + 125), 0);
+  const double area = cv::countNonZero(nearest);
+  EXPECT_NEAR(area, M_PI * 113.3 * 113.3, 0.02 * area);
+  // Graded levels only along the linear picture's edge.
+  int graded = 0, gradedNearest = 0;
+  for (int y = 0; y < 400; ++y)
+    for (int x = 0; x < 400; ++x) {
+      graded += linear.at<uchar>(y, x) > 0 && linear.at<uchar>(y, x) < 120;
+      gradedNearest += nearest.at<uchar>(y, x) > 0 && nearest.at<uchar>(y, x) < 120;
+    }
+  EXPECT_GT(graded, 300);
+  EXPECT_EQ(gradedNearest, 0);
+  // The same circle: the picture itself.
+  EXPECT_EQ(ontoDrumCircle(grey, from, {400, 400}, from, cv::INTER_LINEAR).data, grey.data);
 }
 
 TEST(DrumOverlay, ColoursFollowThePaper) {
