@@ -71,6 +71,9 @@ struct CalibrationConfig {
   std::vector<DrumVideo> heldOut;            // simulated with the calibrated set only
   twin::DrumConditions drum;                 // spin-up, record and scene of every drum condition
   double reuseBedSeconds = 0.0;              // > 0: candidates start from a steady bed, turning this long
+  // Where the drum beds are kept (DrumBeds.h; not read from the file: the run's out folder/beds,
+  // empty: a temporary folder).
+  std::filesystem::path bedFolder;
   std::vector<std::filesystem::path> exports;
   twin::ShearCellSetup shearCell;           // the cell and protocol of every shear condition ("shear"."cell")
   std::vector<FreeParameter> free;

@@ -3,6 +3,7 @@
 
 #include <stdexcept>
 
+#include "libanalysis/common/WorkerPool.h"
 #include "libanalysis/params/ParameterNames.h"
 
 namespace powdertwin::calibration {
@@ -18,8 +19,10 @@ params::ParameterSet candidateSet(const CalibrationProblem& p, const std::vector
 
 std::vector<std::shared_ptr<const Condition>> conditionsOf(const CalibrationConfig& config) {
   std::vector<std::shared_ptr<const Condition>> out;
+  // One store of beds for every speed; the settled bed gets the cores the waiting simulations leave.
+  const auto beds = std::make_shared<DrumBeds>(config.bedFolder, workerCount(config.parallel, config.videos.size()));
   for (const auto& v : config.videos)
-    out.push_back(std::make_shared<DrumCondition>(v.file, v.rpm, config.drum, config.backend, config.reuseBedSeconds));
+    out.push_back(std::make_shared<DrumCondition>(v.file, v.rpm, config.drum, config.backend, config.reuseBedSeconds, beds));
   for (const auto& e : config.exports) out.push_back(std::make_shared<ShearCondition>(e, config.shearCell, config.backend));
   return out;
 }

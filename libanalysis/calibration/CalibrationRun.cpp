@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "libanalysis/calibration/CalibrationRun.h"
 
+#include "libanalysis/calibration/CalibrationHistory.h"
 #include "libanalysis/calibration/CalibrationReport.h"
 
 #include <cmath>
@@ -61,12 +62,16 @@ CalibrationRun runCalibrationConfig(const fs::path& configFile, const Calibratio
   CalibrationRun run;
   run.out = o.out.empty() ? configFile.parent_path() / "calibration" : o.out;
   fs::create_directories(run.out);
+  config.bedFolder = run.out / "beds";
   if (o.log) o.log("analysing " + std::to_string(config.videos.size() + config.exports.size()) + " measurement(s)...");
   try {
     run.problem = problemOf(config);
   } catch (const std::invalid_argument& e) {
     throw InputError(configFile.string(), e.what());
   }
+  // The beds in the out folder are this calibration's (a resumed one takes them).
+  for (const auto& c : run.problem.conditions)
+    if (auto d = std::dynamic_pointer_cast<const DrumCondition>(c)) d->beds()->setOwner(historyHeader(run.problem).dump());
   if (o.onProblem) o.onProblem(run.problem);
   CalibrationOptions options;
   options.parallel = config.parallel;
@@ -83,10 +88,10 @@ CalibrationRun runCalibrationConfig(const fs::path& configFile, const Calibratio
   // Per condition, the image difference of the simulated candidate nearest the estimate.
   for (std::size_t c = 0; c < run.problem.conditions.size() && c < run.json["conditions"].size(); ++c) {
     const auto& obs = run.problem.conditions[c]->observations();
-    for (std::size_t o = 0; o < obs.size(); ++o)
-      if (obs[o].name == "image_difference_mm2" && r.bestTrial >= 0 && r.bestTrial < static_cast<int>(r.trials.size())) {
+    for (std::size_t i = 0; i < obs.size(); ++i)
+      if (obs[i].name == "image_difference_mm2" && r.bestTrial >= 0 && r.bestTrial < static_cast<int>(r.trials.size())) {
         const auto& v = r.trials[static_cast<std::size_t>(r.bestTrial)].values;
-        if (c < v.size() && o < v[c].size() && std::isfinite(v[c][o])) run.json["conditions"][c]["image_difference_mm2"] = v[c][o];
+        if (c < v.size() && i < v[c].size() && std::isfinite(v[c][i])) run.json["conditions"][c]["image_difference_mm2"] = v[c][i];
       }
   }
   if (!config.heldOut.empty() && !r.cancelled) {
@@ -94,11 +99,18 @@ CalibrationRun runCalibrationConfig(const fs::path& configFile, const Calibratio
     // held-out ones.
     std::vector<std::shared_ptr<const DrumCondition>> drums;
     std::vector<bool> fitted;
+    std::vector<double> fittedSpeeds;
+    std::shared_ptr<DrumBeds> beds;
     for (const auto& c : run.problem.conditions)
-      if (auto d = std::dynamic_pointer_cast<const DrumCondition>(c)) drums.push_back(d), fitted.push_back(true);
+      if (auto d = std::dynamic_pointer_cast<const DrumCondition>(c)) {
+        drums.push_back(d), fitted.push_back(true), fittedSpeeds.push_back(d->speed());
+        beds = d->beds();
+      }
+    // A held-out speed starts from the nearest fitted speed's steady bed.
     for (const auto& v : config.heldOut) {
       try {
-        drums.push_back(std::make_shared<DrumCondition>(v.file, v.rpm, config.drum, config.backend, config.reuseBedSeconds));
+        drums.push_back(std::make_shared<DrumCondition>(v.file, v.rpm, config.drum, config.backend,
+                                                        config.reuseBedSeconds, beds, fittedSpeeds));
       } catch (const std::invalid_argument& e) {
         throw InputError(configFile.string(), e.what());
       }

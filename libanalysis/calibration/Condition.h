@@ -13,6 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "libanalysis/calibration/DrumBeds.h"
 #include "libanalysis/calibration/DrumFeatures.h"
 #include "libanalysis/drum/DrumAnalysis.h"
 #include "libanalysis/drum/ImageDifference.h"
@@ -63,16 +64,22 @@ class Condition {
 // inside the instrument's mask, ImageDifference.h), which every simulation's detail carries too
 // ("image_difference_mm2").
 //
-// reuseBedSeconds > 0 (embedded engine): the first simulation runs the whole protocol (settling,
-// spin-up, recording) and keeps its bed as it stood at the end; every later simulation of a set
-// with the same particles starts from that steady bed under its own contact parameters and turns
-// reuseBedSeconds before it records, instead of settling and spinning up afresh. A simulation
-// that needs the bed while the first is making it waits for it.
+// reuseBedSeconds > 0 (embedded engine): the drum is filled and settled once for every speed
+// that shares `beds` (DrumBeds.h); the first simulation at a speed turns that settled bed through
+// the whole spin-up, records, and keeps its bed as it stood at the end (the speed's steady bed);
+// every later simulation at that speed starts from the steady bed under its own contact
+// parameters and turns reuseBedSeconds before it records. A condition given `startSpeeds` (a
+// held-out speed: the fitted ones) starts its first simulation from the steady bed of the nearest
+// of those speeds (by speed ratio) instead, at its own speed. A run from a steady bed records
+// until its bed stops drifting (DrumTwinHooks::recordUntilSteady, at most the whole spin-up).
+// A simulation that needs a bed while another is making it waits for it.
 class DrumCondition : public Condition {
  public:
   // `backend`: where simulate() runs the twin (the embedded engine by default).
+  // `beds`: the store shared with the other speeds (none: one of its own, in a temporary folder).
   DrumCondition(std::filesystem::path video, double rpm, twin::DrumConditions conditions,
-                exchange::Backend backend = {}, double reuseBedSeconds = 0.0);
+                exchange::Backend backend = {}, double reuseBedSeconds = 0.0, std::shared_ptr<DrumBeds> beds = {},
+                std::vector<double> startSpeeds = {});
   std::string label() const override;
   std::string kind() const override { return "drum"; }
   double speed() const override { return conditions_.rpm; }
@@ -88,9 +95,10 @@ class DrumCondition : public Condition {
   // The image difference of a residence picture made by this condition's camera.
   drum::ImageDifference imageDifference(const cv::Mat& residence) const;
   const drum::ImageDifferenceSettings& comparison() const { return comparison_; }
+  const std::shared_ptr<DrumBeds>& beds() const { return beds_; }
+  double reuseBedSeconds() const { return reuseBedSeconds_; }
 
  private:
-  struct SteadyBed;
   std::filesystem::path video_;
   twin::DrumConditions conditions_;
   drum::DrumAnalysis measured_;
@@ -101,7 +109,8 @@ class DrumCondition : public Condition {
   std::vector<Observation> observations_;
   exchange::Backend backend_;
   double reuseBedSeconds_ = 0.0;
-  std::shared_ptr<SteadyBed> bed_;
+  std::shared_ptr<DrumBeds> beds_;
+  std::vector<double> startSpeeds_;
 };
 
 // The image difference's scale: a band of 1 mm along the mask's diameter counts as one noise

@@ -1,61 +1,28 @@
 // SPDX-License-Identifier: Apache-2.0
-#include <stdlib.h>
-
 #include <cmath>
-#include <condition_variable>
-#include <mutex>
+#include <cstdio>
 
 #include "libanalysis/calibration/Condition.h"
 #include "libanalysis/drum/DrumComparison.h"
 #include "libanalysis/params/ParameterNames.h"
 #include "libanalysis/params/ParameterSetJson.h"
+#include "libdem/scenes/DrumScene.h"
 
 namespace powdertwin::calibration {
-
-// The steady bed the first simulation left (a checkpoint in a folder of its own, removed with
-// the condition), and what it fits: the particles and the conditions.
-struct DrumCondition::SteadyBed {
-  enum class State { None, Making, Ready };
-  std::mutex mutex;
-  std::condition_variable changed;
-  State state = State::None;
-  std::string key;
-  std::filesystem::path folder;
-  ~SteadyBed() {
-    std::error_code ec;
-    if (!folder.empty()) std::filesystem::remove_all(folder, ec);
-  }
-  std::filesystem::path file() {
-    if (folder.empty()) {
-      std::string pattern = (std::filesystem::temp_directory_path() / "powdertwin-steady-bed-XXXXXX").string();
-      if (!mkdtemp(pattern.data())) throw std::runtime_error("cannot make a folder for the steady bed");
-      folder = pattern;
-    }
-    return folder / "bed.checkpoint";
-  }
-};
-
-namespace {
-
-// A steady bed serves a set with the same particles (sizes, density, stiffness) at the same
-// conditions; the contact parameters may differ.
-std::string bedKey(const params::ParameterSet& set, const twin::DrumConditions& c) {
-  return params::toJson(set)["particles"].dump() + twin::toJson(c).dump();
-}
-
-}  // namespace
 
 double imageDifferenceScaleMm2(const DrumCondition& condition) {
   return 2.0 * std::sqrt(condition.comparison().radiusSquaredFraction) * condition.conditions().radius * 1e3 * 1.0;
 }
 
 DrumCondition::DrumCondition(std::filesystem::path video, double rpm, twin::DrumConditions conditions,
-                             exchange::Backend backend, double reuseBedSeconds)
+                             exchange::Backend backend, double reuseBedSeconds, std::shared_ptr<DrumBeds> beds,
+                             std::vector<double> startSpeeds)
     : video_(std::move(video)),
       conditions_(conditions),
       backend_(std::move(backend)),
       reuseBedSeconds_(reuseBedSeconds),
-      bed_(std::make_shared<SteadyBed>()) {
+      beds_(beds ? std::move(beds) : std::make_shared<DrumBeds>()),
+      startSpeeds_(std::move(startSpeeds)) {
   conditions_.rpm = rpm;
   drum::DrumAnalysisOptions options;
   options.rpm = rpm;
@@ -101,41 +68,66 @@ Simulated DrumCondition::simulate(const params::ParameterSet& set, int threads, 
   twin::DrumTwinHooks hooks;
   hooks.cancel = cancel;
 
-  // The steady bed: take it, wait for it, or make it.
-  bool making = false;
+  // The beds: this speed's steady bed, or (its first simulation) the nearest fitted speed's or
+  // the settled bed every speed shares.
+  std::string from = "fill";
+  DrumBeds::Claim own;
   if (reuseBedSeconds_ > 0 && exchange::isEmbeddedLocal(backend_)) {
-    const std::string key = bedKey(set, c);
-    std::unique_lock lock(bed_->mutex);
-    bed_->changed.wait(lock, [&] { return bed_->state != SteadyBed::State::Making; });
-    const std::filesystem::path file = bed_->file();
-    if (bed_->state == SteadyBed::State::Ready && bed_->key == key) {
-      const auto spin = std::llround(c.spinUp / c.timeStep);
-      const auto from = std::max<std::int64_t>(0, spin - std::llround(reuseBedSeconds_ / c.timeStep));
-      hooks.resume = [file, from](dem::DrumScene& scene) {
+    const auto spin = std::llround(c.spinUp / c.timeStep);
+    const auto shortSpin = std::max<std::int64_t>(0, spin - std::llround(reuseBedSeconds_ / c.timeStep));
+    const double signedRpm = c.clockwise ? c.rpm : -c.rpm;
+    const auto turnFrom = [&](const std::filesystem::path& file, bool otherSpeed) {
+      hooks.resume = [file, shortSpin, otherSpeed, signedRpm](dem::DrumScene& scene) {
         scene.sim.loadCheckpoint(file);
-        return twin::DrumRunPoint{"spin-up", from};
+        if (otherSpeed) dem::startRotation(scene, signedRpm);
+        return twin::DrumRunPoint{"spin-up", shortSpin};
       };
-    } else if (bed_->state == SteadyBed::State::None) {
-      bed_->state = SteadyBed::State::Making;
-      bed_->key = key;
-      making = true;
-      hooks.finished = [file](const dem::DrumScene& scene) { scene.sim.saveCheckpoint(file, "steady bed"); };
+      hooks.recordUntilSteady = true;
+    };
+    own = beds_->steady(set, c);
+    if (own.ready) {
+      turnFrom(own.file, false);
+      from = "steady bed";
+    } else {
+      if (!startSpeeds_.empty()) {
+        double nearest = startSpeeds_.front();
+        for (double v : startSpeeds_)
+          if (std::fabs(std::log(v / c.rpm)) < std::fabs(std::log(nearest / c.rpm))) nearest = v;
+        twin::DrumConditions o = c;
+        o.rpm = nearest;
+        const DrumBeds::Claim other = beds_->steady(set, o, false);
+        if (other.ready) {
+          turnFrom(other.file, true);
+          char buf[64];
+          std::snprintf(buf, sizeof buf, "steady bed at %g rpm", nearest);
+          from = buf;
+        }
+      }
+      if (!hooks.resume) {
+        std::filesystem::path settled;
+        try {
+          settled = beds_->settled(set, c, cancel);
+        } catch (...) {
+          beds_->made(own, false);
+          throw;
+        }
+        if (settled.empty()) {
+          beds_->made(own, false);
+          return {};
+        }
+        hooks.settled = [settled](dem::DrumScene& scene) { scene.sim.loadCheckpoint(settled); };
+        from = "settled bed";
+      }
+      hooks.finished = [own](const dem::DrumScene& scene) { scene.sim.saveCheckpoint(own.file, own.metadata); };
     }
   }
   // Whatever happens to the run, a bed being made is made or given up, and the waiting told.
   struct Release {
-    SteadyBed* bed;
-    bool making;
+    DrumBeds& beds;
+    const DrumBeds::Claim& claim;
     bool done = false;
-    ~Release() {
-      if (!making) return;
-      {
-        const std::lock_guard lock(bed->mutex);
-        bed->state = done ? SteadyBed::State::Ready : SteadyBed::State::None;
-      }
-      bed->changed.notify_all();
-    }
-  } release{bed_.get(), making};
+    ~Release() { beds.made(claim, done); }
+  } release{*beds_, own};
 
   const twin::DrumTwinResult r = exchange::runDrumOn(backend_, set, c, camera_, hooks);
   Simulated s;
@@ -156,7 +148,10 @@ Simulated DrumCondition::simulate(const params::ParameterSet& set, int threads, 
               {"image_difference_mm2", image.areaMm2},
               {"drift", drum::toJson(r.drift)},
               {"particles", r.particles},
-              {"steady_bed", hooks.resume ? "reused" : making ? "made" : "none"}};
+              {"steady_bed", own.ready ? "reused" : own.make ? "made" : "none"},
+              {"started_from", from},
+              {"steps", {{"settling", r.settlingSteps}, {"spin_up", r.spinUpSteps}, {"total", r.steps}}},
+              {"recordings", r.recordings}};
   s.drum = r.analysis;
   s.residence = r.residence;
   return s;

@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: Apache-2.0
 list(APPEND POWDERTWIN_ANALYSIS_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/DrumFeatures.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/DrumBeds.cpp
   ${CMAKE_CURRENT_LIST_DIR}/DrumCondition.cpp
   ${CMAKE_CURRENT_LIST_DIR}/CalibrationConfig.cpp
   ${CMAKE_CURRENT_LIST_DIR}/QuadraticModel.cpp

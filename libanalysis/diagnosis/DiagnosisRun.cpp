@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "libanalysis/calibration/CalibrationConfig.h"
+#include "libanalysis/calibration/CalibrationHistory.h"
 #include "libanalysis/calibration/CalibrationRun.h"
 #include "libanalysis/common/InputError.h"
 #include "libanalysis/params/ParameterSetJson.h"
@@ -19,6 +20,7 @@ DiagnosisRun runDiagnosisConfig(const fs::path& configFile, const DiagnosisRunOp
   config.backend = o.backend;
   DiagnosisRun run;
   run.out = o.out.empty() ? configFile.parent_path() / "diagnosis" : o.out;
+  config.bedFolder = run.out / "beds";
   if (o.log) o.log("analysing " + std::to_string(config.videos.size() + config.exports.size()) + " measurement(s)...");
   calibration::CalibrationProblem problem;
   try {
@@ -26,6 +28,9 @@ DiagnosisRun runDiagnosisConfig(const fs::path& configFile, const DiagnosisRunOp
   } catch (const std::invalid_argument& e) {
     throw InputError(configFile.string(), e.what());
   }
+  for (const auto& c : problem.conditions)
+    if (auto d = std::dynamic_pointer_cast<const calibration::DrumCondition>(c))
+      d->beds()->setOwner(calibration::historyHeader(problem).dump());
   DiagnosisOptions options;
   options.parallel = config.parallel;
   options.cancel = o.cancel;

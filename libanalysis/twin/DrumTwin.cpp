@@ -234,14 +234,17 @@ DrumTwinResult runDrumTwin(const params::ParameterSet& set, const DrumConditions
     } else {
       const std::int64_t n = dem::settleDrum(scene, phase("settling", 0, true), at.steps);
       result.steps += n;
+      result.settlingSteps = n;
       if (cancelled()) return stopBeforeRecording("settling", at.steps + n), result;
     }
     if (cancelled()) return result.cancelled = true, result;
     dem::startRotation(scene, c.clockwise ? c.rpm : -c.rpm);
     at = {"spin-up", 0};
   }
+  std::int64_t spunBefore = 0;  // of the spin-up, run before this run started (a resumed run)
   if (at.phase == "spin-up") {
     const std::int64_t from = std::min(at.steps, spin);
+    spunBefore = from;
     spinSteps = scene.sim.run(spin - from, phase("spin-up", from, true)).steps;
     result.steps += spinSteps;
     if (cancelled()) return stopBeforeRecording("spin-up", from + spinSteps), result;
@@ -257,31 +260,40 @@ DrumTwinResult runDrumTwin(const params::ParameterSet& set, const DrumConditions
       hooks.onState && hooks.stateInterval > 0.0 ? std::max<std::int64_t>(1, std::llround(hooks.stateInterval / dt)) : 0;
   const std::int64_t every = stateSteps > 0 ? std::gcd(videoSteps, stateSteps) : videoSteps;
   const auto total = static_cast<std::int64_t>(std::llround(c.record / dt));
-  const std::int64_t start = scene.sim.stepCount();
-  std::vector<cv::Mat> gray;
-  drum::ResidencePicture residence(camera);
-  long index = 0;
-  const dem::RunResult r = dem::runFrames(scene.sim, total, every, phase("recording"), [&](const dem::Snapshot& s) {
-    const std::int64_t done = s.step - start;
-    if (done % videoSteps == 0) {
-      cv::Mat frame = renderTwinFrame(s, camera, index);
-      if (hooks.onFrame) hooks.onFrame(frame, index);
-      gray.push_back(drum::toGray8(frame));
-      residence.add(cameraParticles(s));
-      ++index;
-    }
-    if (stateSteps > 0 && done % stateSteps == 0) hooks.onState(s);
-  });
-  result.steps += r.steps;
-  result.frames = index;
-  result.endTime = scene.sim.time();
-  result.simulatedSeconds = static_cast<double>(spinSteps + r.steps) * dt;
-  if (r.cancelled) return result.cancelled = true, result;
+  std::int64_t recorded = 0;  // steps of every recording
+  for (;;) {
+    const std::int64_t start = scene.sim.stepCount();
+    std::vector<cv::Mat> gray;
+    drum::ResidencePicture residence(camera);
+    long index = 0;
+    const dem::RunResult r = dem::runFrames(scene.sim, total, every, phase("recording"), [&](const dem::Snapshot& s) {
+      const std::int64_t done = s.step - start;
+      if (done % videoSteps == 0) {
+        cv::Mat frame = renderTwinFrame(s, camera, index);
+        if (hooks.onFrame) hooks.onFrame(frame, index);
+        gray.push_back(drum::toGray8(frame));
+        residence.add(cameraParticles(s));
+        ++index;
+      }
+      if (stateSteps > 0 && done % stateSteps == 0) hooks.onState(s);
+    });
+    result.steps += r.steps;
+    recorded += r.steps;
+    result.frames = index;
+    result.endTime = scene.sim.time();
+    result.simulatedSeconds = static_cast<double>(spinSteps + recorded) * dt;
+    if (r.cancelled) return result.cancelled = true, result;
+    result.analysis = analyzeTwinFrames(gray, c, camera);
+    result.residence = residence.picture();
+    result.drift = drum::bedDrift(result.analysis);
+    // A drifting recording turns into spin-up while the whole spin-up allows it.
+    if (!hooks.recordUntilSteady || result.drift.steady || spunBefore + spinSteps + r.steps > spin) break;
+    spinSteps += r.steps;
+    recorded -= r.steps;
+    ++result.recordings;
+  }
+  result.spinUpSteps = spinSteps;
   if (hooks.finished) hooks.finished(scene);
-
-  result.analysis = analyzeTwinFrames(gray, c, camera);
-  result.residence = residence.picture();
-  result.drift = drum::bedDrift(result.analysis);
   result.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;
 }

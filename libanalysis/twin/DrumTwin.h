@@ -117,6 +117,12 @@ struct DrumTwinHooks {
   // Instead of starting afresh: load what `checkpoint` wrote and say where it stood; the run
   // goes on from there (not combined with restore or settled).
   std::function<DrumRunPoint(dem::DrumScene& scene)> resume;
+  // The drift check decides the spin-up: while a recording drifts (BedDrift) and the spin-up
+  // so far is shorter than the conditions' spinUp, that recording counts as spin-up and another
+  // is recorded (onFrame and onState see every recording). For a run from a bed that was already
+  // turning (a steady bed of other parameters or another speed), whose short spin-up is enough
+  // when the change is small and is lengthened only when the bed says it was not.
+  bool recordUntilSteady = false;
 };
 
 struct DrumTwinResult {
@@ -127,6 +133,9 @@ struct DrumTwinResult {
   drum::BedDrift drift;           // of the recorded frames: is the bed steady?
   std::size_t particles = 0;
   std::int64_t steps = 0;         // settling + spin-up + recording
+  std::int64_t settlingSteps = 0; // of those, settling (0 for a run from a settled or steady bed)
+  std::int64_t spinUpSteps = 0;   // of those, spin-up run now (recordings that drifted included)
+  int recordings = 1;             // recordings made (more than one: recordUntilSteady lengthened the spin-up)
   long frames = 0;
   double simulatedSeconds = 0.0;  // rotation time
   double endTime = 0.0;           // the simulation's clock at the end (settling included)
