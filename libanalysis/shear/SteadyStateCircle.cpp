@@ -8,7 +8,7 @@
 namespace powdertwin::shear {
 
 namespace {
-std::string kPa(double pa) {
+std::string kPaTo1Pa(double pa) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.3f kPa", pa / 1000.0);
   return buf;
@@ -22,7 +22,7 @@ MohrCircle steadyStateCircle(const YieldLocus& locus, const StressPoint& p) {
   const double above = p.tau - locus.tauAt(p.sigma);
   // A point on the line (within rounding) is its own tangent point.
   if (above > 1e-9 * scale)
-    throw PreshearAboveLocus("the pre-shear point (" + kPa(p.sigma) + ", " + kPa(p.tau) + ") lies " + kPa(above) +
+    throw PreshearAboveLocus("the pre-shear point (" + kPaTo1Pa(p.sigma) + ", " + kPaTo1Pa(p.tau) + ") lies " + kPaTo1Pa(above) +
                              " above the yield locus: no steady-state Mohr circle touches the locus; check the "
                              "pre-shear (not at steady state?) or the shear points");
   const double half = p.sigma + b * s * co;
@@ -48,7 +48,7 @@ MohrCircle steadyStateCircle(const YieldLocus& locus, const StressPoint& p) {
     }
   }
   if (!found)
-    throw PreshearAboveLocus("no Mohr circle through the pre-shear point (" + kPa(p.sigma) + ", " + kPa(p.tau) +
+    throw PreshearAboveLocus("no Mohr circle through the pre-shear point (" + kPaTo1Pa(p.sigma) + ", " + kPaTo1Pa(p.tau) +
                              ") touches the yield locus left of it");
   return best;
 }

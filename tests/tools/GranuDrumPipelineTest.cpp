@@ -22,7 +22,7 @@ using powdertwin::clitest::run;
 
 namespace {
 
-const fs::path kData = fs::path(POWDERTWIN_SOURCE_DIR) / "data" / "granudrum";
+const fs::path kGranuDrumData = fs::path(POWDERTWIN_SOURCE_DIR) / "data" / "granudrum";
 const std::string kDeckEdges = "1025,1075,1125,1175,1225,1275,1325,1375,1425,1475,1525";
 
 json readJson(const fs::path& f) {
@@ -35,11 +35,11 @@ void writeJson(const fs::path& f, const json& j) { std::ofstream(f) << j.dump(2)
 // The bundled start set with particles three times the measured size (coarse-graining factor 3),
 // its size distribution from the sizer file.
 fs::path reducedStart(const fs::path& dir) {
-  json start = readJson(kData / "mcc-start.json");
+  json start = readJson(kGranuDrumData / "mcc-start.json");
   start["particles"]["coarse_graining_factor"] = 3;
   const fs::path file = dir / "start.json";
   writeJson(file, start);
-  const Result r = run("params psd " + (kData / "solidsizer_mcc.csv").string() + " --edges " + kDeckEdges + " -o " +
+  const Result r = run("params psd " + (kGranuDrumData / "solidsizer_mcc.csv").string() + " --edges " + kDeckEdges + " -o " +
                        file.string() + " --json", false);
   EXPECT_EQ(r.code, 0) << r.out;
   return file;
@@ -49,7 +49,7 @@ fs::path reducedStart(const fs::path& dir) {
 
 TEST(GranuDrumPipeline, SizerFileIntoAParameterSet) {
   const fs::path dir = powdertwin::testing::testFolder();
-  const Result r = run("params psd " + (kData / "solidsizer_mcc.csv").string() + " --json", false);
+  const Result r = run("params psd " + (kGranuDrumData / "solidsizer_mcc.csv").string() + " --json", false);
   ASSERT_EQ(r.code, 0) << r.out;
   const json j = json::parse(r.out);
   EXPECT_EQ(j["statistics"]["count"], 7685);
@@ -101,7 +101,7 @@ TEST(GranuDrumPipeline, TwinOfTheInstrumentAgainstAPhotograph) {
   EXPECT_TRUE(fs::exists(dir / "residence.png"));
 
   // The photograph against the trajectory filmed at the photograph's geometry.
-  const Result c = run("drum compare " + (kData / "gd_nature_45rpm_averaged.bmp").string() + " " + traj.string() +
+  const Result c = run("drum compare " + (kGranuDrumData / "gd_nature_45rpm_averaged.bmp").string() + " " + traj.string() +
                            " --instrument granudrum --json",
                        false);
   ASSERT_EQ(c.code, 0) << c.out;
@@ -112,7 +112,7 @@ TEST(GranuDrumPipeline, TwinOfTheInstrumentAgainstAPhotograph) {
   EXPECT_NEAR(cmp["image_difference"]["mm_per_px"].get<double>(), 0.207, 0.002);
   EXPECT_DOUBLE_EQ(cmp["image_difference"]["mask_radius_squared_fraction"].get<double>(), 0.6);
   // The photograph itself: the drum and the bed, in mm by the instrument's diameter.
-  const Result a = run("drum analyze " + (kData / "gd_nature_45rpm_averaged.bmp").string() + " --instrument granudrum");
+  const Result a = run("drum analyze " + (kGranuDrumData / "gd_nature_45rpm_averaged.bmp").string() + " --instrument granudrum");
   ASSERT_EQ(a.code, 0) << a.out;
   EXPECT_NE(a.out.find("speed             45.0 rpm"), std::string::npos) << a.out;
   EXPECT_NE(a.out.find(") mm"), std::string::npos) << a.out;
@@ -120,10 +120,10 @@ TEST(GranuDrumPipeline, TwinOfTheInstrumentAgainstAPhotograph) {
 
 TEST(GranuDrumPipeline, CalibrationWithHeldOutSpeedsAndItsReport) {
   const fs::path dir = powdertwin::testing::testFolder();
-  json config = readJson(kData / "calibrate.json");
+  json config = readJson(kGranuDrumData / "calibrate.json");
   config["start"] = reducedStart(dir).string();
   for (const char* list : {"photographs", "held_out"})
-    for (auto& p : config["drum"][list]) p["file"] = (kData / p["file"].get<std::string>()).string();
+    for (auto& p : config["drum"][list]) p["file"] = (kGranuDrumData / p["file"].get<std::string>()).string();
   config["drum"]["spin_up_s"] = 0.5;
   config["drum"]["record_s"] = 0.1;
   config["drum"]["reuse_bed_s"] = 0.15;
