@@ -11,6 +11,7 @@
 #include "libanalysis/calibration/ResponseSurface.h"
 #include "libanalysis/calibration/SurfaceMinimiser.h"
 #include "libanalysis/params/ParameterNames.h"
+#include "libanalysis/params/ParameterSetJson.h"
 #include "libdem/core/Errors.h"
 
 namespace powdertwin::calibration {
@@ -220,12 +221,33 @@ CalibrationResult calibrate(const CalibrationProblem& p, const CalibrationOption
   for (std::size_t k = 0; k < n; ++k)
     u0[k] = std::clamp((params::getParameter(p.start, p.free[k].name) - p.free[k].lower) /
                            (p.free[k].upper - p.free[k].lower), 0.0, 1.0);
-  const auto design = startDesign(u0, p.budget, perCandidate);
-  runner.log("design: " + std::to_string(design.size()) + " candidates x " + std::to_string(perCandidate) + " conditions");
+  std::vector<std::vector<double>> design;
+  std::vector<double> centre = u0;
+  if (options.prior.empty()) {
+    design = startDesign(u0, p.budget, perCandidate);
+  } else {
+    // The earlier trials first; the design along the parameters they did not vary, around the best.
+    for (Trial t : options.prior) {
+      t.index = static_cast<int>(result.trials.size());
+      t.objective = objectiveOf(p, t.values, t.noise, &t.parts);
+      t.source = "prior";
+      result.trials.push_back(std::move(t));
+    }
+    const Trial* best = &result.trials.front();
+    for (const auto& t : result.trials)
+      if (t.objective < best->objective) best = &t;
+    centre = scale.toUnit(best->x);
+    std::vector<bool> varied(n, false);
+    for (const auto& t : result.trials)
+      for (std::size_t k = 0; k < n; ++k) varied[k] = varied[k] || std::fabs(t.x[k] - result.trials.front().x[k]) > 1e-12;
+    design = priorDesign(centre, varied, p.budget, perCandidate);
+  }
+  runner.log("design: " + std::to_string(design.size()) + " candidates x " + std::to_string(perCandidate) + " conditions" +
+             (options.prior.empty() ? "" : " beside " + std::to_string(options.prior.size()) + " earlier trials"));
   runner.evaluate(design);
   if (!result.trials.empty() && !result.trials.front().failed) result.startObjective = result.trials.front().objective;
 
-  const std::vector<double> optimum = searchTrustRegion(p, runner, result, u0);
+  const std::vector<double> optimum = searchTrustRegion(p, runner, result, centre);
   result.cancelled = runner.cancelled();
   const std::vector<double> uBest = estimate(p, runner, result, optimum);
 
@@ -246,6 +268,28 @@ CalibrationResult calibrate(const CalibrationProblem& p, const CalibrationOption
   result.resumedSimulations = runner.resumedSimulations();
   result.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;
+}
+
+std::vector<Trial> embedTrials(const CalibrationResult& result, const CalibrationProblem& earlier,
+                               const CalibrationProblem& now) {
+  std::vector<Trial> out;
+  if (earlier.conditions.size() != now.conditions.size()) return out;
+  for (std::size_t c = 0; c < now.conditions.size(); ++c)
+    if (simulationKey(now.start, *now.conditions[c]) != simulationKey(now.start, *earlier.conditions[c]) ||
+        now.conditions[c]->simulationSetup() != earlier.conditions[c]->simulationSetup())
+      return out;
+  for (const auto& t : result.trials) {
+    if (t.failed) continue;
+    const params::ParameterSet set = candidateSet(earlier, t.x);
+    std::vector<double> x(now.free.size());
+    for (std::size_t k = 0; k < now.free.size(); ++k) x[k] = params::getParameter(set, now.free[k].name);
+    // Only a set `now` reaches with these values exactly (what it does not free must agree).
+    if (params::toJson(candidateSet(now, x)).dump() != params::toJson(set).dump()) continue;
+    Trial e = t;
+    e.x = x;
+    out.push_back(std::move(e));
+  }
+  return out;
 }
 
 }  // namespace powdertwin::calibration

@@ -48,6 +48,11 @@ struct CalibrationOptions {
   std::function<void(const Trial&)> onTrial;
   std::function<void(const std::string&)> log;
   SimulationCache* cache = nullptr;  // shared simulations (not counted again)
+  // Trials of an earlier calibration of the same conditions whose free parameters are among
+  // this one's, the others at their start values (embedTrials): they start this calibration's
+  // response surface at no cost, and its design adds only points along the parameters they did
+  // not vary (a diagnosis fits an effect jointly with the existing parameters this way).
+  std::vector<Trial> prior;
 };
 
 struct CalibrationResult {
@@ -71,6 +76,12 @@ struct CalibrationResult {
 };
 
 CalibrationResult calibrate(const CalibrationProblem& problem, const CalibrationOptions& options = {});
+
+// The successful trials of an earlier calibration (of `earlier`) as trials of `now`: each whose
+// parameter set `now` can express (the same set, the parameters `now` adds at their start
+// values), its values per condition kept. Empty when the conditions differ.
+std::vector<Trial> embedTrials(const CalibrationResult& result, const CalibrationProblem& earlier,
+                               const CalibrationProblem& now);
 
 nlohmann::json toJson(const CalibrationResult& r, const CalibrationProblem& p);
 

@@ -33,12 +33,23 @@ void appendLine(const std::filesystem::path& file, const json& j) {
 
 json historyHeader(const CalibrationProblem& p) {
   json conditions = json::array();
-  for (const auto& c : p.conditions) conditions.push_back({{"label", c->label()}, {"setup", c->simulationSetup()}});
+  for (const auto& c : p.conditions) {
+    json condition = {{"label", c->label()}, {"setup", c->simulationSetup()}};
+    if (!c->variantKey().empty()) condition["variant"] = c->variantKey();
+    conditions.push_back(condition);
+  }
   json free = json::array();
   for (const auto& f : p.free) free.push_back({f.name, f.lower, f.upper});
-  return {{"history", "powdertwin-calibration"}, {"version", 2}, {"start", params::toJson(p.start)},
-          {"fixed", p.fixed}, {"free", free}, {"conditions", conditions}, {"weights", p.weights},
-          {"budget", p.budget}};
+  json header = {{"history", "powdertwin-calibration"}, {"version", 2}, {"start", params::toJson(p.start)},
+                 {"fixed", p.fixed}, {"free", free}, {"conditions", conditions}, {"weights", p.weights},
+                 {"budget", p.budget}};
+  // The noise model weighs the trials' objectives: a history under another is not this one's.
+  if (!p.noise.empty()) {
+    json noise = json::array();
+    for (const auto& n : p.noise) noise.push_back(n.toJson());
+    header["noise"] = noise;
+  }
+  return header;
 }
 
 CalibrationHistory::CalibrationHistory(const std::filesystem::path& file, const json& header) : file_(file) {
@@ -83,8 +94,14 @@ bool CalibrationHistory::take(int index, const std::vector<double>& x, Trial& t)
 }
 
 bool CalibrationHistory::takeStored(int index, const std::vector<double>& x, Trial& t) const {
-  if (static_cast<std::size_t>(index) >= loaded_.size()) return false;
-  const json& j = loaded_[static_cast<std::size_t>(index)];
+  // By the trial's own index (a calibration that starts from earlier trials stores only its new ones).
+  const json* found = nullptr;
+  if (static_cast<std::size_t>(index) < loaded_.size() && loaded_[static_cast<std::size_t>(index)].value("index", -1) == index)
+    found = &loaded_[static_cast<std::size_t>(index)];
+  for (std::size_t k = 0; !found && k < loaded_.size(); ++k)
+    if (loaded_[k].value("index", -1) == index) found = &loaded_[k];
+  if (!found) return false;
+  const json& j = *found;
   const auto storedX = j.at("x").get<std::vector<double>>();
   if (storedX.size() != x.size()) return false;
   for (std::size_t k = 0; k < x.size(); ++k)

@@ -10,6 +10,7 @@
 
 #include "libanalysis/calibration/CalibrationConfig.h"
 #include "libanalysis/calibration/Condition.h"
+#include "libanalysis/calibration/ObservationNoise.h"
 
 namespace powdertwin::calibration {
 
@@ -20,6 +21,9 @@ struct CalibrationProblem {
   std::vector<std::pair<std::string, double>> fixed;
   std::map<std::string, double> weights = defaultObjectiveWeights();
   int budget = 40;  // simulations (a candidate costs one per condition)
+  // The noise the objective adds to the data's own, per condition (empty: none; a diagnosis'
+  // noise model, ObservationNoise).
+  std::vector<ConditionNoise> noise;
 };
 
 // The parameter set of a candidate: the start, the fixed values, then the free ones.

@@ -6,17 +6,39 @@
 
 namespace powdertwin::calibration {
 
+namespace {
+
+// u0 moved by +-0.3 along axis k; a point beyond the box is reflected to the other side, or put on the bound.
+std::vector<double> axial(const std::vector<double>& u0, std::size_t k, double step) {
+  std::vector<double> u = u0;
+  u[k] += step;
+  if (u[k] > 1.0) u[k] = u0[k] - 2.0 * std::fabs(step) > 0.0 ? u0[k] - 2.0 * std::fabs(step) : 0.0;
+  if (u[k] < 0.0) u[k] = u0[k] + 2.0 * std::fabs(step) < 1.0 ? u0[k] + 2.0 * std::fabs(step) : 1.0;
+  return u;
+}
+
+}  // namespace
+
+std::vector<std::vector<double>> priorDesign(const std::vector<double>& best, const std::vector<bool>& varied, int budget,
+                                             int perCandidate) {
+  std::vector<std::vector<double>> design;
+  for (std::size_t k = 0; k < best.size(); ++k)
+    if (!varied[k])
+      for (double step : {0.3, -0.3}) {
+        const std::vector<double> u = axial(best, k, step);
+        bool seen = std::fabs(u[k] - best[k]) < 1e-6;
+        for (const auto& v : design) seen = seen || std::fabs(u[k] - v[k]) < 1e-6;
+        if (!seen) design.push_back(u);
+      }
+  while (static_cast<int>(design.size()) * perCandidate > budget && design.size() > 1) design.pop_back();
+  return design;
+}
+
 std::vector<std::vector<double>> startDesign(const std::vector<double>& u0, int budget, int perCandidate) {
   const std::size_t n = u0.size();
   std::vector<std::vector<double>> design{u0};
   for (std::size_t k = 0; k < n; ++k)
-    for (double step : {0.3, -0.3}) {
-      std::vector<double> u = u0;
-      u[k] += step;
-      if (u[k] > 1.0) u[k] = u0[k] - 2.0 * std::fabs(step) > 0.0 ? u0[k] - 2.0 * std::fabs(step) : 0.0;
-      if (u[k] < 0.0) u[k] = u0[k] + 2.0 * std::fabs(step) < 1.0 ? u0[k] + 2.0 * std::fabs(step) : 1.0;
-      design.push_back(u);
-    }
+    for (double step : {0.3, -0.3}) design.push_back(axial(u0, k, step));
   std::vector<std::vector<double>> unique;
   for (const auto& u : design) {
     bool seen = false;

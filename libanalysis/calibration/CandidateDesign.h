@@ -11,6 +11,11 @@ namespace powdertwin::calibration {
 // together), trimmed to what the budget allows but never below n + 1 points.
 std::vector<std::vector<double>> startDesign(const std::vector<double>& u0, int budget, int perCandidate);
 
+// The design beside earlier trials (CalibrationOptions::prior): around their best, +-0.3 along
+// each parameter they did not vary (reflected as in startDesign), within the budget.
+std::vector<std::vector<double>> priorDesign(const std::vector<double>& best, const std::vector<bool>& varied, int budget,
+                                             int perCandidate);
+
 // A batch of at most `size` points: the surface's minimum, then axial points around it at half
 // and a quarter of the trust radius that keep the surface well posed. Common random numbers
 // make a candidate's simulation repeatable, so a point within 0.005 (max norm) of one already

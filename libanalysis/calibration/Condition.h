@@ -5,6 +5,7 @@
 // simulates the same condition. Calibration only sees observations and simulated values, so
 // drum and shear measurements mix in one objective.
 #include <atomic>
+#include <cstdint>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -41,6 +42,15 @@ struct Simulated {
   std::optional<drum::DrumAnalysis> drum;  // kept for overlays
 };
 
+// The same measurement with another twin set-up (the placement seed of a replicate, the twin's
+// fill, a shorter run) or compared on other observations; unset fields keep the condition's.
+struct ConditionVariant {
+  std::vector<std::string> observations;  // names the condition offers (empty: its own)
+  std::optional<std::uint64_t> seed;      // the twin's placement seed
+  std::optional<double> fill;             // the drum twin's bulk fill fraction
+  std::optional<double> spinUp, record;   // s, the drum twin's run
+};
+
 class Condition {
  public:
   virtual ~Condition() = default;
@@ -53,6 +63,13 @@ class Condition {
   virtual nlohmann::json simulationSetup() const = 0;
   // Runs the twin; throws what the twin throws. Single-threaded unless threads > 1.
   virtual Simulated simulate(const params::ParameterSet& set, int threads, const std::atomic<bool>* cancel) const = 0;
+  // A variant of this condition; null when the condition has none.
+  virtual std::shared_ptr<const Condition> variant(const ConditionVariant&) const { return nullptr; }
+  // What sets a variant apart from the condition as its config made it ("" for that one): part
+  // of a simulation's cache key, since the label stays the same.
+  virtual std::string variantKey() const { return ""; }
+  virtual std::uint64_t seed() const { return 0; }  // the twin's placement seed
+  virtual double fill() const { return 0.0; }       // the drum twin's bulk fill fraction
 };
 
 // A drum video at a speed. The twin's camera takes the video's geometry (matchedCamera).
@@ -67,6 +84,16 @@ class DrumCondition : public Condition {
   const std::vector<Observation>& observations() const override { return observations_; }
   nlohmann::json simulationSetup() const override;
   Simulated simulate(const params::ParameterSet& set, int threads, const std::atomic<bool>* cancel) const override;
+  std::shared_ptr<const Condition> variant(const ConditionVariant& v) const override;
+  std::string variantKey() const override;
+  std::uint64_t seed() const override { return conditions_.seed; }
+  double fill() const override { return conditions_.fill; }
+
+  // The observations a drum condition offers, by name and group: centroid_x_r, centroid_y_r
+  // (centroid), angle_deg (angle), mismatch (mismatch, a distance), fill (fill),
+  // flowing_angle_deg (flowing_angle), s_shape (s_shape), avalanche_rate_hz (avalanches; noise
+  // from counting, sqrt(n) events over the recorded time). A config's conditions compare the first four.
+  static const std::vector<std::string>& defaultObservations();
 
   const drum::DrumAnalysis& measurement() const { return measured_; }
   const DrumFeatures& features() const { return features_; }
@@ -74,8 +101,10 @@ class DrumCondition : public Condition {
   const std::filesystem::path& video() const { return video_; }
 
  private:
+  void observe(const std::vector<std::string>& names);
   std::filesystem::path video_;
   twin::DrumConditions conditions_;
+  twin::DrumConditions base_;  // as the config set them
   drum::DrumAnalysis measured_;
   DrumFeatures features_;
   drum::DrumCamera camera_;
@@ -98,6 +127,15 @@ class ShearCondition : public Condition {
   const std::vector<Observation>& observations() const override { return observations_; }
   nlohmann::json simulationSetup() const override;
   Simulated simulate(const params::ParameterSet& set, int threads, const std::atomic<bool>* cancel) const override;
+  std::shared_ptr<const Condition> variant(const ConditionVariant& v) const override;
+  std::string variantKey() const override;
+  std::uint64_t seed() const override { return setup_.seed; }
+
+  // Every observation the condition offers: its own and, for a time series, the curve's shape
+  // (group "shear_shape": preshear_overshoot, the first pre-shear's peak over its end less one;
+  // peak_steady_ratio, the shears' peak over their end; noise sqrt(2) times the relative scatter
+  // of the pre-shears, relative).
+  std::vector<std::string> shapeObservations() const;
 
   const twin::ShearCellSetup& setup() const { return setup_; }
   // The relative scatter of the export's pre-shears (at least 3 %): a repeat's noise on τ.
@@ -106,6 +144,8 @@ class ShearCondition : public Condition {
  private:
   std::filesystem::path file_;
   twin::ShearCellSetup setup_;  // sigma_pre and fractions those of the measurement
+  twin::ShearCellSetup base_;   // as the config set it (with the measured loads)
+  std::vector<Observation> available_;  // every observation it offers
   double relativeScatter_ = 0.03;
   shear::ShearSeries measuredSeries_;  // the first locus's part of the series (empty for typed points)
   std::vector<Observation> observations_;

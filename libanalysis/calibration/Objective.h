@@ -16,6 +16,12 @@ namespace powdertwin::calibration {
 // A group's weight in the objective (1 for a group the weights do not name).
 double groupWeight(const std::map<std::string, double>& weights, const std::string& group);
 
+// The normalised residuals of condition c (weights folded in; with the problem's noise model,
+// its extra noise added and the condition's residuals whitened): what the objective squares and
+// sums. values: simulated, a distance's own value; simNoise: the run's own noise (empty: none).
+std::vector<double> conditionResiduals(const CalibrationProblem& p, std::size_t c, const std::vector<double>& values,
+                                       const std::vector<double>& simNoise);
+
 // Objective of one candidate's simulated values per condition and observation, with the
 // simulation's own noise (empty: none); the parts per group when asked for.
 double objectiveOf(const CalibrationProblem& p, const std::vector<std::vector<double>>& values,

@@ -41,6 +41,19 @@ ResponseSurface ResponseSurface::fit(const CalibrationProblem& p, const std::vec
 
 std::vector<double> ResponseSurface::residuals(const CalibrationProblem& p, const std::vector<double>& u) const {
   std::vector<double> r;
+  if (!p.noise.empty()) {
+    for (std::size_t c = 0; c < p.conditions.size(); ++c) {
+      const auto& obs = p.conditions[c]->observations();
+      std::vector<double> v(obs.size());
+      for (std::size_t o = 0; o < obs.size(); ++o) {
+        v[o] = models_[c][o].value(u);
+        if (obs[o].distance) v[o] = std::sqrt(std::max(0.0, v[o]));
+      }
+      const auto rc = conditionResiduals(p, c, v, simNoise_[c]);
+      r.insert(r.end(), rc.begin(), rc.end());
+    }
+    return r;
+  }
   for (std::size_t c = 0; c < p.conditions.size(); ++c) {
     const auto& obs = p.conditions[c]->observations();
     for (std::size_t o = 0; o < obs.size(); ++o) {

@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 
 #include "libanalysis/calibration/Condition.h"
 #include "libanalysis/common/InputError.h"
@@ -40,6 +41,7 @@ ShearCondition::ShearCondition(std::filesystem::path exportFile, twin::ShearCell
   } catch (const std::invalid_argument& e) {
     throw InputError(file_.string(), std::string("first locus: ") + e.what());
   }
+  base_ = setup_;
   // The scatter of the pre-shears (every pre-shear of a locus consolidates at the same load).
   double sd = 0.0;
   const auto& pre = r.points.preshears;
@@ -51,8 +53,9 @@ ShearCondition::ShearCondition(std::filesystem::path exportFile, twin::ShearCell
   const std::vector<double> values = pointValues(r);
   for (std::size_t k = 0; k < values.size(); ++k) {
     const std::string name = k == 0 ? "tau_pre" : "tau_peak_" + std::to_string(k);
-    observations_.push_back({name, "shear", values[k], std::max(sd, 0.03 * std::abs(values[k])), false});
+    available_.push_back({name, "shear", values[k], std::max(sd, 0.03 * std::abs(values[k])), false});
   }
+  observations_ = available_;
   if (ex.kind != shear::ShearExport::Kind::TimeSeries) return;  // typed points: no curve to compare
   // The whole curve: what a repeat would show is the pre-shear scatter (relative, at least 3 %)
   // over the whole curve plus the sensor's noise, against the curve's own variance.
@@ -62,9 +65,54 @@ ShearCondition::ShearCondition(std::filesystem::path exportFile, twin::ShearCell
   if (self.tauVariance > 0.0) {
     const double repeat = (relative * relative * self.tauMeanSquare + self.tauNoiseMeasured * self.tauNoiseMeasured) /
                           self.tauVariance;
-    observations_.push_back({"curve_misfit", "shear_curve", 0.0, std::sqrt(repeat), true});
+    available_.push_back({"curve_misfit", "shear_curve", 0.0, std::sqrt(repeat), true});
+    observations_ = available_;
   }
   relativeScatter_ = relative;
+  if (available_.back().distance) {
+    // The curve's shape (group "shear_shape", not in the default observations): both are
+    // ratios of two τ's (the overshoot less one), so a relative scatter s on each gives the
+    // ratio about sqrt(2) s of itself.
+    const shear::CurveFeatures f = shear::curveFeatures(self).measured;
+    if (std::isfinite(f.preshearOvershoot))
+      available_.push_back({"preshear_overshoot", "shear_shape", f.preshearOvershoot,
+                            std::sqrt(2.0) * relative * std::fabs(f.preshearOvershoot + 1.0), false});
+    if (std::isfinite(f.peakSteadyRatio))
+      available_.push_back({"peak_steady_ratio", "shear_shape", f.peakSteadyRatio,
+                            std::sqrt(2.0) * relative * std::fabs(f.peakSteadyRatio), false});
+  }
+}
+
+std::vector<std::string> ShearCondition::shapeObservations() const {
+  std::vector<std::string> names;
+  for (const auto& o : available_) names.push_back(o.name);
+  return names;
+}
+
+std::shared_ptr<const Condition> ShearCondition::variant(const ConditionVariant& v) const {
+  auto c = std::make_shared<ShearCondition>(*this);
+  if (!v.observations.empty()) {
+    c->observations_.clear();
+    for (const auto& name : v.observations) {
+      const auto it = std::find_if(available_.begin(), available_.end(), [&](const Observation& o) { return o.name == name; });
+      if (it == available_.end()) throw std::invalid_argument("shear condition " + label() + ": no observation '" + name + "'");
+      c->observations_.push_back(*it);
+    }
+  }
+  if (v.seed) c->setup_.seed = *v.seed;
+  return c;
+}
+
+std::string ShearCondition::variantKey() const {
+  // The config's condition compares the points and the curve (not the shape).
+  std::string key, own;
+  for (const auto& o : observations_) key += o.name + ",";
+  for (const auto& o : available_)
+    if (o.group != "shear_shape") own += o.name + ",";
+  if (key == own) key.clear();
+  const nlohmann::json now = twin::toJson(setup_), base = twin::toJson(base_);
+  if (now != base) key += now.dump();
+  return key;
 }
 
 nlohmann::json ShearCondition::simulationSetup() const {
@@ -86,33 +134,38 @@ Simulated ShearCondition::simulate(const params::ParameterSet& set, int threads,
   Simulated out;
   out.wallSeconds = r.wallSeconds;
   if (r.cancelled) return out;
-  out.values.assign(observations_.size(), NAN);
-  out.noise.assign(observations_.size(), 0.0);
-  const bool curve = !observations_.empty() && observations_.back().group == "shear_curve";
-  const std::size_t points = observations_.size() - (curve ? 1 : 0);
+  std::map<std::string, double> value;  // by observation name; missing: not available (NaN)
   try {
     const auto loci = shear::evaluateShearSeries(r.series, "shear cell twin");
     if (!loci.empty()) {
       const std::vector<double> v = pointValues(loci.front().result);
-      for (std::size_t k = 0; k < std::min(v.size(), points); ++k) out.values[k] = v[k];
+      for (std::size_t k = 0; k < v.size(); ++k) value[k == 0 ? "tau_pre" : "tau_peak_" + std::to_string(k)] = v[k];
       out.detail = {{"tau_pre", v.front()}, {"points", v.size() - 1}, {"problem", loci.front().result.problem}};
     }
   } catch (const InputError& e) {
     out.detail = {{"problem", e.what()}};  // the values stay NaN: not available
   }
+  const bool curve = std::any_of(available_.begin(), available_.end(), [](const Observation& o) { return o.distance; });
   if (curve) {
     try {
       const shear::ShearCurveComparison c = shear::compareShearCurves(measuredSeries_, r.series);
-      out.values.back() = curveMisfit(c);
+      value["curve_misfit"] = curveMisfit(c);
       out.detail["curve"] = shear::toJson(c);
-      // The curve's shape, for a diagnosis' residual (NaN, written as null, where there is none).
+      // The curve's shape, for a diagnosis (NaN, written as null, where there is none).
       const shear::CurveFeaturePair f = shear::curveFeatures(c);
       out.detail["features"] = {
           {"preshear_overshoot", {{"measured", f.measured.preshearOvershoot}, {"simulated", f.simulated.preshearOvershoot}}},
           {"peak_steady_ratio", {{"measured", f.measured.peakSteadyRatio}, {"simulated", f.simulated.peakSteadyRatio}}}};
+      value["preshear_overshoot"] = f.simulated.preshearOvershoot;
+      value["peak_steady_ratio"] = f.simulated.peakSteadyRatio;
     } catch (const std::invalid_argument& e) {
       out.detail["curve"] = {{"problem", e.what()}};  // NaN: not available
     }
+  }
+  for (const auto& o : observations_) {
+    const auto it = value.find(o.name);
+    out.values.push_back(it == value.end() ? NAN : it->second);
+    out.noise.push_back(0.0);
   }
   return out;
 }

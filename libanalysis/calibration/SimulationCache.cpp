@@ -6,7 +6,8 @@
 namespace powdertwin::calibration {
 
 std::string simulationKey(const params::ParameterSet& set, const Condition& condition) {
-  return params::toJson(set).dump() + "\n" + condition.label();
+  const std::string variant = condition.variantKey();
+  return params::toJson(set).dump() + "\n" + condition.label() + (variant.empty() ? "" : "\n" + variant);
 }
 
 bool SimulationCache::find(const std::string& key, Simulated& out) const {

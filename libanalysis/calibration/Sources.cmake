@@ -6,6 +6,7 @@ list(APPEND POWDERTWIN_ANALYSIS_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/QuadraticModel.cpp
   ${CMAKE_CURRENT_LIST_DIR}/ShearCondition.cpp
   ${CMAKE_CURRENT_LIST_DIR}/CalibrationProblem.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/ObservationNoise.cpp
   ${CMAKE_CURRENT_LIST_DIR}/Objective.cpp
   ${CMAKE_CURRENT_LIST_DIR}/SimulationCache.cpp
   ${CMAKE_CURRENT_LIST_DIR}/CandidateSimulation.cpp

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <exception>
 #include <nlopt.hpp>
+#include <stdexcept>
 
 namespace powdertwin::calibration {
 
@@ -51,6 +52,25 @@ std::vector<double> minimiseSurface(const ResponseSurface& s, const CalibrationP
     // Nelder-Mead's own stopping (roundoff) is no failure: the scan's best stands.
   }
   return best;
+}
+
+std::vector<double> surfaceOptimum(const CalibrationProblem& p, const std::vector<Trial>& trials) {
+  const ParameterScale scale{p.free};
+  const std::size_t n = p.free.size();
+  const Trial* best = nullptr;
+  int ok = 0;
+  for (const auto& t : trials)
+    if (!t.failed) {
+      ++ok;
+      if (!best || t.objective < best->objective) best = &t;
+    }
+  if (!best) throw std::invalid_argument("calibration: no successful trial to fit a surface to");
+  if (ok < 2) return best->x;
+  const ResponseSurface surface = ResponseSurface::fit(p, trials, scale);
+  const std::vector<double> u =
+      minimiseSurface(surface, p, std::vector<double>(n, 0.0), std::vector<double>(n, 1.0), scale.toUnit(best->x));
+  // A simulated trial better than the surface's promise stands, as in calibrate.
+  return surface.objective(p, u) <= best->objective ? scale.toPhysical(u) : best->x;
 }
 
 }  // namespace powdertwin::calibration

@@ -12,4 +12,9 @@ namespace powdertwin::calibration {
 std::vector<double> minimiseSurface(const ResponseSurface& s, const CalibrationProblem& p, std::vector<double> lo,
                                     std::vector<double> hi, const std::vector<double>& from);
 
+// The estimate the response surface fitted to these trials gives over the whole box (physical
+// units), from the best successful trial: what a calibration on these conditions would take
+// from the same simulations (a held-out check fits on all conditions but one this way).
+std::vector<double> surfaceOptimum(const CalibrationProblem& p, const std::vector<Trial>& trials);
+
 }  // namespace powdertwin::calibration

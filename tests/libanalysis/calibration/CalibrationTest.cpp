@@ -13,6 +13,7 @@
 #include "libanalysis/calibration/CalibrationConfig.h"
 #include "libanalysis/calibration/DrumFeatures.h"
 #include "libanalysis/calibration/QuadraticModel.h"
+#include "libanalysis/calibration/SurfaceMinimiser.h"
 #include "libanalysis/common/InputError.h"
 #include "libanalysis/params/ParameterNames.h"
 
@@ -230,4 +231,48 @@ TEST(CalibrationConfig, ErrorsNameTheKey) {
   EXPECT_NE(errorOf(R"({"drum": {"videos": [{"file": "v.mp4", "rpm": 44}]}, "free": {"drag_alpha": [0, 200]}, "parallel": 4294967297})")
                 .find("'parallel'"),
             std::string::npos);
+}
+
+TEST(Calibration, ANoiseModelAddsItsNoiseAndWhitensCorrelatedResiduals) {
+  const auto f = [](double a, double) { return std::vector<double>{0.2 * a, 30.0 + 20.0 * a}; };
+  auto c = std::make_shared<AnalyticCondition>(f, std::vector<double>{0.0, 30.0}, 0.3);
+  CalibrationProblem p = problemWith(c, {{"rolling_friction", 0.0, 0.6}}, 6);
+  const std::vector<std::vector<double>> values{{0.6, 30.8}}, none;
+  EXPECT_NEAR(objectiveOf(p, values, none, nullptr), (0.36 + 0.64) / 0.09, 1e-9);
+  // Extra noise 0.4 in quadrature (total 0.5) and a correlation 0.5 between the two: J is the
+  // Mahalanobis distance d^T R^-1 d of d = (1.2, 1.6).
+  Eigen::MatrixXd R(2, 2);
+  R << 1.0, 0.5, 0.5, 1.0;
+  p.noise = {ConditionNoise({0.4, 0.4}, R)};
+  const double d0 = 1.2, d1 = 1.6;
+  EXPECT_NEAR(objectiveOf(p, values, none, nullptr), (d0 * d0 - 2 * 0.5 * d0 * d1 + d1 * d1) / (1 - 0.25), 1e-9);
+  EXPECT_THROW(ConditionNoise({0.1}, R), std::invalid_argument);  // one observation, a 2 x 2 correlation
+}
+
+TEST(Calibration, AJointFitStartsFromTheTrialsOfTheFitItExtends) {
+  // The first fit frees mu_r only; the second adds k, starting from the first's trials: it
+  // simulates only along k and still finds both.
+  const auto f = [](double a, double b) { return std::vector<double>{0.3 * a + b / 2000.0, 25.0 + 30.0 * a, b / 100.0}; };
+  auto c = std::make_shared<AnalyticCondition>(f, f(0.2, 300.0), 0.01);
+  CalibrationOptions o;
+  o.parallel = 2;
+  const CalibrationProblem first = problemWith(c, {{"rolling_friction", 0.0, 0.6}}, 8);
+  const CalibrationResult one = calibrate(first, o);
+  CalibrationProblem second = problemWith(c, {{"rolling_friction", 0.0, 0.6}, {"cohesion_energy_density", 0.0, 600.0}}, 12);
+  o.prior = embedTrials(one, first, second);
+  EXPECT_EQ(o.prior.size(), one.trials.size());  // every earlier set is one of the joint fit's (k = 0)
+  const int before = c->calls;
+  const CalibrationResult both = calibrate(second, o);
+  EXPECT_EQ(c->calls - before, both.simulations);
+  EXPECT_LE(both.simulations, 12);
+  EXPECT_EQ(both.trials.front().source, "prior");
+  EXPECT_NEAR(both.estimates[1].value, 300.0, 40.0);
+  EXPECT_NEAR(both.estimates[0].value, 0.2, 0.03);
+  // The surface of the joint fit's trials on the condition gives the same estimate again.
+  const auto x = surfaceOptimum(second, both.trials);
+  EXPECT_NEAR(x[1], both.estimates[1].value, 40.0);
+  // Trials of another set-up do not carry over.
+  auto other = std::make_shared<AnalyticCondition>(f, f(0.2, 300.0), 0.01);
+  other->setupTag = 1;
+  EXPECT_TRUE(embedTrials(one, first, problemWith(other, second.free, 12)).empty());
 }

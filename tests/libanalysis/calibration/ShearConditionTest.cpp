@@ -103,3 +103,29 @@ TEST(ShearCondition, TheTwinReproducesItsOwnMeasurementWithinTheNoise) {
   EXPECT_GT(off.values[3], sim.values[3] + 2.0 * c.observations()[3].noise)
       << "misfit " << off.values[3] << " with particle friction 0.1";
 }
+
+TEST(ShearCondition, AVariantComparesTheCurvesShapeOrPoursAnotherBed) {
+  const ShearCondition c(kExport, twin::ShearCellSetup{});
+  EXPECT_TRUE(c.variantKey().empty());
+  const auto names = c.shapeObservations();
+  ASSERT_EQ(names.back(), "peak_steady_ratio");
+  ConditionVariant v;
+  v.observations = names;
+  const auto shape = c.variant(v);
+  ASSERT_EQ(shape->observations().size(), names.size());
+  for (const auto& o : shape->observations())
+    if (o.group == "shear_shape") {
+      EXPECT_TRUE(std::isfinite(o.measured)) << o.name;
+      EXPECT_GT(o.noise, 0.0) << o.name;
+    }
+  EXPECT_FALSE(shape->variantKey().empty());  // another cache key, the same label
+  EXPECT_EQ(shape->label(), c.label());
+  ConditionVariant seed;
+  seed.seed = c.seed() + 1;
+  const auto other = c.variant(seed);
+  EXPECT_EQ(other->seed(), c.seed() + 1);
+  EXPECT_NE(calibration::simulationKey(params::plainModel(), *other), calibration::simulationKey(params::plainModel(), c));
+  ConditionVariant bad;
+  bad.observations = {"no_such"};
+  EXPECT_THROW(c.variant(bad), std::invalid_argument);
+}
