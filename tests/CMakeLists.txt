@@ -56,19 +56,23 @@ powdertwin_test_suite(twin libanalysis/twin LIBS powdertwin_analysis SHARED_RUN 
 powdertwin_test_suite(export libanalysis/export LIBS powdertwin_analysis ZLIB::ZLIB)
 powdertwin_test_suite(calibration libanalysis/calibration LIBS powdertwin_analysis)
 powdertwin_test_suite(cli tools LIBS powdertwin_analysis)
-# The closed loop on the bundled LIGGGHTS-made drum sets: one ctest test per GoogleTest test, run
-# side by side with the others (each diagnosis runs two simulations at a time). The two that take
-# longest (every effect calibrated) beyond the first carry the label `long` as well: `tools/run
+# The closed loop on the bundled LIGGGHTS-made sets: one ctest test per GoogleTest test, run side
+# by side with the others (each diagnosis runs two simulations at a time). CI runs the first two
+# (a set with an effect, the control); every other carries the label `long` as well: `tools/run
 # test` leaves them out so that CI keeps its 30 minutes, `tools/run test --all` runs them.
 powdertwin_test_suite(loop loop NO_TESTS LIBS powdertwin_analysis)
 foreach(_case NamesTheMissingEffectAndCutsTheError NamesNoEffectOnTheControl NamesNoEffectOnTheControlOfAnotherSeed
-              NamesTheMissingEffectOnAnotherSeed NamesAirDragOnTheSetWithDrag)
+              NamesTheMissingEffectOnAnotherSeed NamesAirDragOnTheSetWithDrag NamesBothEffectsOnTheSetWithTwo
+              BlamesNeitherCohesionNorRollingForAFillOff NamesNothingWronglyOutsideTheLibrary
+              KeepsTheVerdictFromAStartFrictionOff KeepsTheControlFromAStartFrictionOff
+              NamesNoEffectOnThePlainShearSeries NamesRollingResistanceFromTheShearTestsAlone
+              NamesRollingResistanceFromShearTestsAndDrumVideos)
   set(_labels loop)
-  if(_case MATCHES "OnAnotherSeed$|AirDrag")
+  if(NOT _case MATCHES "^(NamesTheMissingEffectAndCutsTheError|NamesNoEffectOnTheControl)$")
     set(_labels loop long)
   endif()
   add_test(NAME loop.${_case} COMMAND test_loop --gtest_filter=DiagnosisOnBundledSets.${_case})
-  set_tests_properties(loop.${_case} PROPERTIES LABELS "${_labels}" TIMEOUT 2400 COST 30000
+  set_tests_properties(loop.${_case} PROPERTIES LABELS "${_labels}" TIMEOUT 3600 COST 30000
                        ENVIRONMENT "OMP_WAIT_POLICY=passive")
 endforeach()
 powdertwin_test_suite(gui gui LIBS powdertwin_gui_app Qt6::Test

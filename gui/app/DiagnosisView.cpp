@@ -206,12 +206,20 @@ void DiagnosisView::show(const QString& path, json r) {
 
   const QString effect = QString::fromStdString(result_["effect"].get<std::string>());
   const json& chosen = result_.contains("chosen") ? result_["chosen"] : json();
-  QString head = effect == "none" ? tr("<b>No missing effect</b>: the recalibrated model explains the measurements "
-                                       "within their noise.")
-                                  : tr("<b>Missing effect: %1</b>").arg(effect.toHtmlEscaped());
+  const QString partial = result_.contains("best_partial") && result_["best_partial"].is_string()
+                              ? QString::fromStdString(result_["best_partial"].get<std::string>())
+                              : QString();
+  QString head = effect == "none"          ? tr("<b>No missing effect</b>: the recalibrated model explains the measurements "
+                                                "within their noise.")
+                 : effect == "unexplained" ? tr("<b>Unexplained</b>: no model of the library explains the measurements "
+                                                "within their noise (best tried: %1).")
+                                                 .arg(partial.toHtmlEscaped())
+                                           : tr("<b>Missing effect: %1</b>").arg(effect.toHtmlEscaped());
   if (chosen.is_object() && chosen.contains("parameters")) head += " — " + estimatesText(chosen["parameters"]).toHtmlEscaped();
   head += "<br>" + tr("Error (RMS centroid shift over the conditions, % of the drum radius): %1 → %2")
                        .arg(formatNumber(numberAt(result_, "error_before"), 2), formatNumber(numberAt(result_, "error_after"), 2));
+  if (result_.contains("error_heldout") && result_["error_heldout"].is_number())
+    head += tr(" (held out: %1)").arg(formatNumber(numberAt(result_, "error_heldout"), 2));
   if (result_.contains("simulations"))
     head += tr(", %1 simulations").arg(result_["simulations"].is_number() ? result_["simulations"].get<int>() : 0);
   if (result_.contains("verdict") && result_["verdict"].is_string())

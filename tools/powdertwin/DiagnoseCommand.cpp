@@ -32,27 +32,34 @@ struct DiagnoseFlags {
 };
 
 void printReport(const diagnosis::DiagnosisResult& r) {
-  std::printf("residual of the starting model (simulated - measured, in units of the measurement noise):\n");
+  std::printf("residual of the starting model (simulated - measured, in units of the noise model's sd):\n");
   for (const auto& f : r.residual)
-    std::printf("  %-18s %-14s measured %9.4f  simulated %9.4f  noise %7.4f  z %+6.1f\n", f.condition.c_str(),
+    std::printf("  %-18s %-18s measured %9.4f  simulated %9.4f  noise %7.4f  z %+6.1f\n", f.condition.c_str(),
                 f.name.c_str(), f.measured, f.simulated, f.noise, f.z());
-  std::printf("objective: %.3g at the start, %d observations, within the noise below %.3g\n", r.startObjective,
-              r.observations, r.noiseBand);
-  std::printf("candidates (objective after calibrating each; share of the residual removed):\n");
+  std::printf("noise model: %d pouring seed(s) of the starting model (replicates against the start: J/N %.2f over %d "
+              "observations); discrepancy: %s\n",
+              r.noise.replicates, r.noise.replicateRatio, r.noise.replicateObservations, r.noise.discrepancySource.c_str());
+  std::printf("objective: %.3g at the start, %d observations\n", r.startObjective, r.observations);
+  std::printf("models (objective after fitting each; share of the starting objective removed):\n");
   const auto row = [](const diagnosis::CandidateScore& c) {
-    std::printf("  %-22s objective %9.3g  removed %5.1f %%", c.effect.c_str(), c.objective, 100.0 * c.removed);
+    std::printf("  %-34s objective %9.3g  removed %5.1f %%", c.effect.c_str(), c.objective, 100.0 * c.removed);
     for (const auto& e : c.estimates)
       std::printf("  %s %.4g [%.4g, %.4g]", e.name.c_str(), e.value, e.low, e.high);
     std::printf("\n");
   };
   row(r.existing);
   for (const auto& c : r.candidates) row(c);
+  for (const auto& s : r.selection)
+    std::printf("selection from %s (J %.1f): best %s lowers J by %.1f, needed %.1f: %s\n", s.from.c_str(), s.objective,
+                s.best.c_str(), s.drop, s.threshold, s.added ? "added" : "not added");
   std::printf("effect: %s\n  %s\n", r.effect.c_str(), r.verdict.c_str());
-  std::printf("centroid deviation per condition (%% of the drum radius; x, y), before -> after:\n");
+  std::printf("centroid shift per condition (%% of the drum radius; x, y), before -> after (held out):\n");
   for (const auto& e : r.perCondition)
-    std::printf("  %-18s %6.1f rpm   x %6.2f -> %6.2f   y %6.2f -> %6.2f   angle %+5.1f -> %+5.1f deg\n",
-                e.label.c_str(), e.speed, e.dxBefore, e.dxAfter, e.dyBefore, e.dyAfter, e.angleBefore, e.angleAfter);
-  std::printf("error (RMS centroid shift, %% of R): %.2f before, %.2f after\n", r.errorBefore, r.errorAfter);
+    std::printf("  %-18s %6.1f rpm   x %6.2f -> %6.2f (%6.2f)   y %6.2f -> %6.2f (%6.2f)   angle %+5.1f -> %+5.1f deg\n",
+                e.label.c_str(), e.speed, e.dxBefore, e.dxAfter, e.dxHeldOut, e.dyBefore, e.dyAfter, e.dyHeldOut,
+                e.angleBefore, e.angleAfter);
+  std::printf("error (RMS centroid shift, %% of R): %.2f before, %.2f after, %.2f held out\n", r.errorBefore,
+              r.errorAfter, r.errorHeldOut);
   std::printf("%d simulations in %.1f s", r.simulations, r.wallSeconds);
   if (r.resumed + r.resumedSimulations > 0)
     std::printf(" (%d trials and %d single simulations taken from the histories of an earlier run)", r.resumed,
