@@ -49,6 +49,7 @@ json historyHeader(const CalibrationProblem& p) {
     for (const auto& n : p.noise) noise.push_back(n.toJson());
     header["noise"] = noise;
   }
+  for (const auto& t : p.ties) header["ties"][t.target] = t.source;
   return header;
 }
 
