@@ -18,4 +18,6 @@ list(APPEND POWDERTWIN_ANALYSIS_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/CalibrationHistory.cpp
   ${CMAKE_CURRENT_LIST_DIR}/CalibrationJson.cpp
   ${CMAKE_CURRENT_LIST_DIR}/Calibration.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/CalibrationRun.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/CalibrationRun.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/Validation.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/CalibrationReport.cpp)

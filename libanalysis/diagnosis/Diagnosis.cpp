@@ -307,6 +307,8 @@ class Diagnoser {
     return out;
   }
 
+  bool cached(const std::string& key, Simulated& s) const { return cache_.find(key, s); }
+
   static double fillOf(const CalibrationProblem& p) {
     for (const auto& c : p.conditions)
       if (c->kind() == "drum") return c->fill();
@@ -461,6 +463,14 @@ DiagnosisResult diagnose(const CalibrationProblem& base, const DiagnosisOptions&
     e.deviationXAfter = a.deviationPercent.x, e.deviationYAfter = a.deviationPercent.y;
     e.angleBefore = b.angleDifferenceDeg, e.angleAfter = a.angleDifferenceDeg;
     e.mismatchBefore = b.mismatchFraction, e.mismatchAfter = a.mismatchFraction;
+    // The image difference each simulation's detail carries.
+    const auto image = [&](const params::ParameterSet& set, const calibration::Condition& condition) {
+      Simulated sim;
+      return d.cached(calibration::simulationKey(set, condition), sim) && sim.detail.contains("image_difference_mm2")
+                 ? sim.detail["image_difference_mm2"].get<double>()
+                 : NAN;
+    };
+    e.imageBefore = image(start, *p.conditions[c]), e.imageAfter = image(r.parameters, *current.problem.conditions[c]);
     if (c < held.size() && held[c]) {
       const drum::DrumComparison h = drum::compareDrums(dc->measurement(), *held[c]);
       e.dxHeldOut = 100 * h.shiftR.x, e.dyHeldOut = 100 * h.shiftR.y;
@@ -530,6 +540,8 @@ json toJson(const DiagnosisResult& r) {
                                                    {"after", {e.deviationXAfter, e.deviationYAfter}}}},
                    {"angle_difference_deg", {{"before", e.angleBefore}, {"after", e.angleAfter}}},
                    {"mismatch_fraction", {{"before", e.mismatchBefore}, {"after", e.mismatchAfter}}},
+                   {"image_difference_mm2", {{"before", std::isfinite(e.imageBefore) ? json(e.imageBefore) : json(nullptr)},
+                                             {"after", std::isfinite(e.imageAfter) ? json(e.imageAfter) : json(nullptr)}}},
                    {"error_after", std::hypot(e.dxAfter, e.dyAfter)},
                    {"error_heldout", held ? json(std::hypot(e.dxHeldOut, e.dyHeldOut)) : json(nullptr)}});
   }
