@@ -24,6 +24,7 @@
 
 #include "gui/app/BackgroundTask.h"
 #include "gui/app/DiagnosisReport.h"
+#include "gui/app/EmptyHint.h"
 #include "gui/app/ErrorDialog.h"
 #include "gui/app/Quantity.h"
 #include "gui/app/ResultFolder.h"
@@ -49,14 +50,13 @@ QTableWidget* makeTable(const QString& name, const QStringList& headers) {
   return t;
 }
 
-// "alpha_cg = 189.8 [178.7, 200.9]" for each fitted parameter of a candidate.
+// "alpha_cg = 190 [179, 201]" for each fitted parameter of a candidate, to the interval's digits.
 QString estimatesText(const json& parameters) {
   QStringList parts;
   if (parameters.is_object())
     for (auto it = parameters.begin(); it != parameters.end(); ++it)
-      parts << QObject::tr("%1 = %2 [%3, %4]")
-                   .arg(QString::fromStdString(it.key()), formatNumber(numberAt(*it, "value"), 3),
-                        formatNumber(numberAt(*it, "low"), 3), formatNumber(numberAt(*it, "high"), 3));
+      parts << QObject::tr("%1 = %2").arg(QString::fromStdString(it.key()),
+                                          localInterval(numberAt(*it, "value"), numberAt(*it, "low"), numberAt(*it, "high")));
   return parts.join("; ");
 }
 
@@ -127,6 +127,12 @@ DiagnosisView::DiagnosisView(BackgroundTask& task, QWidget* parent) : View(task,
                                                   tr("Residual removed [%]"), tr("Simulations"), tr("Warnings")});
   residual_ = makeTable("diagnosisResidual", {tr("Condition"), tr("Speed [rpm]"), tr("Feature"), tr("Measured"),
                                               tr("Starting model"), tr("Noise"), tr("z")});
+  const QString howTo = tr("<b>No diagnosis open.</b> Press <i>Run diagnosis…</i> with a config of drum videos "
+                           "(the format of <tt>powdertwin diagnose</tt>, docs/diagnosis.md), or "
+                           "<i>Open diagnosis…</i> for a folder it wrote.");
+  addEmptyHint(perCondition_, howTo);
+  addEmptyHint(candidates_, howTo);
+  addEmptyHint(residual_, howTo);
   overlays_ = new QWidget;
   overlayList_ = new QVBoxLayout(overlays_);
   auto* overlayScroll = new QScrollArea;

@@ -12,6 +12,7 @@
 
 #include "libanalysis/shear/ShearExportWriter.h"
 #include "libanalysis/shear/SyntheticShearTest.h"
+#include "tests/support/TestFolder.h"
 #include "tests/tools/CliRun.h"
 
 namespace fs = std::filesystem;
@@ -19,8 +20,6 @@ using powdertwin::clitest::Result;
 using powdertwin::clitest::run;
 
 namespace {
-
-fs::path simShearScratch(const std::string& name) { return powdertwin::clitest::scratchFolder("cli-simshear", name); }
 
 // A small cell on a short protocol (two shear points): about ten seconds.
 const std::string kSmallCell =
@@ -31,7 +30,7 @@ const std::string kSmallCell =
 }  // namespace
 
 TEST(SimShearCli, ExportIsReadByShearAnalyzeAndJsonNamesTheRun) {
-  const fs::path dir = simShearScratch("ok");
+  const fs::path dir = powdertwin::testing::testFolder();
   const Result a = run("sim shear " + kSmallCell + " --seed 7 --static-friction 0.5 --export " + (dir / "twin.txt").string() +
                            " --out " + (dir / "run.h5").string() + " --frame-interval 0.2 --json",
                        false);
@@ -49,6 +48,13 @@ TEST(SimShearCli, ExportIsReadByShearAnalyzeAndJsonNamesTheRun) {
   EXPECT_TRUE(fs::exists(dir / "run.h5"));
   EXPECT_TRUE(fs::exists(dir / "run.xdmf"));
   EXPECT_GT(j["trajectory_frames"].get<int>(), 3);
+  // The spheres' overlaps at the pre-shears' ends, in fractions of d (a few per cent at 3 kPa).
+  const auto& ov = j["overlaps"];
+  EXPECT_GT(ov["contacts"].get<int>(), 1000);
+  EXPECT_GT(ov["mean_fraction_of_d"].get<double>(), 0.0);
+  EXPECT_LT(ov["mean_fraction_of_d"].get<double>(), ov["largest_fraction_of_d"].get<double>());
+  EXPECT_EQ(ov["hertz_limit_fraction_of_d"].get<double>(), 0.05);
+  EXPECT_EQ(ov["beyond_hertz"].get<bool>(), ov["largest_fraction_of_d"].get<double>() > 0.05);
 
   // The measurement's evaluation reads the twin's export to the same points.
   const Result b = run("shear analyze --json " + (dir / "twin.txt").string(), false);
@@ -96,7 +102,7 @@ TEST(SimShearCli, MatchRunsAtTheMeasuredLoadsAndComparesTheCurves) {
   o.finalPreshear = true;
   ShearSeries s = synthesizeShearTest({t}, o, 3);
   s.metadata.preshearNormalStress = 3000.0;
-  const fs::path dir = simShearScratch("match");
+  const fs::path dir = powdertwin::testing::testFolder();
   std::ofstream(dir / "measured.txt", std::ios::binary) << writeShearSeries(s, englishTabStyle());
   const Result r = run("sim shear " + kSmallCell + " --match " + (dir / "measured.txt").string() + " --json", false);
   ASSERT_EQ(r.code, 0) << r.out;

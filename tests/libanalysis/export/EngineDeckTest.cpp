@@ -13,6 +13,7 @@
 #include "libanalysis/export/DrumDeck.h"
 #include "libanalysis/export/ShearCellDeck.h"
 #include "libdem/walls/TriangleMesh.h"
+#include "tests/support/TestFolder.h"
 
 using namespace powdertwin;
 namespace fs = std::filesystem;
@@ -26,11 +27,8 @@ std::string readText(const fs::path& file) {
   return s.str();
 }
 
-fs::path freshFolder(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("powdertwin-deck-" + name);
-  fs::remove_all(dir);
-  return dir;
-}
+// A folder the deck writer makes (it is not there yet).
+fs::path freshFolder(const std::string& name) { return powdertwin::testing::testFolder() / name; }
 
 twin::DrumConditions shortDrum() {
   twin::DrumConditions c;
@@ -106,7 +104,7 @@ TEST(EngineDeck, LiggghtsDrumDeckCarriesEveryPairAndItsMeshes) {
 
 TEST(EngineDeck, LammpsDrumDeckSaysWhatItCannotExpress) {
   params::ParameterSet set = params::plainModel();
-  set.particleParticle.cohesionEnergyDensity = 500.0;
+  set.particleParticle.cohesionEnergyDensity = 359.2668416594824;  // a calibrated value, every digit of a double
   set.particleParticle.rollingFriction = 0.1;
   const fs::path dir = freshFolder("lmp");
   const exchange::ExportedDeck d = exchange::exportDrumDeck(exchange::Engine::Lammps, set, shortDrum(), dir);
@@ -115,6 +113,11 @@ TEST(EngineDeck, LammpsDrumDeckSaysWhatItCannotExpress) {
   for (const auto& cv : d.caveats) {
     cohesion |= cv.find("no simplified-JKR cohesion") != std::string::npos;
     rolling |= cv.find("rolling spring") != std::string::npos;
+    // A caveat is read by people: its figures have the digits that mean something.
+    EXPECT_EQ(cv.find("359.2668"), std::string::npos) << cv;
+    if (cv.find("cohesion") != std::string::npos) {
+      EXPECT_NE(cv.find("(359 J/m^3 in the twin)"), std::string::npos) << cv;
+    }
   }
   EXPECT_TRUE(cohesion);
   EXPECT_TRUE(rolling);

@@ -3,7 +3,6 @@
 // computed from the same file (tools/recipes/granudrum_psd_reference.py, the fixture beside this
 // file), and the reader's dialects and errors on small hand-written files.
 #include <gtest/gtest.h>
-#include <stdlib.h>
 
 #include <filesystem>
 #include <fstream>
@@ -14,6 +13,7 @@
 #include "libanalysis/params/ParameterSetJson.h"
 #include "libanalysis/sizer/SizeDistribution.h"
 #include "libanalysis/sizer/SizerFile.h"
+#include "tests/support/TestFolder.h"
 
 using namespace powdertwin;
 namespace fs = std::filesystem;
@@ -28,19 +28,12 @@ json reference() {
   return json::parse(in);
 }
 
-// A folder of the test's own (unique name), removed when the test ends.
-struct TempFolder {
-  fs::path path;
-  TempFolder() {
-    std::string pattern = (fs::temp_directory_path() / "powdertwin-sizer-XXXXXX").string();
-    path = mkdtemp(pattern.data());
-  }
-  ~TempFolder() { fs::remove_all(path); }
-  fs::path write(const std::string& name, const std::string& text) const {
-    std::ofstream(path / name, std::ios::binary) << text;
-    return path / name;
-  }
-};
+// A file of the test's own folder (tests/support/TestFolder.h).
+fs::path writeFile(const std::string& name, const std::string& text) {
+  const fs::path file = powdertwin::testing::testFolder() / name;
+  std::ofstream(file, std::ios::binary) << text;
+  return file;
+}
 
 std::string errorOf(const fs::path& file, const sizer::SizerReadOptions& o = {}) {
   try {
@@ -115,9 +108,8 @@ TEST(SizeDistribution, TheDecksClassesComeOutOfTheSizerFile) {
 }
 
 TEST(SizerFile, ReadsDecimalCommaUnitsAndIndexColumns) {
-  TempFolder dir;
   // Semicolons, a decimal comma, the unit in the header; the running index is not the size.
-  auto m = sizer::readSizerFile(dir.write("a.csv", "Nr;Size [mm];Shape\n1;1,25;0,8\n2;1,5;0,9\n3;2,0;0,7\n"),
+  auto m = sizer::readSizerFile(writeFile("a.csv", "Nr;Size [mm];Shape\n1;1,25;0,8\n2;1,5;0,9\n3;2,0;0,7\n"),
                                 {.column = "Size", .unit = ""});
   EXPECT_EQ(m.decimalSeparator, ',');
   EXPECT_EQ(m.unit, "mm");
@@ -125,29 +117,28 @@ TEST(SizerFile, ReadsDecimalCommaUnitsAndIndexColumns) {
   ASSERT_EQ(m.sizes.size(), 3u);
   EXPECT_DOUBLE_EQ(m.sizes[0], 1.25e-3);
   // A units row under the header, tabs, and one column besides the index found alone.
-  m = sizer::readSizerFile(dir.write("b.txt", "Particle\tx\n\t[µm]\n1\t900.5\n2\t1100\n"));
+  m = sizer::readSizerFile(writeFile("b.txt", "Particle\tx\n\t[µm]\n1\t900.5\n2\t1100\n"));
   EXPECT_EQ(m.column, "x");
   EXPECT_EQ(m.unit, "um");
   EXPECT_DOUBLE_EQ(m.sizes[1], 1.1e-3);
   // One column and no header; --unit given.
-  m = sizer::readSizerFile(dir.write("c.txt", "1.2\n1.3\n\n1.4\n"), {.column = "", .unit = "mm"});
+  m = sizer::readSizerFile(writeFile("c.txt", "1.2\n1.3\n\n1.4\n"), {.column = "", .unit = "mm"});
   EXPECT_EQ(m.sizes.size(), 3u);
   EXPECT_DOUBLE_EQ(m.sizes[2], 1.4e-3);
   // A column by its number.
-  m = sizer::readSizerFile(dir.write("d.csv", "a,b\n5,7\n6,9\n"), {.column = "2", .unit = ""});
+  m = sizer::readSizerFile(writeFile("d.csv", "a,b\n5,7\n6,9\n"), {.column = "2", .unit = ""});
   EXPECT_DOUBLE_EQ(m.sizes[1], 9e-6);
 }
 
 TEST(SizerFile, ErrorsNameTheLineAndColumn) {
-  TempFolder dir;
-  EXPECT_NE(errorOf(dir.write("a.csv", "id,x\n1,1.2\n2,abc\n")).find(":3:3:"), std::string::npos)
-      << errorOf(dir.path / "a.csv");
-  EXPECT_NE(errorOf(dir.write("b.csv", "id,x\n1,1.2\n2,-1\n")).find("positive"), std::string::npos);
-  const std::string two = errorOf(dir.write("c.csv", "a,b\n1.5,2.5\n1.7,2.0\n"));
+  EXPECT_NE(errorOf(writeFile("a.csv", "id,x\n1,1.2\n2,abc\n")).find(":3:3:"), std::string::npos)
+      << errorOf(powdertwin::testing::testFolder() / "a.csv");
+  EXPECT_NE(errorOf(writeFile("b.csv", "id,x\n1,1.2\n2,-1\n")).find("positive"), std::string::npos);
+  const std::string two = errorOf(writeFile("c.csv", "a,b\n1.5,2.5\n1.7,2.0\n"));
   EXPECT_NE(two.find("--column"), std::string::npos) << two;
-  const std::string missing = errorOf(dir.path / "c.csv", {.column = "size", .unit = ""});
+  const std::string missing = errorOf(powdertwin::testing::testFolder() / "c.csv", {.column = "size", .unit = ""});
   EXPECT_NE(missing.find("'a', 'b'"), std::string::npos) << missing;
-  EXPECT_NE(errorOf(dir.write("d.csv", "x\n")).find("no sizes"), std::string::npos);
+  EXPECT_NE(errorOf(writeFile("d.csv", "x\n")).find("no sizes"), std::string::npos);
 }
 
 TEST(SizeClasses, NumberFractionsInAParameterSet) {

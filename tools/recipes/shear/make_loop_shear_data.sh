@@ -25,7 +25,7 @@ run() { # name sigma_pre seed extra-vars...
   fi
 }
 set_g() { run "lab-g_$1kPa" "${1}000" 67867967 --var wmu=0.3; }
-set_h() { run "lab-h_$1kPa" "${1}000" 86028121 --var wmu=0.3 --var rmu=0.2; }
+set_h() { run "lab-h_$1kPa" "${1}000" 86028121 --var wmu=0.3 --var rf_pp=0.2; }
 set_g 2 & set_g 4; wait
 set_h 2 & set_h 4; wait
 for name in lab-g_2kPa lab-g_4kPa lab-h_2kPa lab-h_4kPa; do
