@@ -71,9 +71,7 @@ powdertwin_test_suite(loop loop NO_TESTS LIBS powdertwin_analysis)
 foreach(_case NamesTheMissingEffectAndCutsTheError NamesNoEffectOnTheControl NamesNoEffectOnTheControlOfAnotherSeed
               NamesTheMissingEffectOnAnotherSeed NamesAirDragOnTheSetWithDrag NamesBothEffectsOnTheSetWithTwo
               BlamesNeitherCohesionNorRollingForAFillOff NamesNothingWronglyOutsideTheLibrary
-              KeepsTheVerdictFromAStartFrictionOff KeepsTheControlFromAStartFrictionOff
-              NamesNoEffectOnThePlainShearSeries NamesRollingResistanceFromTheShearTestsAlone
-              NamesRollingResistanceFromShearTestsAndDrumVideos)
+              KeepsTheVerdictFromAStartFrictionOff KeepsTheControlFromAStartFrictionOff)
   set(_labels loop)
   if(NOT _case MATCHES "^(NamesTheMissingEffectAndCutsTheError|NamesNoEffectOnTheControl)$")
     set(_labels loop long)

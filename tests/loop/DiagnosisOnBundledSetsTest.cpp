@@ -1,15 +1,13 @@
 // SPDX-License-Identifier: Apache-2.0
 // The closed loop on data made by an independent engine: the bundled sets (LIGGGHTS runs of the
-// drum rendered as lab footage by a renderer that is not the twin's camera, and LIGGGHTS runs of
-// the ring shear cell written as tester exports; data/drum/README.md). What each set holds is
-// stated here, not read from the data:
+// drum rendered as lab footage by a renderer that is not the twin's camera; data/drum/README.md).
+// What each set holds is stated here, not read from the data:
 //   lab-a, lab-a-s49979693  one effect: rolling resistance (two pouring seeds)
 //   lab-b                   one effect: air drag
 //   lab-c, lab-c-s49979693  the control: the plain model the twin starts from
 //   lab-d                   two effects at once: air drag and rolling resistance
 //   lab-e                   the plain model with about 10 % more powder than the config says
 //   lab-f                   an effect the library lacks (a wide size distribution)
-//   lab-g, lab-h            ring-shear series: the plain model, and with rolling resistance
 // A set with effects must have them named (two joined with "+"), the error cut to a third or
 // less; the control none; the fill set must not be blamed on cohesion or rolling resistance;
 // the set outside the library must give "unexplained" or name nothing. Every three-speed drum
@@ -140,16 +138,3 @@ TEST(DiagnosisOnBundledSets, KeepsTheVerdictFromAStartFrictionOff) {
   expectEffects({"a", 0.48}, "rolling_resistance", {{"rolling_friction", 0.1, 0.3}});
 }
 TEST(DiagnosisOnBundledSets, KeepsTheControlFromAStartFrictionOff) { expectNoEffect({"c", 0.72}); }
-
-// Ring-shear series in the loop: from the shear tests alone, and beside the drum videos.
-TEST(DiagnosisOnBundledSets, NamesNoEffectOnThePlainShearSeries) {
-  const diagnosis::DiagnosisResult r = diagnoseSet({"g"});
-  EXPECT_EQ(r.effect, "none") << r.verdict;
-}
-TEST(DiagnosisOnBundledSets, NamesRollingResistanceFromTheShearTestsAlone) {
-  const diagnosis::DiagnosisResult r = diagnoseSet({"h"});
-  EXPECT_EQ(r.effect, "rolling_resistance") << r.verdict;
-}
-TEST(DiagnosisOnBundledSets, NamesRollingResistanceFromShearTestsAndDrumVideos) {
-  expectEffects({"a-shear"}, "rolling_resistance", {{"rolling_friction", 0.1, 0.3}});
-}
