@@ -62,6 +62,7 @@ powdertwin_test_suite(twin libanalysis/twin LIBS powdertwin_analysis SHARED_RUN 
   "ShearTwin.ServoHoldsTheLoadAndPreshearsReachSteadyFlow:ShearTwin.TheMeasurementsEvaluationFindsEveryShearPoint:ShearTwin.ExportReadsBackToTheSamePoints")
 powdertwin_test_suite(export libanalysis/export LIBS powdertwin_analysis ZLIB::ZLIB)
 powdertwin_test_suite(calibration libanalysis/calibration LIBS powdertwin_analysis)
+powdertwin_test_suite(diagnosis libanalysis/diagnosis LIBS powdertwin_analysis)
 powdertwin_test_suite(cli tools LIBS powdertwin_analysis)
 # The closed loop on the bundled LIGGGHTS-made sets: one ctest test per GoogleTest test, run side
 # by side with the others (each diagnosis runs two simulations at a time). CI runs the first two

@@ -161,9 +161,9 @@ NoiseModel estimateNoiseModel(const calibration::CalibrationProblem& p, const st
 }
 
 nlohmann::json NoiseModel::toJson() const {
-  nlohmann::json features = nlohmann::json::array();
-  for (const auto& f : this->features)
-    features.push_back({{"condition", f.condition}, {"feature", f.name}, {"measurement", f.measurement},
+  nlohmann::json rows = nlohmann::json::array();
+  for (const auto& f : features)
+    rows.push_back({{"condition", f.condition}, {"feature", f.name}, {"measurement", f.measurement},
                         {"simulation", f.simulation}, {"bed", f.bed}, {"discrepancy", f.discrepancy},
                         {"total", f.total()}});
   nlohmann::json correlation = nlohmann::json::array();
@@ -172,7 +172,7 @@ nlohmann::json NoiseModel::toJson() const {
           {"replicate_check", {{"j_over_n", std::isfinite(replicateRatio) ? nlohmann::json(replicateRatio) : nlohmann::json(nullptr)},
                                {"observations", replicateObservations}}},
           {"discrepancy_source", discrepancySource},
-          {"features", features},
+          {"features", rows},
           {"correlation", correlation}};
 }
 
