@@ -65,16 +65,17 @@ powdertwin_test_suite(calibration libanalysis/calibration LIBS powdertwin_analys
 powdertwin_test_suite(diagnosis libanalysis/diagnosis LIBS powdertwin_analysis)
 powdertwin_test_suite(cli tools LIBS powdertwin_analysis)
 # The closed loop on the bundled LIGGGHTS-made sets: one ctest test per GoogleTest test, run side
-# by side with the others (each diagnosis runs two simulations at a time). CI runs the first two
-# (a set with an effect, the control); every other carries the label `long` as well: `tools/run
-# test` leaves them out so that CI keeps its 30 minutes, `tools/run test --all` runs them.
+# by side with the others (each diagnosis runs two simulations at a time). CI runs the control
+# (about 200 CPU-s); every other carries the label `long` as well (a set with an effect takes
+# about 750 CPU-s): `tools/run test` leaves them out so that CI keeps its 30 minutes, `tools/run
+# test --all` runs them.
 powdertwin_test_suite(loop loop NO_TESTS LIBS powdertwin_analysis)
 foreach(_case NamesTheMissingEffectAndCutsTheError NamesNoEffectOnTheControl NamesNoEffectOnTheControlOfAnotherSeed
               NamesTheMissingEffectOnAnotherSeed NamesAirDragOnTheSetWithDrag NamesBothEffectsOnTheSetWithTwo
               BlamesNeitherCohesionNorRollingForAFillOff NamesNothingWronglyOutsideTheLibrary
               KeepsTheVerdictFromAStartFrictionOff KeepsTheControlFromAStartFrictionOff)
   set(_labels loop)
-  if(NOT _case MATCHES "^(NamesTheMissingEffectAndCutsTheError|NamesNoEffectOnTheControl)$")
+  if(NOT _case STREQUAL "NamesNoEffectOnTheControl")
     set(_labels loop long)
   endif()
   add_test(NAME loop.${_case} COMMAND test_loop --gtest_filter=DiagnosisOnBundledSets.${_case})

@@ -11,8 +11,8 @@
 // A set with effects must have them named (two joined with "+"), the error cut to a third or
 // less; the control none; the fill set must not be blamed on cohesion or rolling resistance;
 // the set outside the library must give "unexplained" or name nothing. Every three-speed drum
-// diagnosis reports its held-out error. CI runs the drum twin at reduced length (0.7 s spin-up,
-// 0.6 s recorded) and only the first two; the rest carry the ctest label `long`.
+// diagnosis reports its held-out error. The drum twin runs at reduced length (0.7 s spin-up,
+// 0.6 s recorded); CI runs only the control, the rest carry the ctest label `long`.
 #include <gtest/gtest.h>
 
 #include <cmath>
