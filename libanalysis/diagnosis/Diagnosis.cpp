@@ -246,21 +246,33 @@ class Diagnoser {
     return mean;
   }
 
-  // The analyses of a set under every condition of a problem (from the cache, simulating what is missing).
+  // The analyses of a set under every condition of a problem, side by side: from the cache, else
+  // simulated (a run taken from a history carries no analysis, so it is simulated again).
   std::vector<std::optional<drum::DrumAnalysis>> analysesOf(const CalibrationProblem& p, const params::ParameterSet& set) {
-    CalibrationProblem fixedSet = p;
-    fixedSet.start = set;
-    fixedSet.free.clear();
-    fixedSet.fixed.clear();
-    int count = 0;
-    calibration::simulateCandidates(fixedSet, {{}}, options_.parallel, options_.cancel, &cache_, &count);
-    r_.simulations += count;
-    std::vector<std::optional<drum::DrumAnalysis>> out;
-    for (const auto& c : p.conditions) {
+    return analysesOf(p, std::vector<params::ParameterSet>(p.conditions.size(), set));
+  }
+  // sets[c] under condition c.
+  std::vector<std::optional<drum::DrumAnalysis>> analysesOf(const CalibrationProblem& p,
+                                                            const std::vector<params::ParameterSet>& sets) {
+    std::vector<std::optional<drum::DrumAnalysis>> out(p.conditions.size());
+    std::mutex mutex;
+    runTasks(p.conditions.size(), options_.parallel, [&](std::size_t c) {
+      const auto& condition = *p.conditions[c];
+      const std::string key = calibration::simulationKey(sets[c], condition);
       Simulated s;
-      if (cache_.find(calibration::simulationKey(set, *c), s)) out.push_back(s.drum);
-      else out.emplace_back();
-    }
+      try {
+        if (!cache_.find(key, s) || (!s.drum && condition.kind() == "drum")) {
+          s = condition.simulate(sets[c], 1, options_.cancel);
+          if (s.values.empty()) return;  // cancelled
+          cache_.store(key, s);
+          const std::lock_guard lock(mutex);
+          ++r_.simulations;
+        }
+        out[c] = s.drum;
+      } catch (const std::exception& e) {
+        log(condition.label() + ": " + e.what());
+      }
+    });
     return out;
   }
 
@@ -285,26 +297,7 @@ class Diagnoser {
       }
       sets.push_back(calibration::candidateSet(m.problem, calibration::surfaceOptimum(others, trials)));
     }
-    // One simulation per condition, side by side.
-    std::mutex mutex;
-    runTasks(nc, options_.parallel, [&](std::size_t c) {
-      const auto& condition = *m.problem.conditions[c];
-      const std::string key = calibration::simulationKey(sets[c], condition);
-      Simulated s;
-      try {
-        if (!cache_.find(key, s)) {
-          s = condition.simulate(sets[c], 1, options_.cancel);
-          if (s.values.empty()) return;  // cancelled
-          cache_.store(key, s);
-          const std::lock_guard lock(mutex);
-          ++r_.simulations;
-        }
-        out[c] = s.drum;
-      } catch (const std::exception& e) {
-        log("held out " + condition.label() + ": " + e.what());
-      }
-    });
-    return out;
+    return analysesOf(m.problem, sets);
   }
 
   bool cached(const std::string& key, Simulated& s) const { return cache_.find(key, s); }
@@ -367,8 +360,6 @@ DiagnosisResult diagnose(const CalibrationProblem& base, const DiagnosisOptions&
   d.log("starting model: objective " + std::to_string(r.startObjective) + " (" + std::to_string(N) +
         " observations; bed-to-bed scatter from " + std::to_string(r.noise.replicates) + " seeds, replicate check J/N " +
         std::to_string(r.noise.replicateRatio) + ")");
-  r.before.clear();
-  for (const auto& s : d.start()) r.before.push_back(s.drum);
 
   // 3. The existing parameters recalibrated, then effects added by greedy forward selection.
   Model current = d.fit({}, start, 1.0);
@@ -446,6 +437,7 @@ DiagnosisResult diagnose(const CalibrationProblem& base, const DiagnosisOptions&
   r.parameters = current.fit.parameters;
 
   // 5. The final model simulated; errors before, after and held out.
+  r.before = d.analysesOf(p, start);
   r.after = d.analysesOf(current.problem, r.parameters);
   const auto held = options.heldOut ? d.heldOut(current) : std::vector<std::optional<drum::DrumAnalysis>>{};
   std::vector<double> before, after, heldOut;
