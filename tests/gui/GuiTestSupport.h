@@ -93,8 +93,9 @@ struct CliResult {
 inline CliResult runCli(const QStringList& args) {
   QProcess process;
   process.start(QStringLiteral(POWDERTWIN_CLI), args);
-  process.waitForFinished(120000);
-  return {process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -1,
+  // A diagnosis takes minutes on a loaded machine; a run that has not ended counts as failed (-1).
+  const bool finished = process.waitForFinished(600000);
+  return {finished && process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -1,
           process.readAllStandardOutput().toStdString(), process.readAllStandardError().toStdString()};
 }
 
