@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 
 #include "libanalysis/calibration/Condition.h"
 #include "libanalysis/drum/DrumComparison.h"
@@ -9,6 +11,46 @@
 #include "libdem/scenes/DrumScene.h"
 
 namespace powdertwin::calibration {
+
+namespace {
+
+// The group of each drum observation in the objective.
+const char* groupOf(const std::string& name) {
+  if (name == "centroid_x_r" || name == "centroid_y_r") return "centroid";
+  if (name == "angle_deg") return "angle";
+  if (name == "mismatch") return "mismatch";
+  if (name == "image_difference_mm2") return "image";
+  if (name == "fill") return "fill";
+  if (name == "flowing_angle_deg") return "flowing_angle";
+  if (name == "s_shape") return "s_shape";
+  if (name == "avalanche_rate_hz") return "avalanches";
+  return nullptr;
+}
+
+// Avalanches are counted: the noise of a rate is sqrt(n) events (at least one) over the recorded time.
+double avalancheNoise(const drum::DrumAnalysis& a) {
+  const double seconds = a.fps > 0 && a.frames > 1 ? static_cast<double>(a.frames - 1) / a.fps : 1.0;
+  return std::sqrt(std::max(1.0, a.avalanches.frequencyHz * seconds)) / seconds;
+}
+
+// The value and noise of a named feature of an analysis (not the distances).
+Measured featureOf(const std::string& name, const DrumFeatures& f, const drum::DrumAnalysis& a) {
+  if (name == "centroid_x_r") return f.centroidX;
+  if (name == "centroid_y_r") return f.centroidY;
+  if (name == "angle_deg") return f.angleDeg;
+  if (name == "fill") return f.fill;
+  if (name == "flowing_angle_deg") return f.flowingAngleDeg;
+  if (name == "s_shape") return f.sShape;
+  if (name == "avalanche_rate_hz") return {f.avalancheRateHz, avalancheNoise(a)};
+  throw std::invalid_argument("drum condition: no observation '" + name + "'");
+}
+
+}  // namespace
+
+const std::vector<std::string>& DrumCondition::defaultObservations() {
+  static const std::vector<std::string> names{"centroid_x_r", "centroid_y_r", "angle_deg", "mismatch"};
+  return names;
+}
 
 double imageDifferenceScaleMm2(const DrumCondition& condition) {
   return 2.0 * std::sqrt(condition.comparison().radiusSquaredFraction) * condition.conditions().radius * 1e3 * 1.0;
@@ -34,13 +76,49 @@ DrumCondition::DrumCondition(std::filesystem::path video, double rpm, twin::Drum
   comparison_ = (instrument ? *instrument : twin::defaultInstrument()).comparison;
   measuredBright_ = drum::powderBrightPicture(measured_);
   if (measured_.fps > 0) conditions_.fps = measured_.fps;
-  observations_ = {{"centroid_x_r", "centroid", features_.centroidX.value, features_.centroidX.noise, false},
-                   {"centroid_y_r", "centroid", features_.centroidY.value, features_.centroidY.noise, false},
-                   {"angle_deg", "angle", features_.angleDeg.value, features_.angleDeg.noise, false},
-                   {"mismatch", "mismatch", 0.0, kMismatchScale, true}};
+  base_ = conditions_;
+  observe(defaultObservations());
+}
+
+void DrumCondition::observe(std::vector<std::string> names) {
   // A photograph is compared as its publishers compare it, besides.
-  if (photograph())
-    observations_.push_back({"image_difference_mm2", "image", 0.0, imageDifferenceScaleMm2(*this), true});
+  if (photograph() && std::find(names.begin(), names.end(), "image_difference_mm2") == names.end())
+    names.push_back("image_difference_mm2");
+  observations_.clear();
+  for (const auto& name : names) {
+    const char* group = groupOf(name);
+    if (!group) throw std::invalid_argument("drum condition: no observation '" + name + "'");
+    if (name == "mismatch") {
+      observations_.push_back({name, group, 0.0, kMismatchScale, true});
+    } else if (name == "image_difference_mm2") {
+      observations_.push_back({name, group, 0.0, imageDifferenceScaleMm2(*this), true});
+    } else {
+      const Measured v = featureOf(name, features_, measured_);
+      observations_.push_back({name, group, v.value, v.noise, false});
+    }
+  }
+}
+
+std::shared_ptr<const Condition> DrumCondition::variant(const ConditionVariant& v) const {
+  // The variant shares the store of beds: a bed's key holds the seed, fill and run it was made with.
+  auto c = std::make_shared<DrumCondition>(*this);
+  if (!v.observations.empty()) c->observe(v.observations);
+  if (v.seed) c->conditions_.seed = *v.seed;
+  if (v.fill) c->conditions_.fill = *v.fill;
+  if (v.spinUp) c->conditions_.spinUp = *v.spinUp;
+  if (v.record) c->conditions_.record = *v.record;
+  return c;
+}
+
+std::string DrumCondition::variantKey() const {
+  std::string key, own;
+  for (const auto& o : observations_) key += o.name + ",";
+  for (const auto& n : defaultObservations()) own += n + ",";
+  if (photograph()) own += "image_difference_mm2,";
+  if (key == own) key.clear();
+  const nlohmann::json now = twin::toJson(conditions_), base = twin::toJson(base_);
+  if (now != base) key += now.dump();
+  return key;
 }
 
 nlohmann::json DrumCondition::simulationSetup() const {
@@ -137,11 +215,18 @@ Simulated DrumCondition::simulate(const params::ParameterSet& set, int threads, 
   const DrumFeatures f = drumFeatures(r.analysis);
   const drum::DrumComparison cmp = drum::compareDrums(measured_, r.analysis);
   const drum::ImageDifference image = imageDifference(r.residence);
-  s.values = {f.centroidX.value, f.centroidY.value, f.angleDeg.value, cmp.mismatchFraction};
-  s.noise = {f.centroidX.noise, f.centroidY.noise, f.angleDeg.noise, 0.0};
-  if (photograph()) {
-    s.values.push_back(image.areaMm2);
-    s.noise.push_back(0.0);
+  for (const auto& o : observations_) {
+    if (o.name == "mismatch") {
+      s.values.push_back(cmp.mismatchFraction);
+      s.noise.push_back(0.0);
+    } else if (o.name == "image_difference_mm2") {
+      s.values.push_back(image.areaMm2);
+      s.noise.push_back(0.0);
+    } else {
+      const Measured v = featureOf(o.name, f, r.analysis);
+      s.values.push_back(v.value);
+      s.noise.push_back(v.noise);
+    }
   }
   s.detail = {{"features", toJson(f)},
               {"comparison", drum::toJson(cmp)},

@@ -67,5 +67,5 @@ void expectStartModelWithinTheNoise(const std::string& set) {
 
 }  // namespace
 
-TEST(StartModelOnIndependentControls, DarkGlossyBedWithVignetting) { expectStartModelWithinTheNoise("d"); }
+TEST(StartModelOnIndependentControls, DarkGlossyBedWithVignetting) { expectStartModelWithinTheNoise("i"); }
 
