@@ -93,15 +93,22 @@ add_test(NAME gui.UnknownTabIsRefused
                  -DEXPECT_CODE=2 "-DEXPECT_TEXT=--tab nosuch: no such view (the views are: shear, drum, simulation, compare, calibration, diagnosis, parameters)"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/ExpectExit.cmake)
 set_tests_properties(gui.UnknownTabIsRefused PROPERTIES LABELS gui ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+add_test(NAME gui.UnknownInstrumentIsRefused
+         COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:powdertwin-gui> "-DARGS=--instrument nosuch"
+                 -DEXPECT_CODE=2 "-DEXPECT_TEXT=--instrument nosuch: no such instrument (the instruments are: paper-drum, granudrum)"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/ExpectExit.cmake)
+set_tests_properties(gui.UnknownInstrumentIsRefused PROPERTIES LABELS gui ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 # --screenshot renders each view with the files given (exit 0 and "wrote" only when no error
 # dialog came up): the two Compare pages, the Parameters tab with a bundled set, a GranuDrum
-# photograph in the Drum tab, and every tab as it opens (each says what to open and how).
+# photograph in the Drum tab and against another on the Compare tab (the GranuDrum chosen), and
+# every tab as it opens (each says what to open and how).
 file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/screenshots)
 set(_shots
     "compare_shear|--tab compare ${PROJECT_SOURCE_DIR}/data/shear/nmc622-old_04kPa_r1.txt ${PROJECT_SOURCE_DIR}/data/shear/nmc622-old_04kPa_r2.txt"
     "compare_drum|--tab compare ${PROJECT_SOURCE_DIR}/data/drum/lab-c_44rpm.mp4 ${PROJECT_SOURCE_DIR}/data/drum/sim-lab_44rpm.mp4"
     "parameters|--tab parameters ${PROJECT_SOURCE_DIR}/data/params/nmc622-old_004kPa.json"
-    "drum_photograph|--tab drum ${PROJECT_SOURCE_DIR}/data/granudrum/gd_nature_45rpm_averaged.bmp"
+    "drum_photograph|--tab drum --instrument granudrum ${PROJECT_SOURCE_DIR}/data/granudrum/gd_nature_45rpm_averaged.bmp"
+    "compare_photograph|--tab compare --instrument granudrum ${PROJECT_SOURCE_DIR}/data/granudrum/gd_nature_45rpm_averaged.bmp ${PROJECT_SOURCE_DIR}/data/granudrum/gd_nature_10rpm_averaged.bmp"
     "empty_shear|--tab shear"
     "empty_drum|--tab drum"
     "empty_simulation|--tab simulation"

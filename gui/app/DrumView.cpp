@@ -25,11 +25,13 @@
 #include "gui/app/DrumFrameView.h"
 #include "gui/app/DrumRecording.h"
 #include "gui/app/EmptyHint.h"
+#include "gui/app/InstrumentBox.h"
 #include "gui/app/QtJson.h"
 #include "gui/app/Quantity.h"
 #include "gui/app/ResultTable.h"
 #include "gui/charts/DrumCharts.h"
 #include "libanalysis/drum/RecordingName.h"
+#include "libanalysis/twin/Instrument.h"
 
 namespace powdertwin::gui {
 
@@ -37,6 +39,10 @@ DrumView::DrumView(BackgroundTask& task, QWidget* parent) : View(task, parent) {
   // Left: recording, settings and results.
   recordingCombo_ = new QComboBox;
   recordingCombo_->setObjectName("drumRecording");
+  instrument_ = new InstrumentBox;
+  instrument_->setObjectName("drumInstrument");
+  instrument_->setToolTip(tr("The drum the recordings were made in, as drum analyze --instrument takes it: its inner "
+                             "radius gives the millimetre figures and the Froude number"));
   rpm_ = new QDoubleSpinBox;
   rpm_->setObjectName("drumRpm");
   rpm_->setRange(0, 500);
@@ -50,10 +56,11 @@ DrumView::DrumView(BackgroundTask& task, QWidget* parent) : View(task, parent) {
   radiusMm_->setObjectName("drumRadiusMm");
   radiusMm_->setRange(0, 2000);
   radiusMm_->setDecimals(2);
-  radiusMm_->setValue(27.0);
+  radiusMm_->setValue(twin::defaultInstrument().radius * 1e3);
   radiusMm_->setSuffix(" mm");
   radiusMm_->setSpecialValueText(tr("unknown"));
-  radiusMm_->setToolTip(tr("Inner drum radius, for the Froude number and millimetre output"));
+  radiusMm_->setToolTip(tr("Inner drum radius, for the Froude number and millimetre output: the instrument's "
+                            "unless changed here"));
   polarity_ = new QComboBox;
   polarity_->setObjectName("drumPolarity");
   polarity_->addItem(tr("Automatic"), int(drum::BedPolarity::Auto));
@@ -72,6 +79,7 @@ DrumView::DrumView(BackgroundTask& task, QWidget* parent) : View(task, parent) {
 
   auto* settings = new QGroupBox(tr("Analysis settings"));
   auto* form = new QFormLayout(settings);
+  form->addRow(tr("Instrument"), instrument_);
   form->addRow(tr("Recording"), recordingCombo_);
   form->addRow(tr("Drum speed"), rpm_);
   form->addRow(tr("Drum radius"), radiusMm_);
@@ -154,6 +162,11 @@ DrumView::DrumView(BackgroundTask& task, QWidget* parent) : View(task, parent) {
   connect(play_, &QToolButton::clicked, this, &DrumView::togglePlay);
   connect(display_, &QComboBox::currentIndexChanged, this, [this](int i) { setShowAverage(i == 1); });
   connect(recordingCombo_, &QComboBox::currentIndexChanged, this, &DrumView::selectRecording);
+  // Another instrument: its radius, and the recording shown analysed again with it.
+  connect(instrument_, &QComboBox::currentIndexChanged, this, [this] {
+    if (const twin::Instrument* i = instrument_->instrument()) radiusMm_->setValue(i->radius * 1e3);
+    if (current_ >= 0) analyse(recordings_[static_cast<std::size_t>(current_)]->path, true);
+  });
   connect(reanalyse_, &QPushButton::clicked, this, [this] {
     if (current_ >= 0) analyse(recordings_[static_cast<std::size_t>(current_)]->path, true);
   });
@@ -391,7 +404,8 @@ QJsonObject DrumView::saveState() const {
   state["files"] = files;
   state["results"] = results;
   state["current"] = current_;
-  state["settings"] = QJsonObject{{"rpm", rpm_->value()},
+  state["settings"] = QJsonObject{{"instrument", instrument_->name()},
+                                  {"rpm", rpm_->value()},
                                   {"radius_mm", radiusMm_->value()},
                                   {"polarity", polarity_->currentIndex()},
                                   {"angle_window_percent", angleWindow_->value()}};
@@ -400,6 +414,9 @@ QJsonObject DrumView::saveState() const {
 
 void DrumView::restoreState(const QJsonObject& state) {
   const QJsonObject s = state.value("settings").toObject();
+  // A project from before the choice has no key: the paper's drum, the default.
+  const QString instrument = s.value("instrument").toString();
+  instrument_->restoreName(instrument, QStringLiteral("drum.settings.instrument"));
   if (s.contains("rpm")) rpm_->setValue(s.value("rpm").toDouble());
   if (s.contains("radius_mm")) radiusMm_->setValue(s.value("radius_mm").toDouble());
   if (s.contains("polarity")) polarity_->setCurrentIndex(std::clamp(s.value("polarity").toInt(), 0, 2));

@@ -4,7 +4,8 @@
 // drum analysis of libanalysis — the same analyzeDrum() call as `powdertwin drum analyze`.
 // Shows each frame with the detected drum, bed mask and free surface drawn over it, a
 // scrubber and player, the centroid and angle over time, the time-averaged image, and the
-// numbers of `powdertwin drum analyze`.
+// numbers of `powdertwin drum analyze`. The instrument (twin/Instrument.h) is chosen beside the
+// recording, as `drum analyze --instrument` takes it: its radius gives the millimetre figures.
 #include <QTimer>
 
 #include <memory>
@@ -25,6 +26,7 @@ namespace powdertwin::gui {
 
 class ChartPanel;
 class DrumFrameView;
+class InstrumentBox;
 struct DrumRecording;
 class ResultTable;
 
@@ -72,6 +74,7 @@ class DrumView : public View {
   bool average_ = false;
 
   QComboBox* recordingCombo_;
+  InstrumentBox* instrument_;
   QDoubleSpinBox* rpm_;
   QDoubleSpinBox* radiusMm_;
   QComboBox* polarity_;

@@ -12,7 +12,9 @@
 #include <cstdio>
 
 #include "gui/app/BackgroundTask.h"
+#include "gui/app/InstrumentBox.h"
 #include "gui/app/MainWindow.h"
+#include "libanalysis/twin/Instrument.h"
 #include "powdertwin/Version.h"
 
 int main(int argc, char** argv) {
@@ -35,8 +37,16 @@ int main(int argc, char** argv) {
                                  "open into it when it takes them: compare takes a measured and a simulated shear test, or a lab and a "
                                  "simulation drum video, "
                                  "parameters a parameter set).", "VIEW");
+  const QCommandLineOption instrument(
+      "instrument",
+      QString::fromStdString("The drum instrument the drum files were recorded with (" +
+                             powdertwin::twin::instrumentNames() + "; default: " +
+                             powdertwin::twin::defaultInstrument().name +
+                             "), as chosen in the Drum, Compare and Calibration tabs."),
+      "NAME");
   parser.addOption(screenshot);
   parser.addOption(tab);
+  parser.addOption(instrument);
   parser.addPositionalArgument("files", "Shear-test exports, drum videos/images, parameter sets (.json) or a .ptproj project to open.",
                                "[files...]");
   parser.process(app);
@@ -51,6 +61,16 @@ int main(int argc, char** argv) {
                  qPrintable(window->viewKeys().join(", ")));
     delete window;
     return 2;
+  }
+  if (parser.isSet(instrument)) {
+    const QString name = parser.value(instrument);
+    if (!powdertwin::twin::findInstrument(name.toStdString())) {
+      std::fprintf(stderr, "powdertwin-gui: error: --instrument %s: no such instrument (the instruments are: %s)\n",
+                   qPrintable(name), powdertwin::twin::instrumentNames().c_str());
+      delete window;
+      return 2;
+    }
+    for (auto* box : window->findChildren<powdertwin::gui::InstrumentBox*>()) box->setName(name);
   }
   window->show();
   const QString shot = parser.value(screenshot);

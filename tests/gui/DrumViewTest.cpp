@@ -10,6 +10,8 @@
 #include <QDir>
 #include <QDoubleSpinBox>
 #include <QFile>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QLineSeries>
 #include <QSlider>
 #include <QTabWidget>
@@ -25,6 +27,7 @@
 #include "gui/app/ChartPanel.h"
 #include "gui/app/DrumFrameView.h"
 #include "gui/app/DrumView.h"
+#include "gui/app/InstrumentBox.h"
 #include "gui/app/MainWindow.h"
 #include "gui/app/Quantity.h"
 #include "gui/app/ResultTable.h"
@@ -184,6 +187,97 @@ TEST(DrumView, APhotographShowsTheSpeedOfItsNameAndItsOneValue) {
     EXPECT_GE(points, 2) << panel->name().toStdString();
   }
   saveScreenshot(*window, "drum_view_photograph");
+}
+
+// The instrument chosen beside the recording gives the millimetre figures, as `drum analyze
+// --instrument` does (the GranuDrum's 42 mm, not the paper drum's 27 mm); a project keeps the
+// choice, and one saved before there was a choice opens with the paper's drum.
+TEST(DrumView, TheInstrumentGivesTheMillimetresAndTheProjectKeepsIt) {
+  app();
+  testing::TestDir dir;
+  const QString photo = testing::sourcePath("data/granudrum/gd_nature_45rpm_averaged.bmp");
+  std::unique_ptr<MainWindow> window(createMainWindow());
+  window->show();
+  auto* view = qobject_cast<DrumView*>(window->view("drum"));
+  ASSERT_NE(view, nullptr);
+  auto* instrument = view->findChild<InstrumentBox*>("drumInstrument");
+  auto* radius = view->findChild<QDoubleSpinBox*>("drumRadiusMm");
+  ASSERT_NE(instrument, nullptr);
+  EXPECT_EQ(instrument->name(), "paper-drum");
+  EXPECT_EQ(radius->value(), 27.0);
+  ASSERT_TRUE(instrument->setName("granudrum"));
+  EXPECT_EQ(radius->value(), 42.0);
+  window->openPaths({photo});
+  ASSERT_TRUE(waitUntil([&] { return !window->task().isRunning(); }));
+  ASSERT_EQ(findErrorDialog(), nullptr) << findErrorDialog()->informativeText().toStdString();
+  ASSERT_EQ(view->recordingCount(), 1);
+
+  const testing::CliResult cli = runCli({"drum", "analyze", photo, "--instrument", "granudrum", "--json"});
+  ASSERT_EQ(cli.exitCode, 0) << cli.err;
+  const nlohmann::json j = nlohmann::json::parse(cli.out);
+  ASSERT_EQ(j["radius_mm"].get<double>(), 42.0);
+  auto* results = view->findChild<ResultTable*>("drumResults");
+  const auto expectMillimetres = [&](const char* what) {
+    SCOPED_TRACE(what);
+    for (int axis = 0; axis < 2; ++axis) {
+      const QString key = axis == 0 ? "centroid_mm.x" : "centroid_mm.y";
+      const double mm = j["centroid_mm"][axis].get<double>();
+      EXPECT_NEAR(results->value(key), mm, 1e-9 * std::abs(mm)) << key.toStdString();
+      EXPECT_EQ(results->text(key), formatQuantity(mm, "mm", 2)) << key.toStdString();
+    }
+    EXPECT_NEAR(results->value("froude"), j["froude"].get<double>(), 1e-12);
+  };
+  expectMillimetres("granudrum chosen before opening");
+
+  // Back to the paper's drum: the recording is analysed again with its 27 mm.
+  ASSERT_TRUE(instrument->setName("paper-drum"));
+  ASSERT_TRUE(waitUntil([&] { return !window->task().isRunning(); }));
+  const double paperX = results->value("centroid_mm.x");
+  EXPECT_NEAR(paperX, j["centroid_mm"][0].get<double>() * 27.0 / 42.0, 1e-9 * std::abs(paperX));
+  ASSERT_TRUE(instrument->setName("granudrum"));
+  ASSERT_TRUE(waitUntil([&] { return !window->task().isRunning(); }));
+  expectMillimetres("granudrum chosen with the photograph open");
+
+  // The project keeps the choice.
+  const QString project = dir.filePath("granudrum.ptproj");
+  ASSERT_TRUE(window->saveProjectAs(project));
+  std::unique_ptr<MainWindow> again(createMainWindow());
+  again->openProject(project);
+  ASSERT_TRUE(waitUntil([&] { return !again->task().isRunning(); }));
+  ASSERT_EQ(findErrorDialog(), nullptr) << findErrorDialog()->informativeText().toStdString();
+  auto* reopened = qobject_cast<DrumView*>(again->view("drum"));
+  EXPECT_EQ(reopened->findChild<InstrumentBox*>("drumInstrument")->name(), "granudrum");
+  ASSERT_EQ(reopened->recordingCount(), 1);
+  results = reopened->findChild<ResultTable*>("drumResults");
+  expectMillimetres("reopened");
+
+  // A project written before the instrument was kept: the paper's drum.
+  QFile file(project);
+  ASSERT_TRUE(file.open(QIODevice::ReadOnly));
+  QJsonObject root = QJsonDocument::fromJson(file.readAll()).object();
+  file.close();
+  QJsonObject views = root["views"].toObject(), drumState = views["drum"].toObject();
+  QJsonObject settings = drumState["settings"].toObject();
+  ASSERT_TRUE(settings.contains("instrument"));
+  settings.remove("instrument");
+  settings.remove("radius_mm");
+  drumState["settings"] = settings;
+  views["drum"] = drumState;
+  root["views"] = views;
+  const QString old = dir.filePath("old.ptproj");
+  QFile out(old);
+  ASSERT_TRUE(out.open(QIODevice::WriteOnly));
+  out.write(QJsonDocument(root).toJson());
+  out.close();
+  std::unique_ptr<MainWindow> third(createMainWindow());
+  third->openProject(old);
+  ASSERT_TRUE(waitUntil([&] { return !third->task().isRunning(); }));
+  ASSERT_EQ(findErrorDialog(), nullptr) << findErrorDialog()->informativeText().toStdString();
+  auto* oldView = qobject_cast<DrumView*>(third->view("drum"));
+  EXPECT_EQ(oldView->findChild<InstrumentBox*>("drumInstrument")->name(), "paper-drum");
+  EXPECT_EQ(oldView->findChild<QDoubleSpinBox*>("drumRadiusMm")->value(), 27.0);
+  ASSERT_EQ(oldView->recordingCount(), 1);
+  EXPECT_NEAR(oldView->findChild<ResultTable*>("drumResults")->value("centroid_mm.x"), paperX, 1e-9 * std::abs(paperX));
 }
 
 TEST(DrumView, AFileThatIsNotAVideoGivesAnErrorNamingIt) {
