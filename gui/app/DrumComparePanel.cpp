@@ -25,6 +25,7 @@
 #include "gui/app/DrumFrameView.h"
 #include "gui/app/DrumRecording.h"
 #include "gui/app/EmptyHint.h"
+#include "gui/app/InstrumentBox.h"
 #include "gui/app/QtJson.h"
 #include "gui/app/Quantity.h"
 #include "gui/app/ResultTable.h"
@@ -34,15 +35,22 @@
 #include "libanalysis/drum/RecordingName.h"
 #include "libanalysis/drum/VideoFileWriter.h"
 #include "libanalysis/twin/DrumTwin.h"
+#include "libanalysis/twin/Instrument.h"
 
 namespace powdertwin::gui {
 namespace {
 
-// What `powdertwin drum compare EXP SIM` analyses each file with when given no flags.
-drum::DrumAnalysisOptions compareOptions(const QString& path) {
+// What `powdertwin drum compare EXP SIM --instrument NAME` analyses each file with.
+drum::DrumAnalysisOptions compareOptions(const QString& path, const twin::Instrument& instrument) {
   drum::DrumAnalysisOptions o;
   o.rpm = drum::rpmFromFileName(path.toStdString());
+  o.radiusM = instrument.radius;
   return o;
+}
+
+const twin::Instrument& chosen(const InstrumentBox& box) {
+  const twin::Instrument* i = box.instrument();
+  return i ? *i : twin::defaultInstrument();
 }
 
 // Frames `sim drum --match` analyses of the lab video to place its camera.
@@ -59,9 +67,17 @@ DrumComparePanel::DrumComparePanel(BackgroundTask& task, QWidget* parent) : QWid
   experimentLabel_->setObjectName("compareDrumExperiment");
   simulationLabel_ = new QLabel(tr("(none)"));
   simulationLabel_->setObjectName("compareDrumSimulation");
-  auto* openExperiment = new QPushButton(tr("Open lab video…"));
+  instrument_ = new InstrumentBox;
+  instrument_->setObjectName("compareDrumInstrument");
+  instrument_->setToolTip(tr("The drum of the lab recording, as drum compare --instrument takes it: its radius and "
+                             "mask give the image difference"));
+  connect(instrument_, &QComboBox::currentIndexChanged, this, [this] {
+    refresh();
+    emit contentChanged();
+  });
+  auto* openExperiment = new QPushButton(tr("Open lab video or photograph…"));
   openExperiment->setObjectName("compareDrumOpenExperiment");
-  auto* openSimulation = new QPushButton(tr("Open simulation video…"));
+  auto* openSimulation = new QPushButton(tr("Open simulation video or picture…"));
   openSimulation->setObjectName("compareDrumOpenSimulation");
   openSimulation->setToolTip(tr("A twin's video (`powdertwin sim drum --video X.mp4 --match LAB`) or any drum video"));
   runTwin_ = new QPushButton(tr("Run twin…"));
@@ -80,6 +96,8 @@ DrumComparePanel::DrumComparePanel(BackgroundTask& task, QWidget* parent) : QWid
   files->addWidget(simulationLabel_, 1, 1);
   files->addWidget(openSimulation, 1, 2);
   files->addWidget(runTwin_, 1, 3);
+  files->addWidget(new QLabel(tr("<b>Instrument</b>")), 2, 0);
+  files->addWidget(instrument_, 2, 1);
   files->setColumnStretch(1, 1);
 
   summary_ = new QLabel;
@@ -128,10 +146,12 @@ DrumComparePanel::DrumComparePanel(BackgroundTask& task, QWidget* parent) : QWid
   deviations_->horizontalHeader()->setStretchLastSection(true);
   chart_ = new ChartPanel(QStringLiteral("drum_centroid_angle"));
   chart_->setEmptyText(tr("The centroid and the dynamic angle of both recordings over time show here."));
-  addEmptyHint(deviations_, tr("<b>Lab video against simulation.</b> Open a lab video and a simulation video of the same "
-                               "speed (<i>Open lab video…</i>, <i>Open simulation video…</i> above, or File ▸ Open… "
-                               "while this page is shown: the first file is the experiment), or open the lab video "
-                               "and <i>Run twin…</i>. The deviations of the time-averaged beds show here."));
+  addEmptyHint(deviations_, tr("<b>Lab video against simulation.</b> Open a lab video or photograph and a simulation "
+                               "video or picture of the same speed (<i>Open lab video or photograph…</i>, <i>Open "
+                               "simulation video or picture…</i> above, or File ▸ Open… while this page is shown: the "
+                               "first file is the experiment), or open the lab video and <i>Run twin…</i>. Choose the "
+                               "instrument they were made in. The deviations of the time-averaged beds and the image "
+                               "difference show here."));
   auto* lower = new QSplitter(Qt::Horizontal);
   lower->addWidget(deviations_);
   lower->addWidget(chart_);
@@ -170,14 +190,16 @@ void DrumComparePanel::openFiles(const QStringList& paths) {
 
 void DrumComparePanel::chooseFile(Side side) {
   const QString path = QFileDialog::getOpenFileName(
-      this, side == Side::Experiment ? tr("Open the lab video") : tr("Open the simulation video"), QString(),
+      this, side == Side::Experiment ? tr("Open the lab video or photograph") : tr("Open the simulation video or picture"),
+      QString(),
       drumRecordingFilter());
   if (!path.isEmpty()) open(path, side);
 }
 
 void DrumComparePanel::open(const QString& path, Side side) {
   task_.start(tr("Analysing %1").arg(QFileInfo(path).fileName()), [this, path, side](TaskContext& context) {
-    std::shared_ptr<const DrumRecording> recording = loadDrumRecording(path, compareOptions(path), context);
+    std::shared_ptr<const DrumRecording> recording =
+        loadDrumRecording(path, compareOptions(path, chosen(*instrument_)), context);
     return std::function<void()>([this, recording, side] {
       set(recording, side);
       emit fileOpened(recording->path);
@@ -236,7 +258,8 @@ void DrumComparePanel::runTwin(const QString& videoPath) {
   });
 
   task_.start(tr("Running the twin against %1").arg(QFileInfo(lab).fileName()),
-              [this, s, lab, videoPath, begun](TaskContext& context) -> std::function<void()> {
+              [this, s, lab, videoPath, begun, &instrument = chosen(*instrument_)](
+                  TaskContext& context) -> std::function<void()> {
     begun->store(true);
     using Clock = std::chrono::steady_clock;
     // The camera `sim drum --match LAB` places: image size, drum circle and polarity of the lab video.
@@ -246,7 +269,7 @@ void DrumComparePanel::runTwin(const QString& videoPath) {
     context.checkCancelled();
     drum::VideoFileWriter video(videoPath.toStdString(), s.conditions.fps, camera.image, camera.colour);
 
-    drum::DrumAnalysisOptions liveOptions = compareOptions(videoPath);
+    drum::DrumAnalysisOptions liveOptions = compareOptions(videoPath, instrument);
     liveOptions.drum = camera.drum();
     std::vector<cv::Mat> frames;
     auto nextLive = Clock::now();
@@ -280,7 +303,8 @@ void DrumComparePanel::runTwin(const QString& videoPath) {
     video.finish();
     // The finished video is read back like any simulation video, so the table is what `drum
     // compare LAB VIDEO` prints.
-    std::shared_ptr<const DrumRecording> done = loadDrumRecording(videoPath, compareOptions(videoPath), context, 0.9, 0.1);
+    std::shared_ptr<const DrumRecording> done =
+        loadDrumRecording(videoPath, compareOptions(videoPath, instrument), context, 0.9, 0.1);
     return [this, done] {
       twinRunning_ = false;
       live_.reset();
@@ -325,6 +349,20 @@ void DrumComparePanel::refresh() {
   runTwin_->setEnabled(experiment_ != nullptr && !twinRunning_);
   comparison_.reset();
   if (experiment_ && simulation_ && !live_) comparison_ = drum::compareDrums(experiment_->analysis, simulation_->analysis);
+  // The publishers' image difference, with what `drum compare --instrument` takes: the
+  // instrument's radius and mask, the simulation's picture carried onto the experiment's drum.
+  imageDifference_.reset();
+  imageProblem_.clear();
+  if (comparison_) {
+    const twin::Instrument& inst = chosen(*instrument_);
+    try {
+      imageDifference_ = drum::imageDifference(drum::powderBrightPicture(experiment_->analysis),
+                                               drum::residenceOnExperiment(experiment_->analysis, simulation_->analysis),
+                                               experiment_->analysis.drum, inst.radius, inst.comparison);
+    } catch (const std::exception& e) {
+      imageProblem_ = QString::fromUtf8(e.what());
+    }
+  }
   fillTable();
   updateChart();
 
@@ -337,9 +375,18 @@ void DrumComparePanel::refresh() {
                             static_cast<int>(live_->frames.size()));
   } else if (comparison_) {
     const auto& c = *comparison_;
-    notes << tr("<b>Centroid deviation x %1, y %2</b> · dynamic angle %3 · mismatched bed %4 of the drum.")
+    QString image;
+    if (imageDifference_)
+      image = tr(" · <b>image difference %1</b> inside r² &lt; %2 R² (of %3)")
+                  .arg(formatQuantity(imageDifference_->areaMm2, "mm²", 1),
+                       formatNumber(chosen(*instrument_).comparison.radiusSquaredFraction, 2),
+                       formatQuantity(imageDifference_->maskAreaMm2, "mm²", 0));
+    else if (!imageProblem_.isEmpty())
+      image = tr(" · no image difference: %1").arg(imageProblem_.toHtmlEscaped());
+    notes << tr("<b>Centroid deviation x %1, y %2</b> · dynamic angle %3 · mismatched bed %4 of the drum%5.")
                  .arg(formatQuantity(c.deviationPercent.x, "%", 2), formatQuantity(c.deviationPercent.y, "%", 2),
-                      formatQuantity(c.angleDifferenceDeg, "°", 2), formatQuantity(c.mismatchFraction * 100, "%", 2));
+                      formatQuantity(c.angleDifferenceDeg, "°", 2), formatQuantity(c.mismatchFraction * 100, "%", 2),
+                      image);
     const auto re = experiment_->analysis.rpm, rs = simulation_->analysis.rpm;
     if (re && rs && std::abs(*re - *rs) > 1e-9)
       notes << tr("Note: the files are of different speeds (%1 and %2 rpm by their names).")
@@ -399,6 +446,11 @@ void DrumComparePanel::fillTable() {
       c.expansionDifference * 100, "%", 2);
   row("mismatch_area", tr("Mismatched bed area"), nan, nan, "", c.mismatchAreaPx, "px", 0);
   row("mismatch_fraction", tr("… as a share of the drum"), nan, nan, "", c.mismatchFraction * 100, "%", 2);
+  if (imageDifference_)
+    row("image_difference_mm2",
+        tr("Image difference (r² < %1 R²)")
+            .arg(formatNumber(chosen(*instrument_).comparison.radiusSquaredFraction, 2)),
+        nan, nan, "", imageDifference_->areaMm2, "mm²", 1);
 }
 
 void DrumComparePanel::updateChart() {
@@ -441,7 +493,20 @@ void DrumComparePanel::showFrame(int index) {
   side(simulationView_, sim, exp ? simFrame : frame_, QColor(0, 90, 255, 95), tr("Simulation"));
 
   overlayImage_ = QImage();
-  if (exp && sim && !exp->frames.empty() && !sim->frames.empty()) {
+  if (exp && exp->analysis.frames <= 1 && imageDifference_) {
+    // A photograph: the two pictures the image difference compared, inside its mask (the circle).
+    const drum::ImageDifference& d = *imageDifference_;
+    overlayImage_ = matToImage(drum::overlayBeds(d.experiment, d.simulation, exp->analysis.drum));
+    DrumOverlay mask;
+    mask.hasDrum = true;
+    mask.drumCentre = QPointF(exp->analysis.drum.cx, exp->analysis.drum.cy);
+    mask.drumRadius = std::sqrt(chosen(*instrument_).comparison.radiusSquaredFraction) * exp->analysis.drum.r;
+    mask.caption = tr("Image difference %1 inside the circle").arg(formatQuantity(d.areaMm2, "mm²", 1));
+    overlayView_->setToolTip(tr("The photograph's powder light gray, the simulation's residence picture black, "
+                                "each as the image difference binarised it; they differ inside the circle"));
+    overlayView_->setFrame(overlayImage_, mask);
+  } else if (exp && sim && !exp->frames.empty() && !sim->frames.empty()) {
+    overlayView_->setToolTip({});
     cv::Mat em, sm;
     if (average_) {
       em = exp->analysis.meanMask();
@@ -485,6 +550,7 @@ QJsonObject DrumComparePanel::saveState() const {
   QJsonObject state;
   state["experiment"] = experiment_ ? experiment_->path : QString();
   state["simulation"] = simulation_ ? simulation_->path : QString();
+  state["instrument"] = instrument_->name();
   state["display"] = average_ ? QStringLiteral("average") : QStringLiteral("frames");
   state["frame"] = frame_;
   // Informative: a project reopens by analysing the files again.
@@ -494,6 +560,8 @@ QJsonObject DrumComparePanel::saveState() const {
 
 void DrumComparePanel::restoreState(const QJsonObject& state) {
   setShowAverage(state.value("display").toString() == QStringLiteral("average"));
+  // A project from before the choice: the paper's drum.
+  instrument_->restoreName(state.value("instrument").toString(), QStringLiteral("compare.drum.instrument"));
   const QString experiment = state.value("experiment").toString(), simulation = state.value("simulation").toString();
   if (!experiment.isEmpty()) open(experiment, Side::Experiment);
   if (!simulation.isEmpty()) open(simulation, Side::Simulation);

@@ -10,6 +10,12 @@
 // through a camera matched to the lab video (twin::matchedCamera, what `sim drum --match`
 // uses), into a video file; the simulation side and the chart fill in as its frames come, and
 // once the video is whole it is analysed like an opened one.
+//
+// The instrument (twin/Instrument.h, chosen on the page as `drum compare --instrument` takes it)
+// gives the image difference of the two (drum/ImageDifference.h, the publishers' comparison of a
+// photograph with a residence picture: image_difference_mm2), shown beside the other deviations;
+// when the experiment is a single picture (a GranuDrum photograph) the overlay shows the two
+// pictures that comparison binarised, inside its mask.
 #include <QImage>
 #include <QJsonObject>
 #include <QList>
@@ -24,6 +30,7 @@
 #include "gui/app/SimulationView.h"
 #include "gui/app/View.h"
 #include "libanalysis/drum/DrumComparison.h"
+#include "libanalysis/drum/ImageDifference.h"
 
 class QComboBox;
 class QLabel;
@@ -37,6 +44,7 @@ class BackgroundTask;
 class ChartPanel;
 class DrumFrameView;
 struct DrumRecording;
+class InstrumentBox;
 
 class DrumComparePanel : public QWidget {
   Q_OBJECT
@@ -67,6 +75,9 @@ class DrumComparePanel : public QWidget {
 
   // For tests and scripting.
   const std::optional<drum::DrumComparison>& comparison() const { return comparison_; }
+  // The image difference of the two open files (none while a twin runs or when one is missing).
+  const std::optional<drum::ImageDifference>& imageDifference() const { return imageDifference_; }
+  InstrumentBox* instrumentBox() const { return instrument_; }
   const DrumRecording* experiment() const { return experiment_.get(); }
   // The simulation shown: the live twin while it runs, else the opened or finished video.
   const DrumRecording* simulation() const;
@@ -97,6 +108,8 @@ class DrumComparePanel : public QWidget {
   TwinSettingsSource twinSettings_;
   std::shared_ptr<const DrumRecording> experiment_, simulation_, live_;
   std::optional<drum::DrumComparison> comparison_;
+  std::optional<drum::ImageDifference> imageDifference_;
+  QString imageProblem_;  // why there is no image difference of two open files
   bool twinRunning_ = false;
   QString twinNote_;  // the speed and camera the running twin took
   bool average_ = false;
@@ -105,6 +118,7 @@ class DrumComparePanel : public QWidget {
 
   QLabel* experimentLabel_;
   QLabel* simulationLabel_;
+  InstrumentBox* instrument_;
   QPushButton* runTwin_;
   QLabel* summary_;
   DrumFrameView* experimentView_;

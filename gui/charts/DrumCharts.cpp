@@ -142,7 +142,9 @@ QChart* drumAngleChart(const drum::DrumAnalysis& a) {
 
 QChart* drumComparisonChart(const drum::DrumAnalysis* experiment, const drum::DrumAnalysis* simulation) {
   auto* chart = new QChart;
-  styleChart(*chart, QStringLiteral("Centroid and dynamic angle: experiment and simulation"));
+  const QString title = QStringLiteral("Centroid and dynamic angle: experiment and simulation");
+  styleChart(*chart, title);
+  QList<QLineSeries*> all;
   // Each entry drawn as its line (gray or black, dashed, dotted or solid): a square of colour
   // alone cannot tell the three lines of one side apart.
   chart->legend()->setMarkerShape(QLegend::MarkerShapeFromSeries);
@@ -175,6 +177,7 @@ QChart* drumComparisonChart(const drum::DrumAnalysis* experiment, const drum::Dr
       chart->addSeries(series);
       series->attachAxis(axisX);
       series->attachAxis(y);
+      all.append(series);
       return series;
     };
     auto* x = add(QStringLiteral("centroid x"), Qt::DashLine, axisCentroid);
@@ -204,6 +207,10 @@ QChart* drumComparisonChart(const drum::DrumAnalysis* experiment, const drum::Dr
   setPaddedRange(*axisX, 0, std::max(time.hi, seconds ? 0.04 : 1.0), 0.0);
   setPaddedRange(*axisCentroid, centroid.lo, centroid.hi, 0.15);
   setPaddedRange(*axisAngle, angle.lo, angle.hi, 0.15);
+  // Photographs only (a GranuDrum's against a residence picture): one point each, said so.
+  const bool pictures = (experiment || simulation) && (!experiment || singlePicture(*experiment)) &&
+                        (!simulation || singlePicture(*simulation));
+  if (pictures) showAsPicture(*chart, title, axisX, all);
   return chart;
 }
 

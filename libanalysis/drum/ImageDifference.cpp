@@ -6,6 +6,8 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "libanalysis/drum/DrumCircleMap.h"
+
 namespace powdertwin::drum {
 
 namespace {
@@ -44,6 +46,11 @@ cv::Mat powderBrightPicture(const DrumAnalysis& a) {
   }
   a.occupancy.convertTo(out, CV_8U, 255.0);
   return out;
+}
+
+cv::Mat residenceOnExperiment(const DrumAnalysis& experiment, const DrumAnalysis& simulation) {
+  return ontoDrumCircle(powderBrightPicture(simulation), simulation.drum, experiment.imageSize, experiment.drum,
+                        cv::INTER_LINEAR);
 }
 
 ImageDifference imageDifference(const cv::Mat& experiment, const cv::Mat& residence, const DrumGeometry& drum,

@@ -36,6 +36,12 @@ struct ImageDifference {
 // its bed is dark; a video's bed occupancy x 255.
 cv::Mat powderBrightPicture(const DrumAnalysis& experiment);
 
+// A simulation video's or picture's stand-in for a residence picture: its powderBrightPicture
+// carried onto the experiment's drum circle and picture size (linear interpolation). A trajectory
+// is filmed at the experiment's geometry instead (twin/TrajectoryFilm.h), its residence picture
+// made there.
+cv::Mat residenceOnExperiment(const DrumAnalysis& experiment, const DrumAnalysis& simulation);
+
 // `experimentBright` and `residence` are CV_8U of one size, the drum at `drum` in both;
 // `drumRadiusM` the drum's inner radius. Throws std::invalid_argument for mismatched pictures.
 ImageDifference imageDifference(const cv::Mat& experimentBright, const cv::Mat& residence, const DrumGeometry& drum,

@@ -33,7 +33,9 @@
 #include "gui/app/DrumComparePanel.h"
 #include "gui/app/DrumFrameView.h"
 #include "gui/app/DrumRecording.h"
+#include "gui/app/InstrumentBox.h"
 #include "gui/app/MainWindow.h"
+#include "gui/app/Quantity.h"
 #include "gui/app/ResultTable.h"
 #include "gui/app/SimulationView.h"
 #include "libanalysis/drum/FrameSource.h"
@@ -102,10 +104,13 @@ void expectTableIsTheCli(const QTableWidget& t, const nlohmann::json& j) {
   same("fill", 3, 100 * num(j.at("expansion_difference")));
   same("mismatch_area", 3, num(j.at("mismatch_area_px")));
   same("mismatch_fraction", 3, 100 * num(j.at("mismatch_fraction")));
+  same("image_difference_mm2", 3, num(j.at("image_difference_mm2")));
 }
 
-nlohmann::json cliCompare(const QString& experiment, const QString& simulation) {
-  const auto cli = runCli({"drum", "compare", experiment, simulation, "--json"});
+nlohmann::json cliCompare(const QString& experiment, const QString& simulation, const QString& instrument = {}) {
+  QStringList args{"drum", "compare", experiment, simulation, "--json"};
+  if (!instrument.isEmpty()) args << "--instrument" << instrument;
+  const auto cli = runCli(args);
   EXPECT_EQ(cli.exitCode, 0) << cli.err;
   return nlohmann::json::parse(cli.out);
 }
@@ -174,6 +179,80 @@ TEST(CompareDrum, ShowsTheDeviationsOfTheCliAndReopensFromTheProject) {
   EXPECT_EQ(reopened.view->openFilesList(), QStringList({lab, sim}));
   EXPECT_EQ(reopened.view->findChild<QTabWidget*>("comparePages")->currentWidget(), reopened.drum);
   ASSERT_TRUE(reopened.drum->comparison().has_value());
+  expectTableIsTheCli(*reopened.view->findChild<QTableWidget*>("compareDrumDeviations"), j);
+}
+
+// A GranuDrum photograph opens as a video does: its analysis, the deviations and, with the
+// GranuDrum chosen, the publishers' image difference inside r^2 < 0.6 R^2 as `drum compare
+// --instrument granudrum` prints it; the overlay shows the two pictures that difference compared.
+// (Another speed's photograph stands in for the simulation's residence picture.)
+TEST(CompareDrum, AGranuDrumPhotographShowsTheImageDifferenceOfTheCli) {
+  app();
+  const QString photo = sourcePath("data/granudrum/gd_nature_45rpm_averaged.bmp");
+  const QString other = sourcePath("data/granudrum/gd_nature_10rpm_averaged.bmp");
+  Window w;
+  auto* instrument = w.view->findChild<InstrumentBox*>("compareDrumInstrument");
+  ASSERT_NE(instrument, nullptr);
+  EXPECT_EQ(instrument->name(), "paper-drum");
+  ASSERT_TRUE(instrument->setName("granudrum"));
+  w.window->openPaths({photo, other});
+  ASSERT_TRUE(w.idle());
+  ASSERT_EQ(findErrorDialog(), nullptr) << findErrorDialog()->informativeText().toStdString();
+  ASSERT_TRUE(w.drum->comparison().has_value());
+  ASSERT_TRUE(w.drum->imageDifference().has_value());
+  EXPECT_EQ(w.drum->experiment()->analysis.frames, 1);
+
+  const nlohmann::json j = cliCompare(photo, other, "granudrum");
+  ASSERT_EQ(j["instrument"], "granudrum");
+  auto* table = w.view->findChild<QTableWidget*>("compareDrumDeviations");
+  expectTableIsTheCli(*table, j);
+  const double area = j["image_difference_mm2"].get<double>();
+  EXPECT_GT(area, 0.0);
+  EXPECT_NEAR(w.drum->imageDifference()->mmPerPx, j["image_difference"]["mm_per_px"].get<double>(), 1e-12);
+  EXPECT_NEAR(w.drum->imageDifference()->maskAreaMm2, j["image_difference"]["mask_area_mm2"].get<double>(), 1e-9);
+  const QString summary = w.view->findChild<QLabel*>("compareDrumSummary")->text();
+  EXPECT_TRUE(summary.contains("image difference " + formatQuantity(j["image_difference_mm2"].get<double>(), "mm²", 1)))
+      << summary.toStdString();
+
+  // The overlay: the photograph's size, the mask's circle, the area in its caption.
+  auto* overlay = w.view->findChild<DrumFrameView*>("compareDrumOverlay");
+  ASSERT_FALSE(w.drum->overlayImage().isNull());
+  EXPECT_EQ(w.drum->overlayImage().size(), QSize(w.drum->experiment()->analysis.imageSize.width,
+                                                  w.drum->experiment()->analysis.imageSize.height));
+  EXPECT_NEAR(overlay->overlay().drumRadius, std::sqrt(0.6) * j["experiment"]["drum"]["r"].get<double>(), 1e-9);
+  EXPECT_TRUE(overlay->overlay().caption.contains(formatQuantity(area, "mm²", 1))) << overlay->overlay().caption.toStdString();
+  // Two pictures have no time series: the chart shows each one's values as points, and says so.
+  ChartPanel& chart = *w.drum->chart();
+  ASSERT_TRUE(chart.hasChart());
+  EXPECT_TRUE(chart.chart()->title().contains("single picture")) << chart.chart()->title().toStdString();
+  int points = 0;
+  for (QAbstractSeries* series : chart.chart()->series()) {
+    auto* line = qobject_cast<QLineSeries*>(series);
+    ASSERT_NE(line, nullptr);
+    EXPECT_EQ(line->count(), 1) << line->name().toStdString();
+    EXPECT_TRUE(line->pointsVisible()) << line->name().toStdString();
+    points += line->count();
+  }
+  EXPECT_EQ(points, 6);
+  saveScreenshot(*w.window, "compare_view_photograph");
+
+  // The paper's drum compares over its whole drum with its own radius: another figure, the CLI's.
+  ASSERT_TRUE(instrument->setName("paper-drum"));
+  ASSERT_TRUE(w.drum->imageDifference().has_value());
+  const nlohmann::json paper = cliCompare(photo, other);
+  EXPECT_NEAR(cell(*table, "image_difference_mm2", 3), paper["image_difference_mm2"].get<double>(), 1e-9 * area);
+  EXPECT_NE(paper["image_difference_mm2"].get<double>(), area);
+
+  // The project keeps the instrument.
+  testing::TestDir dir;
+  ASSERT_TRUE(instrument->setName("granudrum"));
+  const QString project = dir.filePath("photograph.ptproj");
+  ASSERT_TRUE(w.window->saveProjectAs(project));
+  Window reopened;
+  reopened.window->openProject(project);
+  ASSERT_TRUE(reopened.idle());
+  ASSERT_EQ(findErrorDialog(), nullptr);
+  EXPECT_EQ(reopened.view->findChild<InstrumentBox*>("compareDrumInstrument")->name(), "granudrum");
   expectTableIsTheCli(*reopened.view->findChild<QTableWidget*>("compareDrumDeviations"), j);
 }
 

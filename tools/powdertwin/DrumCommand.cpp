@@ -17,7 +17,6 @@
 
 #include "libanalysis/common/InputError.h"
 #include "libanalysis/drum/DrumAnalysis.h"
-#include "libanalysis/drum/DrumCircleMap.h"
 #include "libanalysis/drum/DrumComparison.h"
 #include "libanalysis/drum/DrumOverlay.h"
 #include "libanalysis/drum/FroudeNumber.h"
@@ -326,7 +325,7 @@ void addDrumCommands(CLI::App& app) {
         residence = film.residence;
       } else {
         s = analyse(sim, flags);
-        residence = ontoDrumCircle(powderBrightPicture(s), s.drum, e.imageSize, e.drum, cv::INTER_LINEAR);
+        residence = residenceOnExperiment(e, s);
       }
       const DrumComparison c = compareDrums(e, s);
       const ImageDifference d = imageDifference(powderBrightPicture(e), residence, e.drum, radiusM, inst.comparison);
