@@ -25,7 +25,9 @@
 #include <memory>
 #include <stdexcept>
 
+#include "gui/app/DrumRecording.h"
 #include "gui/app/ErrorDialog.h"
+#include "gui/app/InstrumentBox.h"
 #include "gui/app/QtJson.h"
 #include "gui/app/Quantity.h"
 #include "gui/app/ResultTable.h"
@@ -45,6 +47,9 @@ using nlohmann::json;
 
 constexpr const char* kConfigName = "config.json";
 constexpr const char* kStartName = "start.json";
+
+// A single picture (a time-averaged photograph) is listed under "photographs", else under "videos".
+bool isPicture(const QString& file) { return isDrumPicture(QFileInfo(file)); }
 
 QString shortest(double v) { return QLocale().toString(v, 'g', QLocale::FloatingPointShortest); }
 
@@ -80,14 +85,19 @@ QStringList filesOf(const QJsonValue& v) {
 
 CalibrationForm::CalibrationForm(QWidget* parent) : QWidget(parent) {
   // Measurements.
-  videos_ = formTable("calibrationVideos", {tr("Drum video"), tr("Speed [rpm]")});
+  instrument_ = new InstrumentBox(tr("none: the start set's drum"));
+  instrument_->setObjectName("calibrationInstrument");
+  instrument_->setToolTip(tr("The drum the videos or photographs were made in (the config's \"instrument\"): its "
+                             "drum, camera and image comparison for every drum simulation"));
+  connect(instrument_, &QComboBox::currentIndexChanged, this, [this] { check(); });
+  videos_ = formTable("calibrationVideos", {tr("Drum video or photograph"), tr("Speed [rpm]"), tr("Kind")});
   videos_->setMaximumHeight(120);
-  auto* addVideos = new QPushButton(tr("Add videos…"));
+  auto* addVideos = new QPushButton(tr("Add videos or photographs…"));
   addVideos->setObjectName("calibrationAddVideos");
   connect(addVideos, &QPushButton::clicked, this, [this] {
-    this->addVideos(QFileDialog::getOpenFileNames(this, tr("Drum videos (their rpm from a '<N>rpm' name)"), QString(),
-                                                  tr("Videos and images (*.mp4 *.avi *.mov *.mkv *.m4v *.wmv *.png *.bmp "
-                                                     "*.jpg *.jpeg *.tif *.tiff);;All files (*)")));
+    this->addVideos(QFileDialog::getOpenFileNames(this,
+                                                  tr("Drum videos and photographs (their rpm from a '<N>rpm' name)"),
+                                                  QString(), drumRecordingFilter() + tr(";;All files (*)")));
   });
   auto* removeVideo = new QPushButton(tr("Remove"));
   removeVideo->setObjectName("calibrationRemoveVideo");
@@ -111,6 +121,10 @@ CalibrationForm::CalibrationForm(QWidget* parent) : QWidget(parent) {
   });
   auto* measurements = new QGroupBox(tr("Measurements"));
   auto* mLayout = new QVBoxLayout(measurements);
+  auto* instrumentRow = new QHBoxLayout;
+  instrumentRow->addWidget(new QLabel(tr("Drum instrument")));
+  instrumentRow->addWidget(instrument_, 1);
+  mLayout->addLayout(instrumentRow);
   mLayout->addWidget(videos_);
   auto* videoButtons = new QHBoxLayout;
   videoButtons->addWidget(addVideos);
@@ -266,6 +280,7 @@ CalibrationForm::CalibrationForm(QWidget* parent) : QWidget(parent) {
 
 void CalibrationForm::clear() {
   filling_ = true;
+  instrument_->setName({});
   videos_->setRowCount(0);
   exports_->clear();
   free_->setRowCount(0);
@@ -293,6 +308,7 @@ void CalibrationForm::addVideo(const QString& file, const QString& rpm) {
   edit->setPlaceholderText(tr("rpm?"));
   connect(edit, &QLineEdit::textChanged, this, [this] { check(); });
   videos_->setCellWidget(row, 1, edit);
+  videos_->setItem(row, 2, textItem(isPicture(file) ? tr("photograph") : tr("video")));
 }
 
 void CalibrationForm::addVideos(const QStringList& files) {
@@ -430,20 +446,27 @@ json CalibrationForm::configJson() const {
   const QString start = startPath();
   if (start.isEmpty()) j.erase("start");
   else j["start"] = start.toStdString();
-  json videos = json::array();
+  if (const QString instrument = instrument_->name(); instrument.isEmpty()) j.erase("instrument");
+  else j["instrument"] = instrument.toStdString();
+  json videos = json::array(), photographs = json::array();
   for (int r = 0; r < videos_->rowCount(); ++r) {
-    json v{{"file", videos_->item(r, 0)->data(Qt::UserRole).toString().toStdString()}};
+    const QString file = videos_->item(r, 0)->data(Qt::UserRole).toString();
+    json v{{"file", file.toStdString()}};
     const QString rpm = qobject_cast<QLineEdit*>(videos_->cellWidget(r, 1))->text();
     if (!rpm.trimmed().isEmpty()) v["rpm"] = typedNumber(rpm);  // none: the library asks for it
-    videos.push_back(v);
+    (isPicture(file) ? photographs : videos).push_back(v);
   }
-  if (videos.empty()) {
+  if (videos.empty() && photographs.empty()) {
     j.erase("drum");
   } else {
     if (!j.contains("drum") || !j["drum"].is_object()) j["drum"] = json::object();
-    j["drum"]["videos"] = videos;
-    j["drum"]["spin_up_s"] = spinUp_->value();
-    j["drum"]["record_s"] = record_->value();
+    json& drum = j["drum"];
+    drum.erase("videos");
+    drum.erase("photographs");
+    if (!videos.empty()) drum["videos"] = videos;
+    if (!photographs.empty()) drum["photographs"] = photographs;
+    drum["spin_up_s"] = spinUp_->value();
+    drum["record_s"] = record_->value();
   }
   json exports = json::array();
   for (int r = 0; r < exports_->count(); ++r) exports.push_back(exports_->item(r)->data(Qt::UserRole).toString().toStdString());
@@ -533,7 +556,15 @@ void CalibrationForm::loadConfig(const QString& path) {
   filling_ = true;
   clear();
   filling_ = true;
-  extra_ = raw;  // scene, cell, weights, fixed, seed: kept; what the form shows is written anew
+  extra_ = raw;  // scene, cell, weights, fixed, seed, held_out: kept; what the form shows is written anew
+  if (raw.contains("instrument")) instrument_->setName(QString::fromStdString(raw["instrument"].get<std::string>()));
+  // Held-out measurements are kept as they were, their files made absolute as the form's are (a
+  // config written into the result folder reads them from there).
+  if (!c.heldOut.empty()) {
+    json heldOut = json::array();
+    for (const auto& v : c.heldOut) heldOut.push_back({{"file", v.file.string()}, {"rpm", v.rpm}});
+    extra_["drum"]["held_out"] = heldOut;
+  }
   if (c.startFile) start_->setText(QString::fromStdString(c.startFile->string()));
   for (const auto& v : c.videos) addVideo(QString::fromStdString(v.file.string()), shortest(v.rpm));
   for (const auto& e : c.exports) {
@@ -556,6 +587,7 @@ QJsonObject CalibrationForm::saveState() const {
   QJsonObject state;
   if (startSet_) state["start_set"] = toQJson(params::toJson(*startSet_));
   else if (!start_->text().trimmed().isEmpty()) state["start"] = fileList({start_->text().trimmed()});
+  state["instrument"] = instrument_->name();
   QJsonArray videos;
   for (int r = 0; r < videos_->rowCount(); ++r) {
     QJsonObject v = fileList({videos_->item(r, 0)->data(Qt::UserRole).toString()});
@@ -595,6 +627,8 @@ void CalibrationForm::restoreState(const QJsonObject& state) {
   } else if (const QStringList start = filesOf(state.value("start")); !start.isEmpty()) {
     start_->setText(start.front());
   }
+  // A project from before the choice: none, the start set's drum.
+  instrument_->restoreName(state.value("instrument").toString(), QStringLiteral("calibration.form.instrument"));
   for (const auto& v : state.value("videos").toArray()) {
     const QStringList files = filesOf(v);
     if (!files.isEmpty()) addVideo(files.front(), v.toObject().value("rpm").toString());  // a file gone: reported by the window

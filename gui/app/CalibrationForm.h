@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The config of a calibration put together in the Calibration tab instead of a text editor: the
-// measurements (drum videos with the rpm each was recorded at, ring shear exports), the starting
+// measurements (drum videos and time-averaged photographs with the rpm each was recorded at, the
+// drum instrument they were made in, ring shear exports), the starting
 // parameter set (a file, or the set the Parameters tab holds), the free parameters with their
 // bounds (names from the library's params::parameterCatalogue), the budget, the simulations at
 // once and the drum runs' spin-up and recorded time. Every change is checked by the library's own
@@ -32,6 +33,8 @@ class QTableWidget;
 
 namespace powdertwin::gui {
 
+class InstrumentBox;
+
 class CalibrationForm : public QWidget {
   Q_OBJECT
  public:
@@ -43,7 +46,8 @@ class CalibrationForm : public QWidget {
 
   // Fills the form from a config file; throws the library's InputError when it does not read.
   void loadConfig(const QString& path);
-  // Drum videos (the rpm from a '<N>rpm' token of the name, editable) and shear exports.
+  // Drum videos and photographs (the rpm from a '<N>rpm' token of the name, editable; a picture
+  // goes into the config's "photographs", a video into its "videos") and shear exports.
   void addVideos(const QStringList& files);
   void addExports(const QStringList& files);
   void setStartFile(const QString& path);
@@ -86,6 +90,7 @@ class CalibrationForm : public QWidget {
   QString problem_;
   bool filling_ = false;
 
+  InstrumentBox* instrument_;
   QTableWidget* videos_;
   QListWidget* exports_;
   QLineEdit* start_;

@@ -18,9 +18,9 @@ namespace {
 // Frames kept for the scrubber; a longer video is analysed whole but scrubbed over its start.
 constexpr std::size_t kMaxFrameBytes = std::size_t(1) << 30;
 
-QStringList drumSuffixes() {
-  return {"mp4", "avi", "mov", "mkv", "m4v", "wmv", "png", "bmp", "jpg", "jpeg", "tif", "tiff"};
-}
+QStringList pictureSuffixes() { return {"png", "bmp", "jpg", "jpeg", "tif", "tiff"}; }
+
+QStringList drumSuffixes() { return QStringList{"mp4", "avi", "mov", "mkv", "m4v", "wmv"} + pictureSuffixes(); }
 
 // A picture that so far shows only the drum circle the analysis found.
 DrumPicture drumCirclePicture(const drum::DrumAnalysis& a) {
@@ -34,6 +34,8 @@ DrumPicture drumCirclePicture(const drum::DrumAnalysis& a) {
 }  // namespace
 
 bool isDrumRecordingFile(const QFileInfo& file) { return drumSuffixes().contains(file.suffix().toLower()); }
+
+bool isDrumPicture(const QFileInfo& file) { return pictureSuffixes().contains(file.suffix().toLower()); }
 
 QString drumRecordingFilter() {
   QStringList globs;

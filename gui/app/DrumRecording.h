@@ -33,6 +33,8 @@ struct DrumRecording {
 
 // Whether a file is a drum video or image by its name, and the file-dialog filter of those.
 bool isDrumRecordingFile(const QFileInfo& file);
+// A single picture (a time-averaged photograph), not a video.
+bool isDrumPicture(const QFileInfo& file);
 QString drumRecordingFilter();
 
 // Analyses path with options (the progress callback is set here) and keeps its frames. For the

@@ -31,12 +31,14 @@
 #include "gui/app/CalibrationForm.h"
 #include "gui/app/CalibrationView.h"
 #include "gui/app/DiagnosisView.h"
+#include "gui/app/InstrumentBox.h"
 #include "gui/app/MainWindow.h"
 #include "gui/app/ParameterSetView.h"
 #include "gui/app/Quantity.h"
 #include "gui/app/SimulationView.h"
 #include "libanalysis/calibration/CalibrationConfig.h"
 #include "libanalysis/common/InputError.h"
+#include "libanalysis/common/JsonFields.h"
 #include "libanalysis/params/ParameterSetJson.h"
 #include "libanalysis/twin/DrumTwin.h"
 #include "tests/tools/SmallDrumConfig.h"
@@ -245,6 +247,76 @@ TEST(CalibrationForm, AnOpenedConfigFillsTheFormAndIsWrittenBackAsTheSameCalibra
   EXPECT_EQ(twin::toJson(b.drum), twin::toJson(a.drum)) << "the scene kept as the config had it";
   EXPECT_EQ(b.weights, a.weights);
   EXPECT_EQ(b.seed, a.seed);
+}
+
+// The GranuDrum's config (photographs, held-out ones, the instrument) fills the form and is written
+// back as the same calibration; photographs added by hand go under "photographs", and the
+// instrument chosen gives every drum simulation its drum (the GranuDrum's 42 mm).
+TEST(CalibrationForm, TakesPhotographsAndTheInstrument) {
+  app();
+  testing::TestDir dir;
+  std::unique_ptr<MainWindow> window(createMainWindow());
+  window->show();
+  window->showView("calibration");
+  CalibrationForm* form = qobject_cast<CalibrationView*>(window->view("calibration"))->form();
+  auto* instrument = child<InstrumentBox>(form, "calibrationInstrument");
+  EXPECT_TRUE(instrument->name().isEmpty()) << "none: the start set's drum";
+  const QString bundledConfig = sourcePath("data/granudrum/calibrate.json");
+  form->loadConfig(bundledConfig);
+  EXPECT_EQ(instrument->name(), "granudrum");
+  auto* videos = child<QTableWidget>(form, "calibrationVideos");
+  ASSERT_EQ(videos->rowCount(), 2);
+  EXPECT_EQ(videos->item(0, 0)->text(), "gd_nature_15rpm_averaged.bmp");
+  EXPECT_EQ(videos->item(1, 2)->text(), "photograph");
+  form->setOutFolder(dir.filePath("out"));
+  EXPECT_TRUE(form->problem().isEmpty()) << form->problem().toStdString();
+  const QString written = form->writeConfig();
+  const json back = readJsonFile(written.toStdString());
+  EXPECT_EQ(back["instrument"], "granudrum");
+  EXPECT_FALSE(back["drum"].contains("videos")) << back["drum"].dump();
+  ASSERT_EQ(back["drum"]["photographs"].size(), 2u);
+  const auto a = calibration::readCalibrationConfig(bundledConfig.toStdString(), true);
+  const auto b = calibration::readCalibrationConfig(written.toStdString(), true);
+  ASSERT_EQ(b.videos.size(), a.videos.size());
+  for (std::size_t k = 0; k < a.videos.size(); ++k) {
+    EXPECT_EQ(b.videos[k].file, a.videos[k].file);
+    EXPECT_EQ(b.videos[k].rpm, a.videos[k].rpm);
+  }
+  ASSERT_EQ(b.heldOut.size(), 2u) << "held-out photographs kept";
+  EXPECT_EQ(twin::toJson(b.drum), twin::toJson(a.drum)) << "the instrument's drum and the scene";
+  EXPECT_DOUBLE_EQ(b.drum.radius, 0.042);
+  saveScreenshot(*window, "calibration_form_photographs");
+
+  // By hand: a photograph and the instrument chosen.
+  form->clear();
+  form->addVideos({sourcePath("data/granudrum/gd_nature_30rpm_averaged.bmp")});
+  form->addFreeParameter("rolling_friction");
+  form->setOutFolder(dir.filePath("hand"));
+  ASSERT_EQ(videos->rowCount(), 1);
+  EXPECT_EQ(qobject_cast<QLineEdit*>(videos->cellWidget(0, 1))->text(), QLocale().toString(30));
+  json config = form->configJson();
+  EXPECT_FALSE(config.contains("instrument"));
+  ASSERT_EQ(config["drum"]["photographs"].size(), 1u);
+  EXPECT_FALSE(config["drum"].contains("videos"));
+  const double plainRadius = calibration::calibrationConfigFromJson(config, "form", true).drum.radius;
+  ASSERT_TRUE(instrument->setName("granudrum"));
+  config = form->configJson();
+  EXPECT_EQ(config["instrument"], "granudrum");
+  EXPECT_DOUBLE_EQ(calibration::calibrationConfigFromJson(config, "form", true).drum.radius, 0.042);
+  EXPECT_NE(plainRadius, 0.042);
+  EXPECT_TRUE(form->problem().isEmpty()) << form->problem().toStdString();
+
+  // The project keeps the choice; one from before it has none.
+  const QJsonObject state = form->saveState();
+  EXPECT_EQ(state.value("instrument").toString(), "granudrum");
+  form->clear();
+  form->restoreState(state);
+  EXPECT_EQ(instrument->name(), "granudrum");
+  QJsonObject old = state;
+  old.remove("instrument");
+  form->restoreState(old);
+  EXPECT_TRUE(instrument->name().isEmpty());
+  EXPECT_EQ(findErrorDialog(), nullptr);
 }
 
 // The project keeps the calibration (its result and the form) and the diagnosis (its result, the
